@@ -1,0 +1,13 @@
+# Google Benchmark programs; not part of the test run. scripts/bench.sh runs them all.
+file(GLOB MMMSIM_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${MMMSIM_BENCH_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE mmmsim_core benchmark::benchmark)
+  foreach(lib mmmsim_models mmmsim_converters mmmsim_sim mmmsim_validate mmmsim_scenarios mmmsim_tracker)
+    if(TARGET ${lib})
+      target_link_libraries(${name} PRIVATE ${lib})
+    endif()
+  endforeach()
+  target_compile_definitions(${name} PRIVATE MMMSIM_SHARED_DIR="${MMMSIM_SHARED_DIR}" MMMSIM_SOURCE_DIR="${MMMSIM_SOURCE_DIR}")
+endforeach()

@@ -1,0 +1,9 @@
+#pragma once
+// The list of subcommands compiled into mmmsim; add a line when you add a cmd_*.cpp.
+#include "command.hpp"
+
+namespace mmmsim::cli {
+inline void registerAll(CLI::App& app) {
+  registerInfo(app);
+}
+}  // namespace mmmsim::cli

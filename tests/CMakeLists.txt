@@ -1,0 +1,29 @@
+# One GoogleTest program per unit (test_<unit>.cpp). Tests that read the real captures of others
+# get MMMSIM_SHARED_DIR; tests that need a display are registered with xvfb-run.
+include(GoogleTest)
+
+# mmmsim_test(NAME LIBS lib... [DISPLAY])
+function(mmmsim_test name)
+  cmake_parse_arguments(T "DISPLAY" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
+  target_compile_definitions(${name} PRIVATE
+    MMMSIM_SHARED_DIR="${MMMSIM_SHARED_DIR}" MMMSIM_SOURCE_DIR="${MMMSIM_SOURCE_DIR}"
+    MMMSIM_CLI="$<TARGET_FILE:mmmsim>")
+  if(T_DISPLAY)
+    find_program(XVFB_RUN xvfb-run REQUIRED)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+      PROPERTIES ENVIRONMENT "MMMSIM_XVFB=1")
+    set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR "${XVFB_RUN};-a;-s;-screen 0 1280x1024x24")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
+  add_dependencies(${name} mmmsim)
+endfunction()
+
+mmmsim_test(test_rotation LIBS mmmsim_core)
+mmmsim_test(test_joint_layout LIBS mmmsim_core)
+mmmsim_test(test_motion_text LIBS mmmsim_core)
+mmmsim_test(test_cli_info LIBS mmmsim_core)
+
+# Further units register below, one line each.
