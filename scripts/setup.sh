@@ -11,7 +11,7 @@ packages=(
   libmujoco-dev libmujoco-samples libeigen3-dev libglfw3-dev libopencv-dev libtinyxml2-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libegl-dev libgl-dev xvfb xauth
+  libegl-dev libgl-dev xvfb xauth x11-utils
   clang libclang-rt-14-dev
 )
 

@@ -11,10 +11,9 @@ function(mmmsim_test name)
     MMMSIM_SHARED_DIR="${MMMSIM_SHARED_DIR}" MMMSIM_SOURCE_DIR="${MMMSIM_SOURCE_DIR}"
     MMMSIM_CLI="$<TARGET_FILE:mmmsim>")
   if(T_DISPLAY)
-    find_program(XVFB_RUN xvfb-run REQUIRED)
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-      PROPERTIES ENVIRONMENT "MMMSIM_XVFB=1")
-    set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR "${XVFB_RUN};-a;-s;-screen 0 1280x1024x24")
+    # The wrapper uses the display that scripts/test.sh starts, or a private Xvfb.
+    set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR "${MMMSIM_SOURCE_DIR}/scripts/with_display.sh")
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
   else()
     gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
   endif()
