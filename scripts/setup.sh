@@ -8,7 +8,7 @@ type="${2:-Release}"
 
 packages=(
   build-essential cmake pkg-config
-  libmujoco-dev libmujoco-samples libeigen3-dev libglfw3-dev libopencv-dev libtinyxml2-dev
+  libmujoco-dev libqhull-dev libmujoco-samples libeigen3-dev libglfw3-dev libopencv-dev libtinyxml2-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev libceres-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev xvfb xauth x11-utils
