@@ -1,0 +1,121 @@
+#include "mmmsim/converters/three_axis_solver.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "mmmsim/core/rotation.hpp"
+
+namespace mmmsim::converters {
+namespace {
+
+// Below this |v1 × M·v3| the first and last axes are taken as aligned (gimbal lock): q1 cannot be
+// observed and is set to 0. Keeping it tiny costs nothing: q3 absorbs the rest exactly.
+constexpr double kSingular = 1e-14;
+
+Eigen::Vector3d unitAxis(const Eigen::Vector3d& a, const char* which) {
+  const double n = a.norm();
+  if (!(std::abs(n - 1.0) <= 1e-9)) throw std::invalid_argument(std::string("ThreeAxisChain: ") + which + " is not a unit vector");
+  return a / n;
+}
+
+// Angle that rotates `from` onto `to` about the unit axis (Paden–Kahan subproblem 1), from their
+// components perpendicular to the axis. Taking the perpendicular parts first (rather than
+// from·to − (a·from)(a·to)) keeps the angle accurate when both lie close to the axis.
+double rotationAngle(const Eigen::Vector3d& axis, const Eigen::Vector3d& from_perp, const Eigen::Vector3d& to_perp) {
+  return std::atan2(axis.dot(from_perp.cross(to_perp)), from_perp.dot(to_perp));
+}
+
+Eigen::Vector3d perpendicularPart(const Eigen::Vector3d& axis, const Eigen::Vector3d& v) { return v - axis.dot(v) * axis; }
+
+}  // namespace
+
+Eigen::Matrix3d axisAngleRotation(const Eigen::Vector3d& k, double angle) {
+  const double c = std::cos(angle), s = std::sin(angle), t = 1.0 - c;
+  Eigen::Matrix3d R;
+  R << c + t * k.x() * k.x(), t * k.x() * k.y() - s * k.z(), t * k.x() * k.z() + s * k.y(),
+      t * k.x() * k.y() + s * k.z(), c + t * k.y() * k.y(), t * k.y() * k.z() - s * k.x(),
+      t * k.x() * k.z() - s * k.y(), t * k.y() * k.z() + s * k.x(), c + t * k.z() * k.z();
+  return R;
+}
+
+double angleAboutAxis(const Eigen::Vector3d& k, const Eigen::Matrix3d& N) {
+  // N = cI + s[k]× + (1 − c)kkᵀ  ⇒  tr N − kᵀNk = 2c,  vee(N − Nᵀ) = 2s·k.
+  const Eigen::Vector3d vee(N(2, 1) - N(1, 2), N(0, 2) - N(2, 0), N(1, 0) - N(0, 1));
+  const double s2 = k.dot(vee);
+  const double c2 = N.trace() - k.dot(N * k);
+  return wrapAngle(std::atan2(s2, c2));
+}
+
+ThreeAxisChain::ThreeAxisChain(const Eigen::Matrix3d& before, const Eigen::Vector3d& axis1, const Eigen::Matrix3d& between12,
+                               const Eigen::Vector3d& axis2, const Eigen::Matrix3d& between23, const Eigen::Vector3d& axis3,
+                               const Eigen::Matrix3d& after)
+    : before_(before), between12_(between12), between23_(between23), after_(after) {
+  axis_[0] = unitAxis(axis1, "axis 1");
+  axis_[1] = unitAxis(axis2, "axis 2");
+  axis_[2] = unitAxis(axis3, "axis 3");
+  A_T_ = before_.transpose();
+  E_ = (between12_ * between23_ * after_).transpose();
+  v_[0] = axis_[0];
+  v_[1] = between12_ * axis_[1];
+  v_[2] = between12_ * between23_ * axis_[2];
+  const Eigen::Vector3d n = v_[0].cross(v_[1]);
+  if (n.norm() < 1e-9) throw std::invalid_argument("ThreeAxisChain: axes 1 and 2 are parallel");
+  if (v_[1].cross(v_[2]).norm() < 1e-9) throw std::invalid_argument("ThreeAxisChain: axes 2 and 3 are parallel");
+  n_ = n.normalized();
+  d12_ = v_[0].dot(v_[1]);
+  s12_ = 1.0 - d12_ * d12_;
+}
+
+ThreeAxisChain ThreeAxisChain::simple(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& a3,
+                                      const Eigen::Matrix3d& before, const Eigen::Matrix3d& after) {
+  const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
+  return ThreeAxisChain(before, a1, I, a2, I, a3, after);
+}
+
+Eigen::Matrix3d ThreeAxisChain::compose(const Eigen::Vector3d& q) const {
+  return before_ * axisAngleRotation(axis_[0], q[0]) * between12_ * axisAngleRotation(axis_[1], q[1]) * between23_ *
+         axisAngleRotation(axis_[2], q[2]) * after_;
+}
+
+ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const {
+  const Eigen::Vector3d& v1 = v_[0];
+  const Eigen::Vector3d& v2 = v_[1];
+  const Eigen::Vector3d& v3 = v_[2];
+  const Eigen::Matrix3d M = A_T_ * R_target * E_;
+  const Eigen::Vector3d p = v3;       // the third axis is fixed by its own rotation ...
+  const Eigen::Vector3d q = M * v3;   // ... so the first two must carry it here.
+
+  // c = a·v1 + b·v2 + g·n with v1·c = v1·q and v2·c = v2·p (rotations keep axial components).
+  const double v1q = v1.dot(q), v2p = v2.dot(p);
+  const double a = (v1q - d12_ * v2p) / s12_;
+  const double b = (v2p - d12_ * v1q) / s12_;
+  // |c|² = 1 fixes g. Of the equivalent forms g² = |v1×q|² − b²(1−d²) = |v2×p|² − a²(1−d²),
+  // take the one that subtracts less (least cancellation); with v2 ⊥ v3 (b = 0) it is exact.
+  const double perp1 = v1.cross(q).squaredNorm();
+  const double perp2 = v2.cross(p).squaredNorm();
+  double g2 = (b * b <= a * a) ? perp1 - b * b * s12_ : perp2 - a * a * s12_;
+  ThreeAxisSolutions out;
+  if (g2 < 0) {
+    // Rounding below 1e-12 means tangent cones (a single solution); beyond it the target is out of reach.
+    if (g2 < -1e-12) out.exact = false;
+    g2 = 0;
+  }
+  const double g = std::sqrt(g2);
+  out.singular = std::sqrt(perp1) < kSingular;
+
+  for (int branch = 0; branch < 2; ++branch) {
+    const double gb = branch == 0 ? g : -g;
+    // Parts of c perpendicular to v2 and to v1, written without cancellation.
+    const Eigen::Vector3d c_perp2 = a * (v1 - d12_ * v2) + gb * n_;
+    const Eigen::Vector3d c_perp1 = b * (v2 - d12_ * v1) + gb * n_;
+    const double q2 = rotationAngle(v2, perpendicularPart(v2, p), c_perp2);
+    const double q1 = out.singular ? 0.0 : rotationAngle(v1, c_perp1, perpendicularPart(v1, q));
+    const Eigen::Matrix3d R12 = axisAngleRotation(v1, q1) * axisAngleRotation(v2, q2);
+    const double q3 = angleAboutAxis(v3, R12.transpose() * M);
+    out.q[branch] = Eigen::Vector3d(wrapAngle(q1), wrapAngle(q2), q3);
+  }
+  if (!out.exact) out.residual_rad = rotationDistance(compose(out.q[0]), R_target);
+  return out;
+}
+
+}  // namespace mmmsim::converters
