@@ -26,3 +26,4 @@ mmmsim_test(test_motion_text LIBS mmmsim_core)
 mmmsim_test(test_cli_info LIBS mmmsim_core)
 
 # Further units register below, one line each.
+mmmsim_test(test_three_axis_solver LIBS mmmsim_retarget)
