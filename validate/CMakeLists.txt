@@ -1,0 +1,23 @@
+# validate: the pre-flight checker. One Check interface, one file per check, check() composes
+# them; JSON, HTML and text reports.
+add_library(mmmsim_validate
+  src/reason_code.cpp
+  src/trajectory.cpp
+  src/limits.cpp
+  src/violation_log.cpp
+  src/joint_limit_check.cpp
+  src/velocity_check.cpp
+  src/acceleration_check.cpp
+  src/jump_check.cpp
+  src/nonfinite_check.cpp
+  src/timestamp_check.cpp
+  src/start_state_check.cpp
+  src/self_collision_check.cpp
+  src/run_checks.cpp)
+target_include_directories(mmmsim_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(mmmsim_validate PUBLIC mmmsim_core mujoco::mujoco Eigen3::Eigen)
+
+# The converter engineer's accuracy scoring lives in score/ when present.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/score/CMakeLists.txt)
+  add_subdirectory(score)
+endif()

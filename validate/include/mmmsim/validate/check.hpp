@@ -1,0 +1,33 @@
+#pragma once
+// The one interface every pre-flight check implements (one concrete check per file, like mink's
+// limits). A check reads the trajectory, the limits and the thresholds, and reports what it finds
+// to a ViolationLog; it never changes its input. `check()` (run_checks.hpp) composes them.
+#include <mujoco/mujoco.h>
+
+#include "mmmsim/validate/check_options.hpp"
+#include "mmmsim/validate/limits.hpp"
+#include "mmmsim/validate/reason_code.hpp"
+#include "mmmsim/validate/trajectory.hpp"
+#include "mmmsim/validate/violation_log.hpp"
+
+namespace mmmsim::validate {
+
+/// Everything a check may read. All pointers are non-null and outlive the run; `limits` and
+/// `trajectory` have one entry per joint column.
+struct CheckInput {
+  const mjModel* model = nullptr;
+  const Trajectory* trajectory = nullptr;
+  const Limits* limits = nullptr;
+  const CheckOptions* options = nullptr;
+};
+
+class Check {
+ public:
+  virtual ~Check() = default;
+  /// The reason code this check reports.
+  virtual ReasonCode code() const = 0;
+  /// Appends its findings to `log`. May throw; `check()` turns an exception into CHECK_ERROR.
+  virtual void run(const CheckInput& input, ViolationLog& log) const = 0;
+};
+
+}  // namespace mmmsim::validate

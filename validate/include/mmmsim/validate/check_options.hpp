@@ -1,0 +1,22 @@
+#pragma once
+// Thresholds of the checks (SPEC §6 defaults). Angles in radians; for slide joints the same
+// numbers are read in metres (0.005 → 5 mm), the only way one threshold can serve both.
+#include <Eigen/Core>
+#include <optional>
+
+namespace mmmsim::validate {
+
+struct CheckOptions {
+  double limit_margin_rad = 0.005;     ///< JOINT_LIMIT: allowed range is [lo + margin, hi − margin]
+  double jump_rad = 0.5;               ///< JUMP: largest allowed |Δq| between consecutive frames
+  double clearance_mm = 0.0;           ///< SELF_COLLISION: smallest allowed distance between checked geoms
+  double collision_step_rad = 0.02;    ///< SELF_COLLISION: largest joint motion between checked states
+  double start_tolerance_rad = 0.01;   ///< START_STATE: largest allowed |q₀ − q_current| per joint
+  double timestamp_tolerance = 0.01;   ///< TIMESTAMP: a step may differ from the median step by this fraction
+  bool check_between_frames = true;    ///< SELF_COLLISION also in sub-sampled states between frames
+  /// The robot's current state (one value per trajectory column, MuJoCo units); START_STATE is
+  /// checked only when it is given.
+  std::optional<Eigen::VectorXd> start_state;
+};
+
+}  // namespace mmmsim::validate

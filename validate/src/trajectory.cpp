@@ -1,0 +1,54 @@
+#include "mmmsim/validate/trajectory.hpp"
+
+#include <set>
+
+#include "mmmsim/core/error.hpp"
+
+namespace mmmsim::validate {
+
+Trajectory bindTrajectory(const mjModel& model, const Motion& motion) {
+  if (!motion.layout) throw InputError("motion has no joint layout");
+  if (static_cast<int>(motion.timestamps_ms.size()) != motion.frameCount())
+    throw InputError("motion has " + std::to_string(motion.frameCount()) + " frames but " +
+                     std::to_string(motion.timestamps_ms.size()) + " timestamps");
+  if (motion.dof() != motion.layout->dof())
+    throw InputError("motion frames have " + std::to_string(motion.dof()) + " values, layout " + motion.layout->name() +
+                     " has " + std::to_string(motion.layout->dof()));
+  Trajectory t;
+  std::set<int> used;
+  for (int i = 0; i < motion.layout->dof(); ++i) {
+    const std::string& name = motion.layout->componentName(i);
+    const int id = mj_name2id(&model, mjOBJ_JOINT, name.c_str());
+    if (id < 0) throw InputError("layout " + motion.layout->name() + ": the model has no joint '" + name + "'");
+    const int type = model.jnt_type[id];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
+      throw InputError("joint '" + name + "' is a free or ball joint; only hinge and slide joints can be checked");
+    if (!used.insert(id).second) throw InputError("layout " + motion.layout->name() + " names joint '" + name + "' twice");
+    t.joints.push_back({name, id, model.jnt_qposadr[id], type == mjJNT_SLIDE});
+  }
+  t.timestamps_ms = motion.timestamps_ms;
+  t.q.resize(motion.frameCount(), motion.dof());
+  for (int j = 0; j < motion.dof(); ++j) {
+    const double scale = t.joints[j].translation ? 1e-3 : 1.0;
+    t.q.col(j) = motion.frames.col(j) * scale;
+  }
+  return t;
+}
+
+LayoutPtr layoutOfModel(const mjModel& model, const std::string& layout_name) {
+  std::vector<std::string> names;
+  std::vector<JointKind> kinds;
+  for (int id = 0; id < model.njnt; ++id) {
+    const char* name = mj_id2name(&model, mjOBJ_JOINT, id);
+    if (!name || !*name) throw InputError("model joint " + std::to_string(id) + " has no name");
+    const int type = model.jnt_type[id];
+    if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
+      throw InputError(std::string("model joint '") + name + "' is a free or ball joint; give the motion's layout instead");
+    names.emplace_back(name);
+    kinds.push_back(type == mjJNT_SLIDE ? JointKind::Translation : JointKind::Rotation);
+  }
+  if (names.empty()) throw InputError("the model has no joints to check");
+  return hingeLayout(layout_name, names, kinds);
+}
+
+}  // namespace mmmsim::validate
