@@ -27,6 +27,7 @@ mmmsim_test(test_cli_info LIBS mmmsim_core)
 
 # Further units register below, one line each.
 mmmsim_test(test_three_axis_solver LIBS mmmsim_retarget)
+mmmsim_test(test_f1_hmc LIBS mmmsim_retarget)
 mmmsim_test(test_kitxml LIBS mmmsim_kitxml)
 mmmsim_test(test_kitxml_root LIBS mmmsim_kitxml)
 mmmsim_test(test_check_joint_limit LIBS mmmsim_validate)

@@ -1,7 +1,8 @@
 # retarget: the converter modules f1 (HMC ↔ MMM), f2 (MMM ↔ ARMAR-III), f3 (task space 6D → MMM
 # arm) and the general three-axis orientation solver they share.
 set(MMMSIM_RETARGET_SOURCES
-  src/three_axis_solver.cpp)
+  src/three_axis_solver.cpp
+  src/f1_hmc.cpp)
 add_library(mmmsim_retarget ${MMMSIM_RETARGET_SOURCES})
 target_include_directories(mmmsim_retarget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mmmsim_retarget PUBLIC mmmsim_core Eigen3::Eigen)
