@@ -1,0 +1,40 @@
+#include <fmt/format.h>
+
+#include "mmmsim/validate/report.hpp"
+
+namespace mmmsim::validate {
+
+std::string formatSummary(const CheckResult& result, const CheckInput& in, const ReportInfo& info, size_t worst) {
+  std::string out = fmt::format("{}: {} on {}: {} frames, {} checked states\n", result.pass ? "PASS" : "FAIL",
+                                info.motion.empty() ? "trajectory" : info.motion, info.robot.empty() ? "model" : info.robot,
+                                result.frames, result.checked_states);
+  if (result.violations.empty()) return out;
+  out += "  violations:";
+  for (ReasonCode c : kAllReasonCodes)
+    if (result.count(c) > 0) out += fmt::format(" {} {}", codeName(c), result.count(c));
+  out += "\n";
+  const auto offenders = worstViolations(result, worst);
+  out += fmt::format("  worst {}:\n", offenders.size());
+  for (const Violation* v : offenders) {
+    std::string subject;
+    if (v->geom_a >= 0 && in.model) subject = geomName(*in.model, v->geom_a) + " / " + geomName(*in.model, v->geom_b);
+    else if (in.trajectory && v->joint >= 0) subject = jointNameOf(*v, *in.trajectory);
+    if (*v->detail && v->code != ReasonCode::CheckError) subject += subject.empty() ? v->detail : std::string(" (") + v->detail + ")";
+    const std::string frames = v->frame_first == v->frame_last ? fmt::format("frame {}", v->frame_first)
+                                                                : fmt::format("frames {}-{}", v->frame_first, v->frame_last);
+    if (v->code == ReasonCode::CheckError) {
+      out += fmt::format("    {:<18} {}\n", codeName(v->code), v->message);
+      continue;
+    }
+    const std::string unit = in.trajectory ? unitOf(*v, *in.trajectory) : "";
+    std::string extra = v->between_frames ? " (between frames)" : "";
+    if (v->code == ReasonCode::NonFinite)
+      out += fmt::format("    {:<18} {:<28} {}\n", codeName(v->code), subject, frames);
+    else
+      out += fmt::format("    {:<18} {:<28} {:<14} value {:.4g} {} vs limit {:.4g} {}{}\n", codeName(v->code), subject, frames,
+                         v->value, unit, v->limit, unit, extra);
+  }
+  return out;
+}
+
+}  // namespace mmmsim::validate
