@@ -5,5 +5,6 @@
 namespace mmmsim::cli {
 inline void registerAll(CLI::App& app) {
   registerInfo(app);
+  registerMarkers(app);
 }
 }  // namespace mmmsim::cli
