@@ -1,0 +1,35 @@
+#pragma once
+// ARMAR-III from the Simox model (kinematics_facts §1) as a ModelDescription: platform x, y
+// (slides) and yaw, hip 3, neck 4, eyes 3 (common tilt "Cameras", independent pans), arms 2 × 7,
+// hands as fixed bodies with TCP sites, two eye cameras. nq = 27.
+//
+// Names: Simox names made MJCF-safe by replacing every character outside [A-Za-z0-9_] with '_'
+// ("Hip Pitch" → "Hip_Pitch", "Shoulder 1 L" → "Shoulder_1_L"); names already safe stay
+// ("Neck_1_Pitch", "Eye_Left", "X_Platform"). Joint and body share the name.
+#include <string>
+#include <vector>
+
+#include "mmmsim/core/joint_layout.hpp"
+#include "mmmsim/models/model_description.hpp"
+
+namespace mmmsim::models {
+
+struct Armar3Params {
+  double fovy_deg = 48.5;     ///< vertical field of view of both eye cameras [deg]
+  int image_width_px = 640;   ///< intended image size (metadata for renderers)
+  int image_height_px = 480;
+};
+
+ModelDescription buildArmar3(const Armar3Params& params = {});
+
+/// The armar3 joint layout = the MJCF qpos order (27 entries). X_Platform and Y_Platform are
+/// Translation (mm in files), all others Rotation (rad). Component names = MJCF joint names.
+const LayoutPtr& armar3Layout();
+
+/// The Simox joint names in qpos order ("X_Platform", ..., "Hip Pitch", ..., "Wrist 2 R").
+const std::vector<std::string>& armar3SimoxJointNames();
+
+/// '_' for every character outside [A-Za-z0-9_].
+std::string mjcfSafeName(const std::string& name);
+
+}  // namespace mmmsim::models

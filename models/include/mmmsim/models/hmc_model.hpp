@@ -1,0 +1,19 @@
+#pragma once
+// The 14-DoF upper-body human model of the seed's markerless tracker (SPEC §4): base translation
+// (BTtx, BTty, BTtz; slides, absolute position of the torso base) and rotation (BTx, BTz, BTy,
+// X'Z'Y'), shoulders LS/RS (x, z, y), elbows LEx/REx. Primitive shapes (cylinders, cones as
+// tapered capsules, spheres) sized from H with the MMM fractions; world-aligned zero pose.
+#include "mmmsim/models/model_description.hpp"
+
+namespace mmmsim::models {
+
+struct HmcParams {
+  double height_m = 1.75;  ///< body height H [m]
+  double mass_kg = 70.0;   ///< only used to give the bodies plausible inertia
+};
+
+/// Bodies "torso", "head" (welded), "LS", "LE", "RS", "RE", "LHand", "RHand" (welded);
+/// sites "score_Head", "score_LS", "score_LE", "score_LHand", ... .
+ModelDescription buildHmc(const HmcParams& params = {});
+
+}  // namespace mmmsim::models
