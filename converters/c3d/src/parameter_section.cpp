@@ -13,8 +13,8 @@ namespace {
 /// Printable form of a name read from a (possibly hostile) file, for messages.
 std::string printable(const std::string& s) {
   std::string out;
-  for (char c : s) out += (c >= 32 && c < 127) ? c : '?';
-  return out;
+  for (char c : s.substr(0, 40)) out += (c >= 32 && c < 127) ? c : '?';
+  return s.size() > 40 ? out + "..." : out;
 }
 
 bool validType(int t) { return t == -1 || t == 1 || t == 2 || t == 4; }

@@ -29,6 +29,12 @@ double maxAbsCoordinate(const Capture& c) {
   return m;
 }
 
+/// The capture's own |POINT:SCALE| in mm, or 0 when it has none.
+double ownScaleMm(const Capture& c) {
+  const double own = std::fabs(static_cast<double>(c.point_scale)) * c.mm_per_unit;
+  return std::isfinite(own) && own > 0 ? own : 0.0;
+}
+
 double chooseScaleMm(const Capture& c, const WriteOptions& o, double max_abs) {
   if (o.scale_mm > 0) {
     if (!std::isfinite(o.scale_mm)) fail("the scale must be finite");
@@ -36,9 +42,21 @@ double chooseScaleMm(const Capture& c, const WriteOptions& o, double max_abs) {
       fail("a coordinate of " + std::to_string(max_abs) + " mm does not fit 16 bits at a scale of " + std::to_string(o.scale_mm) + " mm");
     return o.scale_mm;
   }
-  const double own = std::fabs(static_cast<double>(c.point_scale)) * c.mm_per_unit;
-  if (std::isfinite(own) && own > 0 && max_abs / own < 32767.0) return own;
+  // Float storage uses the scale only for residuals: keep it. Integer storage must fit 16 bits.
+  const double own = ownScaleMm(c);
+  if (own > 0 && (o.storage == Storage::Float || max_abs / own < 32767.0)) return own;
   return max_abs > 0 ? max_abs / 32000.0 : 0.1;
+}
+
+/// The residual word for a new scale: camera mask kept, residual byte rescaled so the residual
+/// in mm stays as close as 8 bits allow (a measured point keeps a non-zero residual).
+std::int16_t rescaledResidualWord(std::int16_t word, double factor) {
+  if (word < 0) return -1;
+  if (factor == 1.0) return word;
+  const int residual = word & 0xff;
+  int scaled = static_cast<int>(std::lround(residual * factor));
+  scaled = std::clamp(scaled, residual > 0 ? 1 : 0, 255);
+  return static_cast<std::int16_t>((word & 0x7f00) | scaled);
 }
 
 bool isContinuation(const std::string& name, const std::string& base) {
@@ -98,8 +116,10 @@ std::string encodeC3d(const Capture& c, const WriteOptions& o) {
   if (analog_values > 65535) fail("more than 65535 analog values per frame");
 
   const double max_abs = maxAbsCoordinate(c);
-  const double scale_mm = chooseScaleMm(c, o, max_abs);
+  // Quantise with exactly the scale the file will store, so decoding inverts encoding.
+  const double scale_mm = static_cast<float>(chooseScaleMm(c, o, max_abs));
   const float stored_scale = static_cast<float>(o.storage == Storage::Float ? -scale_mm : scale_mm);
+  const double residual_factor = ownScaleMm(c) > 0 ? ownScaleMm(c) / scale_mm : 1.0;
 
   ParameterSet params = c.parameters;
   params.set(Parameter::ofInt16("POINT", "USED", {static_cast<int>(points)}));
@@ -162,16 +182,17 @@ std::string encodeC3d(const Capture& c, const WriteOptions& o) {
     std::size_t at = data_offset + static_cast<std::size_t>(f) * frame_bytes;
     for (std::size_t p = 0; p < points; ++p, at += 4 * word) {
       const PointSample& s = c.samples[static_cast<std::size_t>(f) * points + p];
+      const std::int16_t residual_word = rescaledResidualWord(s.residual_word, residual_factor);
       if (o.storage == Storage::Integer) {
         for (int k = 0; k < 3; ++k) {
           const long q = s.seen() ? std::lround(s.p_lab_mm[k] / scale_mm) : 0;
           if (q < -32768 || q > 32767) fail("coordinate out of 16-bit range at the chosen scale");
           put16(out, at + 2 * static_cast<std::size_t>(k), static_cast<int>(q), o.processor);
         }
-        detail::encodeInt16(s.seen() ? s.residual_word : std::int16_t{-1}, o.processor, reinterpret_cast<std::uint8_t*>(&out[at + 6]));
+        detail::encodeInt16(residual_word, o.processor, reinterpret_cast<std::uint8_t*>(&out[at + 6]));
       } else {
         for (int k = 0; k < 3; ++k) putFloat(out, at + 4 * static_cast<std::size_t>(k), s.seen() ? s.p_lab_mm[k] : 0.0f, o.processor);
-        putFloat(out, at + 12, s.seen() ? static_cast<float>(s.residual_word) : -1.0f, o.processor);
+        putFloat(out, at + 12, static_cast<float>(residual_word), o.processor);
       }
     }
   }

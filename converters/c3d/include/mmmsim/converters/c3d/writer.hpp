@@ -11,8 +11,10 @@ namespace mmmsim::c3d {
 struct WriteOptions {
   Processor processor = Processor::Intel;
   Storage storage = Storage::Float;
-  /// |POINT:SCALE| in mm. 0 = the capture's own scale when every coordinate fits into 16 bits
-  /// with it, else max|coordinate| / 32000 (the C3D recommendation).
+  /// |POINT:SCALE| in mm. 0 = the capture's own scale (integer storage: only when every
+  /// coordinate fits 16 bits with it), else max|coordinate| / 32000 (the C3D recommendation).
+  /// When the scale changes, each residual byte is rescaled so the residual in mm is kept
+  /// (camera mask unchanged).
   double scale_mm = 0.0;
   /// Zero-valued analog channels written after each frame's points (to test that readers skip
   /// them); ANALOG:USED and ANALOG:RATE are set to match.
