@@ -2,7 +2,11 @@
 # arm) and the general three-axis orientation solver they share.
 set(MMMSIM_RETARGET_SOURCES
   src/three_axis_solver.cpp
-  src/f1_hmc.cpp)
+  src/f1_hmc.cpp
+  src/layout_ranges.cpp
+  src/armar_correspondence.cpp
+  src/f2_mmm_to_armar.cpp
+  src/f2_armar_to_mmm.cpp)
 add_library(mmmsim_retarget ${MMMSIM_RETARGET_SOURCES})
 target_include_directories(mmmsim_retarget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mmmsim_retarget PUBLIC mmmsim_core Eigen3::Eigen)
+target_link_libraries(mmmsim_retarget PUBLIC mmmsim_core mmmsim_models Eigen3::Eigen)

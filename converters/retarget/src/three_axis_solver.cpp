@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fast_rotation.hpp"
 #include "mmmsim/core/rotation.hpp"
 
 namespace mmmsim::converters {
@@ -21,8 +22,15 @@ Eigen::Vector3d unitAxis(const Eigen::Vector3d& a, const char* which) {
 // Angle that rotates `from` onto `to` about the unit axis (Paden–Kahan subproblem 1), from their
 // components perpendicular to the axis. Taking the perpendicular parts first (rather than
 // from·to − (a·from)(a·to)) keeps the angle accurate when both lie close to the axis.
-double rotationAngle(const Eigen::Vector3d& axis, const Eigen::Vector3d& from_perp, const Eigen::Vector3d& to_perp) {
-  return std::atan2(axis.dot(from_perp.cross(to_perp)), from_perp.dot(to_perp));
+// Also returns its cosine and sine (so no sincos is needed to rebuild the rotation).
+struct Angle {
+  double q, c, s;
+};
+Angle rotationAngle(const Eigen::Vector3d& axis, const Eigen::Vector3d& from_perp, const Eigen::Vector3d& to_perp) {
+  const double s = axis.dot(from_perp.cross(to_perp)), c = from_perp.dot(to_perp);
+  const double h = std::hypot(s, c);
+  if (!(h > 0)) return {0.0, 1.0, 0.0};
+  return {std::atan2(s, c), c / h, s / h};
 }
 
 Eigen::Vector3d perpendicularPart(const Eigen::Vector3d& axis, const Eigen::Vector3d& v) { return v - axis.dot(v) * axis; }
@@ -66,6 +74,10 @@ ThreeAxisChain::ThreeAxisChain(const Eigen::Matrix3d& before, const Eigen::Vecto
   s12_ = 1.0 - d12_ * d12_;
 }
 
+ThreeAxisChain::ThreeAxisChain()
+    : ThreeAxisChain(Eigen::Matrix3d::Identity(), Eigen::Vector3d::UnitX(), Eigen::Matrix3d::Identity(), Eigen::Vector3d::UnitZ(),
+                     Eigen::Matrix3d::Identity(), Eigen::Vector3d::UnitY(), Eigen::Matrix3d::Identity()) {}
+
 ThreeAxisChain ThreeAxisChain::simple(const Eigen::Vector3d& a1, const Eigen::Vector3d& a2, const Eigen::Vector3d& a3,
                                       const Eigen::Matrix3d& before, const Eigen::Matrix3d& after) {
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
@@ -108,11 +120,13 @@ ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const 
     // Parts of c perpendicular to v2 and to v1, written without cancellation.
     const Eigen::Vector3d c_perp2 = a * (v1 - d12_ * v2) + gb * n_;
     const Eigen::Vector3d c_perp1 = b * (v2 - d12_ * v1) + gb * n_;
-    const double q2 = rotationAngle(v2, perpendicularPart(v2, p), c_perp2);
-    const double q1 = out.singular ? 0.0 : rotationAngle(v1, c_perp1, perpendicularPart(v1, q));
-    const Eigen::Matrix3d R12 = axisAngleRotation(v1, q1) * axisAngleRotation(v2, q2);
+    const Angle q2 = rotationAngle(v2, perpendicularPart(v2, p), c_perp2);
+    const Angle q1 = out.singular ? Angle{0.0, 1.0, 0.0} : rotationAngle(v1, c_perp1, perpendicularPart(v1, q));
+    const Eigen::Matrix3d R12 = detail::rodrigues(v1, q1.c, q1.s) * detail::rodrigues(v2, q2.c, q2.s);
     const double q3 = angleAboutAxis(v3, R12.transpose() * M);
-    out.q[branch] = Eigen::Vector3d(wrapAngle(q1), wrapAngle(q2), q3);
+    out.q[branch] = Eigen::Vector3d(q1.q, q2.q, q3);  // atan2 is already in [−π, π]
+    for (int k = 0; k < 2; ++k)
+      if (out.q[branch][k] == -M_PI) out.q[branch][k] = M_PI;
   }
   if (!out.exact) out.residual_rad = rotationDistance(compose(out.q[0]), R_target);
   return out;

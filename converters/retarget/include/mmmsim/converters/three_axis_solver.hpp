@@ -34,6 +34,8 @@ class ThreeAxisChain {
   ThreeAxisChain(const Eigen::Matrix3d& before, const Eigen::Vector3d& axis1, const Eigen::Matrix3d& between12,
                  const Eigen::Vector3d& axis2, const Eigen::Matrix3d& between23, const Eigen::Vector3d& axis3,
                  const Eigen::Matrix3d& after);
+  /// The X'Z'Y' chain x, z, y without fixed rotations (a placeholder until assigned).
+  ThreeAxisChain();
   /// Convenience: no fixed rotations between the axes.
   static ThreeAxisChain simple(const Eigen::Vector3d& axis1, const Eigen::Vector3d& axis2, const Eigen::Vector3d& axis3,
                                const Eigen::Matrix3d& before = Eigen::Matrix3d::Identity(),

@@ -1,0 +1,140 @@
+// f2: MMM → ARMAR-III, one frame at a time, allocation-free (see f2_armar.hpp for the rules).
+#include <cmath>
+#include <stdexcept>
+
+#include "fast_rotation.hpp"
+#include "mmm_offsets.hpp"
+#include "mmmsim/converters/f2_armar.hpp"
+#include "mmmsim/core/rotation.hpp"
+#include "mmmsim/models/armar3_model.hpp"
+
+namespace mmmsim::converters {
+namespace {
+
+using Eigen::Matrix3d;
+using detail::composeXZY;
+
+// Below this the root's heading is undefined (R_root is a half turn about a horizontal axis).
+constexpr double kHeadingUndefined = 1e-12;
+
+// Solves one three-axis group for the target and writes the chosen solution.
+void solveGroup(const ArmarGroup& g, const Matrix3d& target, double* armar, const double* previous, F2Flags& flags, int bit) {
+  const ThreeAxisSolutions s = g.chain.solve(target);
+  std::array<Eigen::Vector3d, 2> candidates = s.q;
+  Eigen::Vector3d prev;
+  if (previous)
+    for (int k = 0; k < 3; ++k) prev[k] = previous[g.armar_index[static_cast<size_t>(k)]];
+  const BranchChoice choice = chooseBranch<3>(candidates, g.ranges, previous ? &prev : nullptr);
+  for (int k = 0; k < 3; ++k) armar[g.armar_index[static_cast<size_t>(k)]] = candidates[choice.index][k];
+  if (choice.other_in_limits && !s.singular) flags.ambiguous |= static_cast<uint8_t>(1u << bit);
+  if (s.singular) flags.singular |= static_cast<uint8_t>(1u << bit);
+}
+
+// One MMM angle → one ARMAR joint through an affine map, in the joint's range if possible.
+void mapAngle(const AngleMap& m, const std::vector<AngleRange>& ranges, const double* mmm, double* armar, const double* previous) {
+  const double q = wrapAngle(m.toArmar(mmm[m.mmm_index]));
+  armar[m.armar_index] = bestRepresentative(q, ranges[static_cast<size_t>(m.armar_index)], previous ? previous[m.armar_index] : 0.0);
+}
+
+}  // namespace
+
+MmmToArmar::MmmToArmar(const models::ModelDescription& armar3) : c_(std::make_shared<const ArmarCorrespondence>(armar3)) {}
+MmmToArmar::MmmToArmar(std::shared_ptr<const ArmarCorrespondence> c) : c_(std::move(c)) {
+  if (!c_) throw std::invalid_argument("MmmToArmar: no correspondence");
+}
+
+void MmmToArmar::convert(const double* mmm, double* armar, F2Flags& flags, const double* previous) const {
+  const ArmarCorrespondence& c = *c_;
+  const detail::MmmOffsets& o = detail::mmmOffsets();
+  flags = F2Flags{};
+  for (int i = 0; i < kArmarDof; ++i) armar[i] = 0.0;
+
+  // Platform yaw: the twist of R_root about world z, ψ = atan2(R10 − R01, R00 + R11).
+  const Matrix3d R_world_root = composeXZY(mmm + o.rt);
+  const double ys = R_world_root(1, 0) - R_world_root(0, 1), yc = R_world_root(0, 0) + R_world_root(1, 1);
+  const double yh = std::hypot(ys, yc);
+  double yaw, cos_yaw, sin_yaw;
+  if (yh < kHeadingUndefined) {
+    flags.heading_undefined = true;
+    yaw = previous ? previous[c.platformYaw()] : 0.0;
+    ::sincos(yaw, &sin_yaw, &cos_yaw);
+  } else {
+    yaw = std::atan2(ys, yc);
+    cos_yaw = yc / yh;
+    sin_yaw = ys / yh;
+  }
+  // Unwrapped against the previous frame, or (first frame) against the MMM root's own heading angle.
+  armar[c.platformYaw()] = bestRepresentative(yaw, c.platformYawRange(), previous ? previous[c.platformYaw()] : mmm[o.rt + 1]);
+  // Platform position: the hip centre stands over the MMM root.
+  const Eigen::Vector2d& h = c.hipOffsetXY_mm();
+  armar[c.platformX()] = mmm[o.t + 0] - (cos_yaw * h.x() - sin_yaw * h.y());
+  armar[c.platformY()] = mmm[o.t + 1] - (sin_yaw * h.x() + cos_yaw * h.y());
+
+  // Hip: the torso's rotation relative to the platform (root tilt, pelvis and vt6 merged).
+  const Matrix3d R_platform_torso =
+      detail::rotZ(cos_yaw, sin_yaw).transpose() * R_world_root * composeXZY(mmm + o.p) * composeXZY(mmm + o.vt6);
+  solveGroup(c.hip(), R_platform_torso, armar, previous, flags, kGroupHip);
+
+  // Shoulders: sternoclavicular ∘ shoulder (the seed's merge).
+  for (int side = 0; side < 2; ++side)
+    solveGroup(c.shoulder(side), composeXZY(mmm + o.sc(side)) * composeXZY(mmm + o.s(side)), armar, previous, flags,
+               side == 0 ? kGroupShoulderL : kGroupShoulderR);
+
+  // Neck: Head_Tilt copies the skullbase flexion; Neck 1–3 take R_VC7·R_SB·Rx(α_SB)ᵀ.
+  {
+    const double a_sb = mmm[o.sb];
+    double s, cs;
+    ::sincos(a_sb, &s, &cs);
+    Matrix3d Rx_back;
+    Rx_back << 1, 0, 0, 0, cs, s, 0, -s, cs;  // Rx(−α)
+    solveGroup(c.neck(), composeXZY(mmm + o.vc7) * composeXZY(mmm + o.sb) * Rx_back, armar, previous, flags, kGroupNeck);
+    mapAngle(c.headTilt(), c.ranges(), mmm, armar, previous);
+  }
+
+  // Elbows and wrists: exact affine maps.
+  for (int side = 0; side < 2; ++side) {
+    for (const AngleMap& m : c.elbow(side)) mapAngle(m, c.ranges(), mmm, armar, previous);
+    for (const AngleMap& m : c.wrist(side)) mapAngle(m, c.ranges(), mmm, armar, previous);
+  }
+
+  // Limits.
+  const std::vector<AngleRange>& r = c.ranges();
+  for (int i = 0; i < kArmarDof; ++i) {
+    const double v = rangeViolation(armar[i], r[static_cast<size_t>(i)]);
+    if (v > 0) {
+      flags.out_of_limits |= 1u << i;
+      if (v > flags.max_violation_rad) flags.max_violation_rad = v;
+    }
+  }
+}
+
+Motion MmmToArmar::convert(const Motion& mmm, std::vector<F2Flags>* flags) const {
+  if (!mmm.layout || mmm.layout->name() != mmmLayout()->name() || mmm.dof() != mmmLayout()->dof())
+    throw std::invalid_argument("MmmToArmar: the motion is not in the mmm layout");
+  Motion out(models::armar3Layout(), mmm.frameCount());
+  out.timestamps_ms = mmm.timestamps_ms;
+  if (flags) flags->assign(static_cast<size_t>(mmm.frameCount()), F2Flags{});
+  F2Flags f;
+  for (int i = 0; i < mmm.frameCount(); ++i) {
+    convert(mmm.frames.row(i).data(), out.frames.row(i).data(), f, i > 0 ? out.frames.row(i - 1).data() : nullptr);
+    if (flags) (*flags)[static_cast<size_t>(i)] = f;
+  }
+  return out;
+}
+
+int clampToRanges(const ArmarCorrespondence& c, double* armar, F2Flags& flags, std::vector<Clamp>* clamps) {
+  int n = 0;
+  const std::vector<AngleRange>& r = c.ranges();
+  for (int i = 0; i < c.dof(); ++i) {
+    const AngleRange& range = r[static_cast<size_t>(i)];
+    if (rangeViolation(armar[i], range) <= 0) continue;
+    const double limit = armar[i] < range.lo ? range.lo : range.hi;
+    if (clamps) clamps->push_back({i, armar[i], limit});
+    armar[i] = limit;
+    flags.clamped |= 1u << i;
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace mmmsim::converters
