@@ -3,14 +3,13 @@
 #include <mujoco/mujoco.h>
 
 #include <cmath>
-#include <cstring>
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "mmmsim/core/joint_layout.hpp"
 #include "mmmsim/core/motion.hpp"
+#include "mmmsim/sim/model.hpp"
 #include "mmmsim/validate/run_checks.hpp"
 #include "mmmsim/validate/trajectory.hpp"
 
@@ -44,23 +43,8 @@ inline constexpr const char* kSwingMjcf = R"(<mujoco model="swing">
   </worldbody>
 </mujoco>)";
 
-struct ModelFree {
-  void operator()(mjModel* m) const { mj_deleteModel(m); }
-};
-using ModelPtr = std::unique_ptr<mjModel, ModelFree>;
-
-/// Compiles MJCF text through MuJoCo's virtual file system.
-inline ModelPtr compileMjcf(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  if (mj_makeEmptyFileVFS(vfs.get(), "model.xml", static_cast<int>(xml.size())) != 0) throw std::runtime_error("vfs");
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "model.xml")], xml.data(), xml.size());
-  char error[1000] = "";
-  mjModel* m = mj_loadXML("model.xml", vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MJCF: ") + error);
-  return ModelPtr(m);
-}
+/// Compiles MJCF text (sim::Model, through MuJoCo's virtual file system).
+inline sim::Model compileMjcf(const std::string& xml) { return sim::Model::fromMjcf(xml, "test.xml"); }
 
 /// The swing model's layout: yaw (rad), elbow (rad), slide (mm).
 inline LayoutPtr swingLayout() {
@@ -82,15 +66,16 @@ inline Motion makeMotion(const LayoutPtr& layout, int frames, double rate_hz,
 
 /// Everything check() needs, owned in one place.
 struct CheckSetup {
-  ModelPtr model;
+  sim::Model model;
   validate::Trajectory trajectory;
   validate::Limits limits;
   validate::CheckOptions options;
 
-  CheckSetup(ModelPtr m, const Motion& motion) : model(std::move(m)) {
-    trajectory = validate::bindTrajectory(*model, motion);
-    limits = validate::limitsFromModel(*model, trajectory);
+  CheckSetup(sim::Model m, const Motion& motion) : model(std::move(m)) {
+    trajectory = validate::bindTrajectory(model, motion);
+    limits = validate::limitsFromModel(*model.get(), trajectory);
   }
+  const mjModel& mj() const { return *model.get(); }
   validate::CheckInput input() const { return {model.get(), &trajectory, &limits, &options}; }
   /// Runs one check alone.
   template <class C>

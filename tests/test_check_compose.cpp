@@ -92,12 +92,12 @@ TEST(Check, WorstOffendersRankedByRelativeExcess) {
 TEST(Bind, UnknownJointAndBallJointAreInputErrors) {
   auto model = test::compileMjcf(test::kSwingMjcf);
   Motion m(hingeLayout("x", {"nope"}, {JointKind::Rotation}), 3);
-  EXPECT_THROW(bindTrajectory(*model, m), InputError);
+  EXPECT_THROW(bindTrajectory(model, m), InputError);
   auto ball = test::compileMjcf(R"(<mujoco><worldbody><body><joint name="b" type="ball"/><geom size="0.1"/></body></worldbody></mujoco>)");
   Motion mb(hingeLayout("x", {"b"}, {JointKind::Rotation}), 3);
-  EXPECT_THROW(bindTrajectory(*ball, mb), InputError);
-  EXPECT_THROW(layoutOfModel(*ball, "ball"), InputError);
-  const LayoutPtr l = layoutOfModel(*model, "swing");
+  EXPECT_THROW(bindTrajectory(ball, mb), InputError);
+  EXPECT_THROW(layoutOfModel(*ball.get(), "ball"), InputError);
+  const LayoutPtr l = layoutOfModel(*model.get(), "swing");
   ASSERT_EQ(l->dof(), 3);
   EXPECT_EQ(l->componentName(2), "slide");
   EXPECT_EQ(l->componentKind(2), JointKind::Translation);

@@ -15,7 +15,7 @@ namespace {
 constexpr double kPostYaw = std::numbers::pi / 2;
 
 std::string pairOf(const CheckSetup& s, const Violation& v) {
-  return geomName(*s.model, v.geom_a) + "|" + geomName(*s.model, v.geom_b);
+  return geomName(s.mj(), v.geom_a) + "|" + geomName(s.mj(), v.geom_b);
 }
 }  // namespace
 

@@ -77,7 +77,7 @@ TEST(ReportJson, ViolationsCarryCodeFramesSubjectValueLimit) {
   EXPECT_TRUE(limit && collision && nonfinite);
   EXPECT_EQ(j["summary"]["NONFINITE"], 1);
   EXPECT_GE(j["summary"]["SELF_COLLISION"].get<int>(), 1);
-  EXPECT_NO_THROW((void)nlohmann::json::parse(j.dump()));
+  EXPECT_TRUE(nlohmann::json::parse(j.dump()).is_object());
 }
 
 TEST(ReportSummary, VerdictCountsAndWorstOffenders) {

@@ -1,12 +1,12 @@
 #include "mmmsim/validate/trajectory.hpp"
 
-#include <set>
 
 #include "mmmsim/core/error.hpp"
+#include "mmmsim/sim/qpos_map.hpp"
 
 namespace mmmsim::validate {
 
-Trajectory bindTrajectory(const mjModel& model, const Motion& motion) {
+Trajectory bindTrajectory(const sim::Model& model, const Motion& motion) {
   if (!motion.layout) throw InputError("motion has no joint layout");
   if (static_cast<int>(motion.timestamps_ms.size()) != motion.frameCount())
     throw InputError("motion has " + std::to_string(motion.frameCount()) + " frames but " +
@@ -14,24 +14,15 @@ Trajectory bindTrajectory(const mjModel& model, const Motion& motion) {
   if (motion.dof() != motion.layout->dof())
     throw InputError("motion frames have " + std::to_string(motion.dof()) + " values, layout " + motion.layout->name() +
                      " has " + std::to_string(motion.layout->dof()));
+  const sim::QposMap map(motion.layout, model);
   Trajectory t;
-  std::set<int> used;
-  for (int i = 0; i < motion.layout->dof(); ++i) {
+  for (int i = 0; i < map.size(); ++i) {
     const std::string& name = motion.layout->componentName(i);
-    const int id = mj_name2id(&model, mjOBJ_JOINT, name.c_str());
-    if (id < 0) throw InputError("layout " + motion.layout->name() + ": the model has no joint '" + name + "'");
-    const int type = model.jnt_type[id];
-    if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
-      throw InputError("joint '" + name + "' is a free or ball joint; only hinge and slide joints can be checked");
-    if (!used.insert(id).second) throw InputError("layout " + motion.layout->name() + " names joint '" + name + "' twice");
-    t.joints.push_back({name, id, model.jnt_qposadr[id], type == mjJNT_SLIDE});
+    t.joints.push_back({name, model.jointId(name), map.qposAddress(i), map.scale(i) != 1.0});
   }
   t.timestamps_ms = motion.timestamps_ms;
   t.q.resize(motion.frameCount(), motion.dof());
-  for (int j = 0; j < motion.dof(); ++j) {
-    const double scale = t.joints[j].translation ? 1e-3 : 1.0;
-    t.q.col(j) = motion.frames.col(j) * scale;
-  }
+  for (int j = 0; j < motion.dof(); ++j) t.q.col(j) = motion.frames.col(j) * map.scale(j);
   return t;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mmmsim/core/motion.hpp"
+#include "mmmsim/sim/model.hpp"
 
 namespace mmmsim::validate {
 
@@ -35,11 +36,11 @@ struct Trajectory {
 };
 
 /// Binds every component of `motion.layout` to the hinge or slide joint of the same name in
-/// `model` and converts the frames (mm → m for translations). Values are copied as they are,
-/// NaN included: finding them is the job of NonFiniteCheck. Throws InputError naming the joint
-/// when the model has no such joint, when it is not a hinge or slide, when two components name
-/// the same joint, or when timestamps and frames disagree in number.
-Trajectory bindTrajectory(const mjModel& model, const Motion& motion);
+/// `model` (through sim::QposMap) and converts the frames (mm → m for translations). Values are
+/// copied as they are, NaN included: finding them is the job of NonFiniteCheck. Throws
+/// InputError naming the joint when the model has no such joint or it is not a hinge or slide
+/// of the layout's kind, or when timestamps and frames disagree in number.
+Trajectory bindTrajectory(const sim::Model& model, const Motion& motion);
 
 /// Joints of a model in qpos order as a hinge layout (hinges as rotations, slides as
 /// translations), for models given only as MJCF. Throws InputError when the model has a free or
