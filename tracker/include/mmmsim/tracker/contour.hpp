@@ -1,0 +1,89 @@
+#pragma once
+// Projected contours of the hmc primitives: the gradient cue samples the gradient map at these
+// points. Every primitive is placed in the world by the pose; its silhouette as seen from a camera
+// is approximated by the two generator lines of a cone/cylinder (offset by the radius
+// perpendicular to both the axis and the viewing direction), half circles at capsule ends and a
+// circle for a sphere. Header-only so that the sampler inlines into the particle loop.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "mmmsim/tracker/hmc_body.hpp"
+#include "mmmsim/tracker/stereo_camera.hpp"
+
+namespace mmmsim::tracker {
+
+struct ContourOptions {
+  double spacing_px = 6.0;      ///< distance between samples along a line
+  int max_points_per_line = 24;
+  int points_per_circle = 16;   ///< full circle (a capsule cap gets half)
+  double min_depth_m = 0.1;     ///< primitives closer than this to a camera are skipped
+};
+
+/// A primitive placed in the world.
+struct PlacedPrimitive {
+  Shape shape;
+  Eigen::Vector3d a_m, b_m;
+  double ra_m, rb_m;
+};
+
+inline PlacedPrimitive place(const Primitive& p, const HmcPose& pose) {
+  const int s = static_cast<int>(p.segment);
+  const Eigen::Matrix3d& R = pose.R_world_segment[s];
+  const Eigen::Vector3d& t = pose.p_world_segment_m[s];
+  return {p.shape, R * p.p0_seg_m + t, R * p.p1_seg_m + t, p.r0_m, p.r1_m};
+}
+
+/// Calls sink(Eigen::Vector2d pixel) for the contour samples of one placed primitive.
+template <class Sink>
+void forEachContourPoint(const PlacedPrimitive& p, const PinholeCamera& cam, const ContourOptions& o, Sink&& sink) {
+  double za = 0, zb = 0;
+  const Eigen::Vector2d ca = cam.project(p.a_m, &za);
+  if (za < o.min_depth_m) return;
+  auto circle = [&](const Eigen::Vector2d& c, double r_px, double start, double span, int n) {
+    for (int k = 0; k < n; ++k) {
+      const double t = start + span * (k + 0.5) / n;
+      sink(Eigen::Vector2d(c.x() + r_px * std::cos(t), c.y() + r_px * std::sin(t)));
+    }
+  };
+  if (p.shape == Shape::Sphere) {
+    const double d = (p.a_m - cam.p_world_centre_m).norm();
+    const double r_px = cam.fx * p.ra_m / std::sqrt(std::max(1e-9, d * d - p.ra_m * p.ra_m));
+    circle(ca, r_px, 0.0, 2 * std::numbers::pi, o.points_per_circle);
+    return;
+  }
+  const Eigen::Vector2d cb = cam.project(p.b_m, &zb);
+  if (zb < o.min_depth_m) return;
+  const Eigen::Vector3d axis = p.b_m - p.a_m;
+  const Eigen::Vector3d view = 0.5 * (p.a_m + p.b_m) - cam.p_world_centre_m;
+  Eigen::Vector3d n = axis.cross(view);
+  const double nn = n.norm();
+  if (nn < 1e-12) {  // looking straight along the axis: the outline is the nearer end's circle
+    circle(za < zb ? ca : cb, cam.fx * std::max(p.ra_m, p.rb_m) / std::min(za, zb), 0.0, 2 * std::numbers::pi, o.points_per_circle);
+    return;
+  }
+  n /= nn;
+  for (int sign = -1; sign <= 1; sign += 2) {
+    const Eigen::Vector2d u0 = cam.project(p.a_m + sign * p.ra_m * n);
+    const Eigen::Vector2d u1 = cam.project(p.b_m + sign * p.rb_m * n);
+    const double len = (u1 - u0).norm();
+    const int count = std::clamp(static_cast<int>(len / o.spacing_px), 2, o.max_points_per_line);
+    for (int k = 0; k < count; ++k) sink(Eigen::Vector2d(u0 + (u1 - u0) * ((k + 0.5) / count)));
+  }
+  if (p.shape == Shape::Capsule) {
+    const Eigen::Vector2d d = cb - ca;
+    const double dir = std::atan2(d.y(), d.x());
+    const int half = std::max(2, o.points_per_circle / 2);
+    circle(cb, cam.fx * p.rb_m / zb, dir - 0.5 * std::numbers::pi, std::numbers::pi, half);
+    circle(ca, cam.fx * p.ra_m / za, dir + 0.5 * std::numbers::pi, std::numbers::pi, half);
+  }
+}
+
+/// The contour samples of the whole model.
+template <class Sink>
+void forEachContourPoint(const HmcGeometry& g, const HmcPose& pose, const PinholeCamera& cam, const ContourOptions& o, Sink&& sink) {
+  for (const Primitive& prim : g.primitives) forEachContourPoint(place(prim, pose), cam, o, sink);
+}
+
+}  // namespace mmmsim::tracker

@@ -1,0 +1,39 @@
+#pragma once
+// The distance cue's measurement: 3D positions of the head and the two hands, labelled from the
+// triangulated skin blobs — on the first frame by their arrangement (head highest, hands by side),
+// afterwards by the nearest predicted position (one-to-one, gated). A missing entity stays invalid
+// and contributes nothing (d_i = 0 in the seed's notation).
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "mmmsim/tracker/skin_blobs.hpp"
+
+namespace mmmsim::tracker {
+
+enum Entity : int { kHead = 0, kLeftHand = 1, kRightHand = 2 };
+inline constexpr int kEntityCount = 3;
+
+struct Measurement {
+  std::array<bool, kEntityCount> valid{};
+  std::array<Eigen::Vector3d, kEntityCount> p_world_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  int count() const { return valid[0] + valid[1] + valid[2]; }
+};
+
+struct LabelOptions {
+  double gate_m = 0.30;            ///< a blob farther than this from the prediction is not that entity
+  double max_head_size_m = 0.40;   ///< larger blobs are merges (hand in front of the face …): not used
+  double max_hand_size_m = 0.25;
+};
+
+/// First frame: the highest blob (world z) is the head, the next two largest are the hands; the
+/// person is assumed to face the left camera, so a hand on the person's right (+x of a frame facing
+/// the camera) is the right hand.
+Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const StereoRig& rig, const LabelOptions& options);
+
+/// Later frames: the labelling (each blob to at most one entity, entities may stay empty) that
+/// minimises the summed squared distances to `predicted_world_m`, within the gate.
+Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::array<Eigen::Vector3d, kEntityCount>& predicted_world_m,
+                           const LabelOptions& options);
+
+}  // namespace mmmsim::tracker

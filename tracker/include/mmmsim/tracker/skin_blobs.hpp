@@ -1,0 +1,59 @@
+#pragma once
+// The distance cue's image processing: skin-colour segmentation in HSV, connected blobs, their
+// matching between the left and right image along the epipolar lines, and triangulation to 3D.
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "mmmsim/tracker/stereo_camera.hpp"
+
+namespace mmmsim::tracker {
+
+/// HSV thresholds in OpenCV's 8-bit ranges (H 0–180, S and V 0–255). Hue wraps: a pixel is skin
+/// when H ≤ hue_high or H ≥ hue_wrap_low.
+struct SkinOptions {
+  int hue_high = 25;
+  int hue_wrap_low = 170;
+  int sat_low = 40, sat_high = 210;
+  int val_low = 60, val_high = 255;
+  int min_area_px = 30;   ///< smaller blobs are noise
+  int open_radius_px = 1; ///< morphological opening of the mask (0 = none)
+  int max_blobs = 6;      ///< largest blobs kept per image
+};
+
+struct Blob {
+  Eigen::Vector2d centroid_px = Eigen::Vector2d::Zero();
+  double area_px = 0;
+  cv::Rect box;
+};
+
+/// Per-image scratch so that repeated calls do not reallocate.
+struct SkinScratch {
+  cv::Mat hsv, mask, labels, stats, centroids, kernel;
+};
+
+/// Skin blobs of one BGR image, largest first.
+std::vector<Blob> findSkinBlobs(const cv::Mat& image_bgr, const SkinOptions& options, SkinScratch& scratch);
+
+struct StereoMatchOptions {
+  double max_epipolar_px = 4.0;     ///< plus 0.25 × sqrt(area) for large blobs
+  double max_area_ratio = 2.5;
+  double min_depth_m = 0.3, max_depth_m = 8.0;
+};
+
+/// A blob seen in both images and triangulated.
+struct StereoBlob {
+  Eigen::Vector3d p_world_m = Eigen::Vector3d::Zero();
+  Blob left, right;
+  double epipolar_px = 0;
+  double size_m = 0;  ///< equivalent diameter at its depth (2·sqrt(area/π)·depth/f)
+};
+
+/// Matches blobs one-to-one (greedy by epipolar distance and area similarity) and triangulates them.
+std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector<Blob>& left, const std::vector<Blob>& right,
+                                         const StereoMatchOptions& options);
+
+/// Distance (px) of the right pixel from the epipolar line of the left pixel.
+double epipolarDistancePx(const StereoRig& rig, const Eigen::Vector2d& pixel_left, const Eigen::Vector2d& pixel_right);
+
+}  // namespace mmmsim::tracker

@@ -1,0 +1,115 @@
+#pragma once
+// The markerless stereo tracker (SPEC §8): per stereo pair, image processing (gradient maps, skin
+// blobs, stereo triangulation of head and hands), then an annealed particle filter over the
+// 14-DoF hmc configuration whose estimate is the weighted mean of the particles. Optionally half of
+// the particles are proposed by inverse kinematics from the measured hands and head. The first
+// frame is searched from a standing-pose hypothesis built from the head and hand blobs.
+// Deterministic for a seed (random numbers are drawn per particle from a counter-based generator,
+// so the thread count does not change the result).
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "mmmsim/tracker/cues.hpp"
+#include "mmmsim/tracker/particle_filter.hpp"
+
+namespace mmmsim::tracker {
+
+struct TrackerOptions {
+  int particles = 600;
+  int layers = 3;                  ///< annealing layers per frame (1 = a plain particle filter)
+  double ess_fraction = 0.3;       ///< survival rate that sets each layer's annealing exponent
+  double layer_noise_decay = 0.5;  ///< diffusion noise factor from one layer to the next
+  bool ik_sampling = true;         ///< propose part of the particles by IK from the measured hands
+  double ik_fraction = 0.5;
+  double ik_target_sigma_m = 0.015;   ///< noise on the measured hand/head used as IK target
+  double ik_swivel_sigma_rad = 0.25;  ///< swivel noise around the particle's own swivel
+  double velocity_gain = 0.8;      ///< prediction: q + gain·(last mean − the mean before)
+  /// Per-DoF diffusion noise σ of the first layer (m, rad); zero = the defaults.
+  HmcState noise = HmcState::Zero();
+  int threads = 2;
+  std::uint64_t seed = 1;
+  /// Subject height (m); unset = estimated on the first frame from the head height above the floor.
+  std::optional<double> height_m;
+  int init_particles = 3000;
+  int init_layers = 10;
+
+  CueOptions cues;
+  GradientOptions gradient;
+  SkinOptions skin;
+  StereoMatchOptions stereo;
+  LabelOptions labels;
+};
+
+/// The default per-DoF noise (m, rad).
+HmcState defaultNoise();
+
+/// Makes the hmc geometry of a subject of the given height.
+using GeometryFactory = std::function<HmcGeometry(double height_m)>;
+
+struct FrameResult {
+  HmcState q;                  ///< the estimate in hmc terms (m, rad; base rotation in the world)
+  HmcPose pose;                ///< its forward kinematics (world, m)
+  Measurement measurement;     ///< the labelled head/hand measurement of this frame
+  int blobs_left = 0, blobs_right = 0, stereo_blobs = 0;
+  EnergyParts energy;          ///< cue values of the estimate
+  double preprocess_ms = 0, filter_ms = 0;
+};
+
+class Tracker {
+ public:
+  Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry = HmcGeometry::fromHeight);
+
+  /// Processes the next stereo pair (8-bit BGR, the calibration's image size).
+  FrameResult track(const cv::Mat& left_bgr, const cv::Mat& right_bgr);
+
+  /// Debugging only: start from a known configuration (hmc terms, m/rad) instead of the
+  /// first-frame search. Call before the first track().
+  void initialiseFrom(const HmcState& q, double height_m);
+
+  bool initialised() const { return initialised_; }
+  const HmcGeometry& geometry() const { return geometry_; }
+  const StereoRig& rig() const { return rig_; }
+  const TrackerOptions& options() const { return options_; }
+  int frameIndex() const { return frame_; }
+
+ private:
+  void preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult& out);
+  void searchFirstFrame();
+  void predict();
+  /// Re-solves the arms of q for the measured hands (and moves the base to the measured head),
+  /// target and swivel noise scaled by `factor`.
+  void proposeByIk(HmcState& q, CounterRng& rng, double factor) const;
+  void evaluate(std::vector<HmcState>& particles, std::vector<double>& energies);
+  void anneal(int layers, std::uint64_t stream);
+  /// Adds noise σ·factor; with `ik`, the IK share of the particles is then re-solved by proposeByIk.
+  void diffuse(std::vector<HmcState>& particles, double factor, std::uint64_t stream, bool ik) const;
+  HmcState toHmc(const HmcState& internal) const;
+  HmcState fromHmc(const HmcState& hmc) const;
+  void setGeometry(double height_m);
+
+  StereoRig rig_;
+  TrackerOptions options_;
+  GeometryFactory factory_;
+  HmcGeometry geometry_;
+  HmcState lower_, upper_;          ///< limits of the internal state
+  Eigen::Matrix3d R_world_ref_ = Eigen::Matrix3d::Identity();  ///< reference yaw of the base angles
+  bool initialised_ = false;
+  int frame_ = 0;
+
+  FrameObservation obs_;
+  SkinScratch skin_scratch_[2];
+  cv::Mat undistorted_[2];
+  cv::Mat undistort_map_[2][2];
+  std::vector<Blob> blobs_[2];
+  std::vector<StereoBlob> stereo_;
+
+  std::vector<HmcState> particles_, scratch_;
+  std::vector<double> energies_, weights_;
+  std::vector<int> indices_;
+  HmcState mean_, previous_mean_;
+  bool have_previous_mean_ = false;
+  HmcState last_output_;
+};
+
+}  // namespace mmmsim::tracker

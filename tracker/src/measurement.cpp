@@ -1,0 +1,79 @@
+#include "mmmsim/tracker/measurement.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace mmmsim::tracker {
+
+Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const StereoRig& rig, const LabelOptions& o) {
+  Measurement m;
+  if (blobs.empty()) return m;
+  int head = -1;
+  for (int i = 0; i < static_cast<int>(blobs.size()) && i < 3; ++i) {
+    if (blobs[i].size_m > o.max_head_size_m) continue;
+    if (head < 0 || blobs[i].p_world_m.z() > blobs[head].p_world_m.z()) head = i;
+  }
+  if (head < 0) return m;
+  m.valid[kHead] = true;
+  m.p_world_m[kHead] = blobs[head].p_world_m;
+  // The person's right axis when facing the left camera: forward = horizontal direction to the camera.
+  Eigen::Vector3d forward = rig.camera[0].p_world_centre_m - blobs[head].p_world_m;
+  forward.z() = 0;
+  if (forward.norm() < 1e-9) forward = Eigen::Vector3d::UnitY();
+  forward.normalize();
+  const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ());
+  std::vector<int> hands;
+  for (int i = 0; i < static_cast<int>(blobs.size()) && hands.size() < 2; ++i)
+    if (i != head && blobs[i].size_m <= o.max_hand_size_m && blobs[i].p_world_m.z() < blobs[head].p_world_m.z()) hands.push_back(i);
+  auto side = [&](int i) { return (blobs[i].p_world_m - blobs[head].p_world_m).dot(right); };
+  if (hands.size() == 2 && side(hands[0]) > side(hands[1])) std::swap(hands[0], hands[1]);
+  if (hands.size() == 2) {
+    m.valid[kLeftHand] = m.valid[kRightHand] = true;
+    m.p_world_m[kLeftHand] = blobs[hands[0]].p_world_m;
+    m.p_world_m[kRightHand] = blobs[hands[1]].p_world_m;
+  } else if (hands.size() == 1) {
+    const int e = side(hands[0]) > 0 ? kRightHand : kLeftHand;
+    m.valid[e] = true;
+    m.p_world_m[e] = blobs[hands[0]].p_world_m;
+  }
+  return m;
+}
+
+Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::array<Eigen::Vector3d, kEntityCount>& predicted,
+                           const LabelOptions& o) {
+  // Brute force over assignments entity → blob index or none (≤ 7³ combinations for 6 blobs).
+  const int n = static_cast<int>(blobs.size());
+  auto allowed = [&](int e, int b) {
+    const double max_size = e == kHead ? o.max_head_size_m : o.max_hand_size_m;
+    return blobs[b].size_m <= max_size && (blobs[b].p_world_m - predicted[e]).norm() <= o.gate_m;
+  };
+  const double miss_cost = o.gate_m * o.gate_m;
+  double best = std::numeric_limits<double>::infinity();
+  std::array<int, kEntityCount> best_assign{-1, -1, -1};
+  std::array<int, kEntityCount> a{};
+  for (a[0] = -1; a[0] < n; ++a[0]) {
+    if (a[0] >= 0 && !allowed(0, a[0])) continue;
+    for (a[1] = -1; a[1] < n; ++a[1]) {
+      if (a[1] >= 0 && (a[1] == a[0] || !allowed(1, a[1]))) continue;
+      for (a[2] = -1; a[2] < n; ++a[2]) {
+        if (a[2] >= 0 && (a[2] == a[0] || a[2] == a[1] || !allowed(2, a[2]))) continue;
+        double cost = 0;
+        for (int e = 0; e < kEntityCount; ++e)
+          cost += a[e] < 0 ? miss_cost : (blobs[a[e]].p_world_m - predicted[e]).squaredNorm();
+        if (cost < best) {
+          best = cost;
+          best_assign = a;
+        }
+      }
+    }
+  }
+  Measurement m;
+  for (int e = 0; e < kEntityCount; ++e) {
+    if (best_assign[e] < 0) continue;
+    m.valid[e] = true;
+    m.p_world_m[e] = blobs[best_assign[e]].p_world_m;
+  }
+  return m;
+}
+
+}  // namespace mmmsim::tracker

@@ -1,0 +1,334 @@
+#include "mmmsim/tracker/tracker.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <numbers>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "mmmsim/core/rotation.hpp"
+#include "mmmsim/tracker/arm_ik.hpp"
+
+namespace mmmsim::tracker {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+
+// Root (hip-joint) height above the floor as a fraction of H (KIT reference model).
+constexpr double kRootHeightFraction = 0.530;
+
+// Streams of the counter-based generator.
+enum Stream : std::uint64_t { kStreamPredict = 1, kStreamIk = 2, kStreamResample = 3, kStreamLayer = 16, kStreamInit = 1000 };
+
+Eigen::Matrix3d yawFrameFacing(const Eigen::Vector3d& forward_world) {
+  Eigen::Vector3d f = forward_world;
+  f.z() = 0;
+  if (f.norm() < 1e-9) f = Eigen::Vector3d::UnitY();
+  f.normalize();
+  Eigen::Matrix3d R;
+  R.col(1) = f;
+  R.col(2) = Eigen::Vector3d::UnitZ();
+  R.col(0) = f.cross(Eigen::Vector3d::UnitZ());
+  return R;
+}
+
+// Of the two Euler solutions and their 2π shifts, the one nearest to `near`.
+Eigen::Vector3d nearestEuler(const Eigen::Matrix3d& R, const Eigen::Vector3d& near) {
+  const EulerSolutions sol = decomposeEuler(kXZY, R);
+  Eigen::Vector3d best = sol.solution[0];
+  double best_d = 1e300;
+  for (const Eigen::Vector3d& s : sol.solution) {
+    Eigen::Vector3d c = s;
+    for (int k = 0; k < 3; ++k) c[k] = near[k] + wrapAngle(c[k] - near[k]);
+    const double d = (c - near).squaredNorm();
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+HmcState defaultNoise() {
+  HmcState s;
+  s << 0.02, 0.02, 0.015,   // base translation (m)
+      0.03, 0.05, 0.03,     // base rotation (rad)
+      0.12, 0.12, 0.12, 0.12,
+      0.12, 0.12, 0.12, 0.12;
+  return s;
+}
+
+Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry)
+    : rig_(std::move(rig)), options_(std::move(options)), factory_(std::move(geometry)) {
+  if (options_.noise.isZero()) options_.noise = defaultNoise();
+  options_.particles = std::max(options_.particles, 1);
+  options_.layers = std::max(options_.layers, 1);
+  options_.threads = std::max(options_.threads, 1);
+  obs_.rig = &rig_;
+  if (options_.height_m) setGeometry(*options_.height_m);
+  mean_.setZero();
+  previous_mean_.setZero();
+  last_output_.setZero();
+  if (rig_.distorted) {
+    for (int c = 0; c < 2; ++c)
+      cv::initUndistortRectifyMap(rig_.K[c], rig_.D[c], cv::Mat(), rig_.K[c], cv::Size(rig_.camera[c].width, rig_.camera[c].height),
+                                  CV_16SC2, undistort_map_[c][0], undistort_map_[c][1]);
+  }
+}
+
+void Tracker::setGeometry(double height_m) {
+  geometry_ = factory_(height_m);
+  lower_ = geometry_.lower;
+  upper_ = geometry_.upper;
+  // Base angles relative to the reference yaw: tilts within ±90°, turns within ±180°.
+  lower_.segment<3>(kBTx) << -0.5 * std::numbers::pi, -std::numbers::pi, -0.5 * std::numbers::pi;
+  upper_.segment<3>(kBTx) << 0.5 * std::numbers::pi, std::numbers::pi, 0.5 * std::numbers::pi;
+}
+
+HmcState Tracker::toHmc(const HmcState& internal) const {
+  HmcState q = internal;
+  const Eigen::Matrix3d R_world_torso = R_world_ref_ * rotationXZY(internal[kBTx], internal[kBTz], internal[kBTy]);
+  q.segment<3>(kBTx) = nearestEuler(R_world_torso, last_output_.segment<3>(kBTx));
+  return q;
+}
+
+HmcState Tracker::fromHmc(const HmcState& hmc) const {
+  HmcState q = hmc;
+  const Eigen::Matrix3d R_world_torso = rotationXZY(hmc[kBTx], hmc[kBTz], hmc[kBTy]);
+  q.segment<3>(kBTx) = nearestEuler(R_world_ref_.transpose() * R_world_torso, Eigen::Vector3d::Zero());
+  return q;
+}
+
+void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult& out) {
+  const cv::Mat* input[2] = {&left, &right};
+  for (int c = 0; c < 2; ++c) {
+    if (input[c]->empty() || input[c]->type() != CV_8UC3) throw std::invalid_argument("tracker: images must be 8-bit BGR");
+    if (input[c]->cols != rig_.camera[c].width || input[c]->rows != rig_.camera[c].height)
+      throw std::invalid_argument("tracker: image size differs from the calibration");
+  }
+#pragma omp parallel for num_threads(std::min(2, options_.threads)) schedule(static, 1)
+  for (int c = 0; c < 2; ++c) {
+    const cv::Mat* img = input[c];
+    if (rig_.distorted) {
+      cv::remap(*input[c], undistorted_[c], undistort_map_[c][0], undistort_map_[c][1], cv::INTER_LINEAR);
+      img = &undistorted_[c];
+    }
+    obs_.gradient[c].compute(*img, options_.gradient);
+    blobs_[c] = findSkinBlobs(*img, options_.skin, skin_scratch_[c]);
+  }
+  stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
+  out.blobs_left = static_cast<int>(blobs_[0].size());
+  out.blobs_right = static_cast<int>(blobs_[1].size());
+  out.stereo_blobs = static_cast<int>(stereo_.size());
+  if (initialised_) {
+    HmcState predicted = mean_;
+    if (have_previous_mean_) predicted += options_.velocity_gain * (mean_ - previous_mean_);
+    HmcPose pose;
+    forwardKinematics(geometry_, predicted, pose, R_world_ref_);
+    obs_.measurement = labelWithPrior(stereo_, entityPoints(pose), options_.labels);
+  } else {
+    obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
+  }
+}
+
+void Tracker::evaluate(std::vector<HmcState>& particles, std::vector<double>& energies) {
+  const int n = static_cast<int>(particles.size());
+  energies.resize(particles.size());
+#pragma omp parallel for num_threads(options_.threads) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    HmcPose pose;
+    forwardKinematics(geometry_, particles[static_cast<size_t>(i)], pose, R_world_ref_);
+    energies[static_cast<size_t>(i)] = evaluateEnergy(geometry_, pose, obs_, options_.cues);
+  }
+}
+
+void Tracker::diffuse(std::vector<HmcState>& particles, double factor, std::uint64_t stream, bool ik) const {
+  const int n = static_cast<int>(particles.size());
+  const bool use_ik = ik && options_.ik_sampling && options_.ik_fraction > 0 && obs_.measurement.count() > 0;
+  const int take = static_cast<int>(std::lround(std::clamp(options_.ik_fraction, 0.0, 1.0) * 1000));
+#pragma omp parallel for num_threads(options_.threads) schedule(static)
+  for (int i = 0; i < n; ++i) {
+    CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), stream, static_cast<std::uint64_t>(i));
+    HmcState& q = particles[static_cast<size_t>(i)];
+    for (int d = 0; d < kHmcDof; ++d) q[d] += factor * options_.noise[d] * rng.normal();
+    q = q.cwiseMax(lower_).cwiseMin(upper_);
+    // The IK share (spread evenly over the index range): arms re-solved for the measured hands.
+    if (use_ik && (i * take) % 1000 < take) proposeByIk(q, rng, factor);
+  }
+}
+
+void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
+  const Measurement& m = obs_.measurement;
+  HmcPose pose;
+  forwardKinematics(geometry_, q, pose, R_world_ref_);
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();
+  const double s = options_.ik_target_sigma_m * factor;
+  if (m.valid[kHead]) {
+    const Eigen::Vector3d target = m.p_world_m[kHead] + s * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+    shift = target - pose.p_world_head_m;
+    q.head<3>() += shift;
+  }
+  const Eigen::Matrix3d& R_world_torso = pose.R(Segment::Torso);
+  for (int side = 0; side < 2; ++side) {
+    if (!m.valid[side == 0 ? kLeftHand : kRightHand]) continue;
+    const Eigen::Vector3d shoulder = pose.p_world_shoulder_m[side] + shift;
+    const double swivel_now = swivelAngle(R_world_torso, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_m[side]);
+    const double swivel = swivel_now + factor * options_.ik_swivel_sigma_rad * rng.normal();
+    const Eigen::Vector3d target =
+        m.p_world_m[side == 0 ? kLeftHand : kRightHand] + s * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+    const ArmIkResult ik = solveArmIk(geometry_, side, R_world_torso, shoulder, target, swivel, q);
+    q.segment<3>(shoulderIndex(side)) = ik.shoulder_xzy;
+    q[elbowIndex(side)] = ik.elbow;
+  }
+  q = q.cwiseMax(lower_).cwiseMin(upper_);
+}
+
+void Tracker::anneal(int layers, std::uint64_t stream) {
+  for (int l = 0; l < layers; ++l) {
+    evaluate(particles_, energies_);
+    if (std::getenv("MMMSIM_TRACKER_DEBUG")) {
+      double e_even = 1e300, e_odd = 1e300;
+      for (size_t i = 0; i < energies_.size(); ++i) (i % 2 ? e_odd : e_even) = std::min(i % 2 ? e_odd : e_even, energies_[i]);
+      std::fprintf(stderr, "frame %d layer %d: min E even %.2f odd %.2f\n", frame_, l, e_even, e_odd);
+    }
+    annealingWeights(energies_, options_.ess_fraction, 1e6, weights_);
+    if (l == layers - 1) break;
+    CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), stream + kStreamResample + 10 * l);
+    systematicResample(weights_, static_cast<int>(particles_.size()), rng.uniform(), indices_);
+    scratch_.resize(particles_.size());
+    for (size_t i = 0; i < particles_.size(); ++i) scratch_[i] = particles_[static_cast<size_t>(indices_[i])];
+    particles_.swap(scratch_);
+    diffuse(particles_, std::pow(options_.layer_noise_decay, l + 1), stream + kStreamLayer + 10 * l, true);
+  }
+}
+
+void Tracker::searchFirstFrame() {
+  const Measurement& m = obs_.measurement;
+  if (!options_.height_m) {
+    double H = 1.75;
+    if (m.valid[kHead] && rig_.world_pose_known) {
+      const HmcGeometry unit = factory_(1.0);
+      H = m.p_world_m[kHead].z() / (kRootHeightFraction + unit.p_torso_head_m.z());
+    }
+    setGeometry(std::clamp(H, 1.3, 2.2));
+  }
+  // Standing-pose hypothesis: upright, facing the left camera, head at the measured head.
+  Eigen::Vector3d head;
+  if (m.valid[kHead]) {
+    head = m.p_world_m[kHead];
+  } else {
+    head = rig_.camera[0].p_world_centre_m + 2.5 * rig_.camera[0].R_cam_world.row(2).transpose();
+  }
+  R_world_ref_ = yawFrameFacing(rig_.camera[0].p_world_centre_m - head);
+  HmcState q0 = HmcState::Zero();
+  q0.head<3>() = head - R_world_ref_ * geometry_.p_torso_head_m;
+
+  const int n_init = std::max(options_.init_particles, options_.particles);
+  particles_.assign(static_cast<size_t>(n_init), q0);
+  for (int i = 0; i < n_init; ++i) {
+    CounterRng rng(options_.seed, 0, kStreamInit, static_cast<std::uint64_t>(i));
+    HmcState& q = particles_[static_cast<size_t>(i)];
+    q[kTx] += 0.03 * rng.normal();
+    q[kTy] += 0.03 * rng.normal();
+    q[kTz] += 0.03 * rng.normal();
+    q[kBTx] += 0.05 * rng.normal();
+    q[kBTz] += 0.25 * rng.normal();
+    q[kBTy] += 0.05 * rng.normal();
+    HmcPose pose;
+    forwardKinematics(geometry_, q, pose, R_world_ref_);
+    for (int side = 0; side < 2; ++side) {
+      const int e = side == 0 ? kLeftHand : kRightHand;
+      if (m.valid[e]) {
+        const double swivel = 2 * std::numbers::pi * rng.uniform() - std::numbers::pi;
+        const Eigen::Vector3d target = m.p_world_m[e] + 0.02 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+        const ArmIkResult ik = solveArmIk(geometry_, side, pose.R(Segment::Torso), pose.p_world_shoulder_m[side], target, swivel, q);
+        q.segment<3>(shoulderIndex(side)) = ik.shoulder_xzy;
+        q[elbowIndex(side)] = ik.elbow;
+      } else {
+        for (int k = 0; k < 4; ++k) q[shoulderIndex(side) + k] += 0.4 * rng.normal();
+      }
+    }
+    q = q.cwiseMax(lower_).cwiseMin(upper_);
+  }
+  // Wide search first: the noise of the first layers is larger than in tracking.
+  const double decay = options_.layer_noise_decay;
+  options_.layer_noise_decay = 0.8;
+  anneal(options_.init_layers, kStreamInit + 100);
+  options_.layer_noise_decay = decay;
+  // Down to the tracking particle count.
+  CounterRng rng(options_.seed, 0, kStreamInit + 50);
+  systematicResample(weights_, options_.particles, rng.uniform(), indices_);
+  scratch_.resize(static_cast<size_t>(options_.particles));
+  for (int i = 0; i < options_.particles; ++i) scratch_[static_cast<size_t>(i)] = particles_[static_cast<size_t>(indices_[static_cast<size_t>(i)])];
+  mean_ = weightedMean(particles_, weights_);
+  particles_.swap(scratch_);
+  weights_.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
+}
+
+void Tracker::predict() {
+  const int n = options_.particles;
+  CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), kStreamResample);
+  systematicResample(weights_, n, rng.uniform(), indices_);
+  scratch_.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) scratch_[static_cast<size_t>(i)] = particles_[static_cast<size_t>(indices_[static_cast<size_t>(i)])];
+  particles_.swap(scratch_);
+  const HmcState velocity = have_previous_mean_ ? HmcState(options_.velocity_gain * (mean_ - previous_mean_)) : HmcState::Zero();
+  for (HmcState& q : particles_) q += velocity;
+  diffuse(particles_, 1.0, kStreamPredict, true);
+}
+
+void Tracker::initialiseFrom(const HmcState& q, double height_m) {
+  setGeometry(height_m);
+  const Eigen::Matrix3d R_world_torso = rotationXZY(q[kBTx], q[kBTz], q[kBTy]);
+  R_world_ref_ = yawFrameFacing(R_world_torso.col(1));
+  last_output_ = q;
+  const HmcState internal = fromHmc(q);
+  particles_.assign(static_cast<size_t>(options_.particles), internal);
+  weights_.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
+  mean_ = internal;
+  have_previous_mean_ = false;
+  initialised_ = true;
+}
+
+FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
+  FrameResult out;
+  const auto t0 = Clock::now();
+  preprocess(left, right, out);
+  out.preprocess_ms = msSince(t0);
+  const auto t1 = Clock::now();
+  if (!initialised_) {
+    searchFirstFrame();
+    anneal(options_.layers, kStreamLayer);
+    mean_ = weightedMean(particles_, weights_);
+    initialised_ = true;
+    have_previous_mean_ = false;
+    last_output_.setZero();
+    last_output_.segment<3>(kBTx) = nearestEuler(R_world_ref_, Eigen::Vector3d::Zero());
+  } else {
+    const HmcState before = mean_;
+    predict();
+    anneal(options_.layers, kStreamLayer);
+    previous_mean_ = before;
+    have_previous_mean_ = true;
+    mean_ = weightedMean(particles_, weights_);
+  }
+  out.filter_ms = msSince(t1);
+  out.q = toHmc(mean_);
+  last_output_ = out.q;
+  forwardKinematics(geometry_, mean_, out.pose, R_world_ref_);
+  out.measurement = obs_.measurement;
+  evaluateEnergy(geometry_, out.pose, obs_, options_.cues, &out.energy);
+  ++frame_;
+  return out;
+}
+
+}  // namespace mmmsim::tracker
