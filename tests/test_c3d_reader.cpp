@@ -12,19 +12,30 @@
 #include "mmmsim/converters/c3d.hpp"
 #include "mmmsim/core/error.hpp"
 
-// Largest single allocation while `g_track` is set: the bounded-allocation check below.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+// Largest single allocation while `g_track` is set: the bounded-allocation check below. Not
+// under AddressSanitizer, which owns operator new (and has its own allocation limits).
 namespace {
 std::atomic<bool> g_track{false};
 std::atomic<std::size_t> g_largest{0};
 }  // namespace
+#if !defined(__SANITIZE_ADDRESS__)
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   if (g_track.load(std::memory_order_relaxed) && n > g_largest.load(std::memory_order_relaxed)) g_largest = n;
   if (void* p = std::malloc(n ? n : 1)) return p;
   throw std::bad_alloc();
 }
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
+  try {
+    return operator new(n);
+  } catch (...) {
+    return nullptr;
+  }
+}
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { std::free(p); }
+#endif
 
 using namespace mmmsim::c3d;
 
@@ -298,6 +309,10 @@ TEST(C3dReader, TruncatedAndGarbageFilesGiveInputErrors) {
   expectInputError(damaged(1, 0x51), "key.c3d", "byte 1: not a C3D file");
   expectInputError(damaged(0, 1), "pblock.c3d", "block 1");
   expectInputError(damaged(512 + 3, 99), "proc.c3d", "byte 515: unknown processor type 99");
+  // Group id byte -128 (found by fuzz_c3d: it once indexed past the 127 group slots).
+  ASSERT_LT(static_cast<std::int8_t>(good[517]), 0) << "the first entry should be a group";
+  expectInputError(damaged(517, static_cast<char>(0x80)), "gid.c3d", "byte 517: parameter entry with group id -128");
+  expectInputError(damaged(517, 0), "gid0.c3d", "group id 0");
   // Header word 2 (points) no longer agrees with POINT:USED.
   {
     std::string b = good;
@@ -416,9 +431,13 @@ std::string mutate(const std::string& seed, std::mt19937& rng) {
 TEST(C3dReaderMutations, MutatedFilesParseOrThrowInputErrorWithBoundedAllocation) {
   const auto seeds = smallSeeds();
   std::mt19937 rng(20240601);
-  int parsed = 0, rejected = 0;
+  int parsed = 0, rejected = 0, unwritable = 0;
   std::size_t worst_ratio_input = 0, worst_alloc = 0;
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kPerSeed = 1500;  // Debug + ASan is ~20x slower per parse
+#else
   constexpr int kPerSeed = 4000;
+#endif
   for (const std::string& seed : seeds) {
     ASSERT_NO_THROW(parseC3d(std::string_view(seed), "seed"));
     for (int i = 0; i < kPerSeed; ++i) {
@@ -429,7 +448,21 @@ TEST(C3dReaderMutations, MutatedFilesParseOrThrowInputErrorWithBoundedAllocation
         const Capture c = parseC3d(std::string_view(input), "mutant");
         ++parsed;
         EXPECT_EQ(c.samples.size(), static_cast<std::size_t>(c.frameCount()) * c.labels.size());
-      } catch (const mmmsim::InputError&) {
+        g_track = false;
+        // What was read can be written in its own encoding and read again (as fuzz_c3d checks).
+        std::string rewritten;
+        try {
+          rewritten = encodeC3d(c, {c.processor, c.storage});
+        } catch (const mmmsim::UsageError&) {
+          ++unwritable;
+        }
+        if (!rewritten.empty()) {
+          const Capture again = parseC3d(std::string_view(rewritten), "rewritten");
+          ASSERT_EQ(again.labels, c.labels) << "mutant " << i;
+          ASSERT_EQ(again.samples.size(), c.samples.size()) << "mutant " << i;
+        }
+      } catch (const mmmsim::InputError& e) {
+        if (!g_track) FAIL() << "mutant " << i << ": the rewritten capture does not read back: " << e.what();
         ++rejected;
       } catch (const std::exception& e) {
         g_track = false;
@@ -449,7 +482,8 @@ TEST(C3dReaderMutations, MutatedFilesParseOrThrowInputErrorWithBoundedAllocation
   EXPECT_GT(rejected, 100);
   RecordProperty("parsed", parsed);
   RecordProperty("rejected", rejected);
-  std::cout << "mutants: " << parsed << " parsed, " << rejected << " rejected; largest allocation " << worst_alloc << " bytes for a "
+  EXPECT_LT(unwritable, parsed / 10);
+  std::cout << "mutants: " << parsed << " parsed (" << unwritable << " not writable), " << rejected << " rejected; largest allocation " << worst_alloc << " bytes for a "
             << worst_ratio_input << "-byte input\n";
 }
 

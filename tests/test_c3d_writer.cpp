@@ -178,18 +178,22 @@ TEST(C3dWriter, FrameNumbersBeyond16BitsUseTrialFields) {
 }
 
 TEST(C3dWriter, AnalogChannelsAreWrittenAndSkipped) {
-  const Capture cmu = readC3d(kDir + "cmu_01_01.c3d");
+  const Capture pr = readC3d(kDir + "c3dorg_sample01_Eb015pr.c3d");
   for (Processor processor : kProcessors) {
     for (Storage storage : kStorages) {
-      const std::string bytes = encodeC3d(cmu, {processor, storage, 0.0, 7, 5});
+      const std::string bytes = encodeC3d(pr, {processor, storage, 0.0, 7, 5});
       const Capture back = parseC3d(std::string_view(bytes), "analog");
       EXPECT_EQ(back.analog_channels, 7);
       EXPECT_EQ(back.analog_samples_per_frame, 5);
-      EXPECT_DOUBLE_EQ(back.parameters.find("ANALOG:RATE")->number(), 600.0);
-      EXPECT_EQ(back.parameters.find("ANALOG:LABELS")->strings().size(), 7u);
-      expectSameCapture(cmu, back, storage == Storage::Float ? 0.0 : 0.5 * back.point_scale + 3e-4, "analog");
+      EXPECT_DOUBLE_EQ(back.parameters.find("ANALOG:RATE")->number(), 250.0);
+      EXPECT_EQ(back.parameters.find("ANALOG:LABELS")->strings().size(), 32u);  // the stored 32 are kept
+      expectSameCapture(pr, back, storage == Storage::Float ? 0.0 : 0.5 * back.point_scale + 1e-4, "analog");
     }
   }
+  const Capture cmu = readC3d(kDir + "cmu_01_01.c3d");
+  const Capture labelled = parseC3d(std::string_view(encodeC3d(cmu, {Processor::Mips, Storage::Float, 0.0, 7, 5})), "cmu-analog");
+  EXPECT_EQ(labelled.parameters.find("ANALOG:LABELS")->strings().size(), 7u);  // cmu stores none: A1..A7
+  EXPECT_EQ(labelled.analog_channels, 7);
   // The cmu edge case survives: no analog data, yet ANALOG:RATE 600.
   const Capture plain = parseC3d(std::string_view(encodeC3d(cmu)), "plain");
   EXPECT_EQ(plain.analog_channels, 0);

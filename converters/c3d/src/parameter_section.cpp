@@ -36,7 +36,8 @@ ParameterSet decodeParameterSection(const ByteView& in, std::size_t section_offs
     const int name_length_byte = in.i8(pos, "the name length of a parameter entry");
     if (name_length_byte == 0) break;  // the usual end: zero-filled rest of the section
     const int group_byte = in.i8(pos + 1, "the group id of a parameter entry");
-    if (group_byte == 0) in.fail(pos + 1, "parameter entry with group id 0");
+    if (group_byte == 0 || group_byte == -128)
+      in.fail(pos + 1, "parameter entry with group id " + std::to_string(group_byte) + " (ids are 1..127)");
     const std::size_t name_length = static_cast<std::size_t>(name_length_byte < 0 ? -name_length_byte : name_length_byte);
     in.require(pos + 2, name_length, "a parameter name");
     std::string name(reinterpret_cast<const char*>(in.at(pos + 2)), name_length);
