@@ -31,6 +31,9 @@ MmmGeometry mmmGeometry(double height_m, double mass_kg) {
   models::MmmParams params;
   params.height_m = height_m;
   params.mass_kg = mass_kg;
+  // Only the kinematics are needed: skip the sampled allowed-collision list where the builder
+  // offers it (seconds of MuJoCo collision checks).
+  if constexpr (requires { params.allowed_collisions; }) params.allowed_collisions = false;
   MmmGeometry g{models::buildMmm(params), {}, {}};
   const models::ModelDescription& d = g.description;
   const LayoutPtr& layout = mmmLayout();
