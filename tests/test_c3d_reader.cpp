@@ -261,6 +261,23 @@ TEST(C3dReader, SubjectPrefixes) {
   EXPECT_EQ(selectSubject(cmu, "").pointCount(), 42);
 }
 
+TEST(C3dReader, ManySubjectsSplitByTheirOwnPrefixes) {
+  // 30000 subjects: the lookup by prefix length keeps this linear (a pairwise search would not be).
+  Capture c;
+  c.first_frame = 1;
+  c.last_frame = 1;
+  for (int k = 0; k < 30000; ++k) c.labels.push_back(std::string("S").append(std::to_string(k)).append(":M").append(std::to_string(k % 7)));
+  c.labels.push_back("plain");
+  c.samples.resize(c.labels.size());
+  c.samples[29999].residual_word = 3;
+  EXPECT_EQ(subjectNames(c).size(), 30001u);
+  const Capture one = selectSubject(c, "S29999");
+  ASSERT_EQ(one.labels, std::vector<std::string>{"M4"});
+  EXPECT_EQ(one.samples[0].residual_word, 3);
+  EXPECT_EQ(selectSubject(c, "").labels, std::vector<std::string>{"plain"});
+  EXPECT_THROW(stripSubjectPrefixes(c), mmmsim::UsageError);  // M0..M6 repeat
+}
+
 TEST(C3dReader, ParameterSectionIsWalkedByPointersNotContiguity) {
   // Insert junk that looks like an entry after the 3rd entry and make its pointer skip it; the
   // padding at the end of the parameter section absorbs the shift.

@@ -149,6 +149,13 @@ bool ParameterSet::erase(std::string_view group, std::string_view name) {
   return true;
 }
 
+std::size_t ParameterSet::eraseIf(const std::function<bool(const Parameter&)>& drop) {
+  const auto end = std::remove_if(parameters_.begin(), parameters_.end(), drop);
+  const auto n = static_cast<std::size_t>(parameters_.end() - end);
+  parameters_.erase(end, parameters_.end());
+  return n;
+}
+
 std::vector<std::string> continuedStrings(const ParameterSet& set, std::string_view group, std::string_view base) {
   // One pass over the set (a chain looked up name by name would be quadratic on hostile files).
   std::vector<std::pair<long, const Parameter*>> parts;

@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <unordered_set>
 
 #include "mmmsim/converters/c3d/subjects.hpp"
 #include "mmmsim/core/error.hpp"
@@ -12,7 +13,25 @@ std::vector<SplitLabel> splitAll(const Capture& capture) {
   const auto prefixes = subjectPrefixes(capture);
   std::vector<SplitLabel> out;
   out.reserve(capture.labels.size());
-  for (const auto& label : capture.labels) out.push_back(splitLabel(label, prefixes));
+  if (prefixes.size() <= 8) {
+    for (const auto& label : capture.labels) out.push_back(splitLabel(label, prefixes));
+    return out;
+  }
+  // Many prefixes (hostile files): look the label's own prefixes up by length instead.
+  const std::unordered_set<std::string> known(prefixes.begin(), prefixes.end());
+  std::set<std::size_t, std::greater<>> lengths;
+  for (const auto& p : prefixes) lengths.insert(p.size());
+  for (const auto& label : capture.labels) {
+    SplitLabel split{"", label};
+    for (std::size_t n : lengths) {
+      if (n > label.size() || !known.count(label.substr(0, n))) continue;
+      split.subject = label.substr(0, n);
+      if (split.subject.back() == ':') split.subject.pop_back();
+      split.marker = label.substr(n);
+      break;
+    }
+    out.push_back(std::move(split));
+  }
   return out;
 }
 
@@ -44,18 +63,19 @@ Capture subset(const Capture& capture, const std::vector<int>& keep, std::vector
 
 std::vector<std::string> subjectPrefixes(const Capture& capture) {
   std::vector<std::string> out;
+  std::unordered_set<std::string> seen;
   const Parameter* uses = capture.parameters.find("SUBJECTS", "USES_PREFIXES");
   const Parameter* stored = capture.parameters.find("SUBJECTS", "LABEL_PREFIXES");
   if (uses && std::lround(uses->number(0)) == 1 && stored) {
     for (auto& p : stored->strings())
-      if (!p.empty() && std::find(out.begin(), out.end(), p) == out.end()) out.push_back(std::move(p));
+      if (!p.empty() && seen.insert(p).second) out.push_back(std::move(p));
     if (!out.empty()) return out;
   }
   for (const auto& label : capture.labels) {
     const auto colon = label.find(':');
     if (colon == std::string::npos || colon == 0) continue;
     std::string prefix = label.substr(0, colon + 1);
-    if (std::find(out.begin(), out.end(), prefix) == out.end()) out.push_back(std::move(prefix));
+    if (seen.insert(prefix).second) out.push_back(std::move(prefix));
   }
   return out;
 }
@@ -77,8 +97,9 @@ SplitLabel splitLabel(std::string_view label, const std::vector<std::string>& pr
 
 std::vector<std::string> subjectNames(const Capture& capture) {
   std::vector<std::string> out;
-  for (const auto& s : splitAll(capture))
-    if (std::find(out.begin(), out.end(), s.subject) == out.end()) out.push_back(s.subject);
+  std::unordered_set<std::string> seen;
+  for (auto& s : splitAll(capture))
+    if (seen.insert(s.subject).second) out.push_back(std::move(s.subject));
   return out;
 }
 

@@ -69,10 +69,7 @@ bool isContinuation(const std::string& name, const std::string& base) {
 void setLabels(ParameterSet& params, const std::vector<std::string>& labels) {
   const std::vector<std::string> stored = continuedStrings(params, "POINT", "LABELS");
   if (stored.size() >= labels.size() && std::equal(labels.begin(), labels.end(), stored.begin())) return;
-  std::vector<std::string> names;
-  for (const Parameter& p : params.parameters())
-    if (equalsIgnoreCase(p.group, "POINT") && isContinuation(p.name, "LABELS")) names.push_back(p.name);
-  for (const auto& n : names) params.erase("POINT", n);
+  params.eraseIf([](const Parameter& p) { return equalsIgnoreCase(p.group, "POINT") && isContinuation(p.name, "LABELS"); });
   std::size_t width = 1;
   for (const auto& l : labels) {
     if (l.size() > 255) fail("the label '" + l.substr(0, 40) + "…' is longer than 255 characters");

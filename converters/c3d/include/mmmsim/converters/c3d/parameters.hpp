@@ -3,6 +3,7 @@
 // looked up by "GROUP:NAME" (case-insensitive, as the C3D documentation recommends).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -64,6 +65,8 @@ class ParameterSet {
   Parameter& append(Parameter parameter);
   /// Removes GROUP:NAME; returns whether it was there.
   bool erase(std::string_view group, std::string_view name);
+  /// Removes every parameter for which `drop` is true (one pass); returns how many.
+  std::size_t eraseIf(const std::function<bool(const Parameter&)>& drop);
 
   const std::vector<ParameterGroup>& groups() const { return groups_; }
   const std::vector<Parameter>& parameters() const { return parameters_; }
