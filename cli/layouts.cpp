@@ -1,15 +1,17 @@
 #include "layouts.hpp"
 
 #include "mmmsim/core/error.hpp"
+#include "mmmsim/models/armar3_model.hpp"
 
 namespace mmmsim::cli {
 
-std::vector<std::string> layoutNames() { return {"mmm", "hmc"}; }
+std::vector<std::string> layoutNames() { return {"mmm", "hmc", "armar3"}; }
 
 LayoutPtr layoutByName(const std::string& name) {
   if (name == "mmm") return mmmLayout();
   if (name == "hmc") return hmcLayout();
-  throw UsageError("unknown layout '" + name + "' (known: mmm, hmc)");
+  if (name == "armar3") return models::armar3Layout();
+  throw UsageError("unknown layout '" + name + "' (known: mmm, hmc, armar3)");
 }
 
 }  // namespace mmmsim::cli

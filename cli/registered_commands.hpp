@@ -5,6 +5,7 @@
 namespace mmmsim::cli {
 inline void registerAll(CLI::App& app) {
   registerInfo(app);
+  registerModels(app);
   registerMarkers(app);
 }
 }  // namespace mmmsim::cli

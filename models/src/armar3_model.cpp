@@ -147,6 +147,15 @@ const std::vector<std::string>& armar3SimoxJointNames() {
   return names;
 }
 
+const std::map<std::string, std::string>& armar3JointAliases() {
+  static const std::map<std::string, std::string> aliases = [] {
+    std::map<std::string, std::string> a;
+    for (const std::string& n : armar3SimoxJointNames()) a[n] = mjcfSafeName(n);
+    return a;
+  }();
+  return aliases;
+}
+
 const LayoutPtr& armar3Layout() {
   static const LayoutPtr layout = [] {
     std::vector<std::string> names;
@@ -332,7 +341,8 @@ ModelDescription buildArmar3(const Armar3Params& params) {
   spec.comment = "ARMAR-III after the Simox model (mmmsim). World: x = robot's right, y = forward, z = up. "
                  "Joint bodies have their origin on the joint axis; DH joints turn about local z.";
   spec.bodies = std::move(b.bodies);
-  return ModelDescription(std::move(spec));
+  ModelDescription description(std::move(spec));
+  return params.allowed_collisions ? withAllowedCollisions(description, params.acm) : description;
 }
 
 }  // namespace mmmsim::models

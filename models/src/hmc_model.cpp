@@ -118,7 +118,8 @@ ModelDescription buildHmc(const HmcParams& params) {
   spec.name = "hmc";
   spec.comment = "HMC: the 14-DoF upper-body model of the seed's markerless tracker (mmmsim). World-aligned zero pose.";
   spec.bodies = std::move(bodies);
-  return ModelDescription(std::move(spec));
+  ModelDescription description(std::move(spec));
+  return params.allowed_collisions ? withAllowedCollisions(description, params.acm) : description;
 }
 
 }  // namespace mmmsim::models

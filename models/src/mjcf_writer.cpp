@@ -12,6 +12,8 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
+constexpr double kLockedHalfWidth = 1e-6;  // [rad] or [m]
+
 std::string num(double v) { return formatNumber(v == 0.0 ? 0.0 : v); }  // no "-0"
 
 template <typename Vec>
@@ -91,7 +93,12 @@ void writeBody(XMLDocument& doc, XMLElement* parent, const ModelDescription& d, 
     je->SetAttribute("type", j.type == JointType::Hinge ? "hinge" : "slide");
     if (!j.pos.isZero(0)) je->SetAttribute("pos", vec(j.pos).c_str());
     je->SetAttribute("axis", vec(j.axis).c_str());
-    if (j.limited) je->SetAttribute("range", (num(j.range_lo) + " " + num(j.range_hi)).c_str());
+    if (j.limited) {
+      // MuJoCo 2.2.2 rejects lo = hi; a locked joint (KIT's 0..0) gets ±kLockedHalfWidth.
+      const bool locked = j.range_lo == j.range_hi;
+      const double lo = locked ? j.range_lo - kLockedHalfWidth : j.range_lo, hi = locked ? j.range_hi + kLockedHalfWidth : j.range_hi;
+      je->SetAttribute("range", (num(lo) + " " + num(hi)).c_str());
+    }
     if (j.damping != 0) je->SetAttribute("damping", num(j.damping).c_str());
     if (j.armature != 0) je->SetAttribute("armature", num(j.armature).c_str());
     e->InsertEndChild(je);
@@ -134,6 +141,12 @@ std::string writeMjcf(const ModelDescription& d) {
   option->SetAttribute("timestep", num(d.spec().timestep_s).c_str());
   option->SetAttribute("gravity", vec(d.spec().gravity).c_str());
   root->InsertEndChild(option);
+  if (d.spec().nconmax > 0 || d.spec().njmax > 0) {
+    XMLElement* size = doc.NewElement("size");
+    if (d.spec().nconmax > 0) size->SetAttribute("nconmax", d.spec().nconmax);
+    if (d.spec().njmax > 0) size->SetAttribute("njmax", d.spec().njmax);
+    root->InsertEndChild(size);
+  }
 
   std::vector<std::vector<int>> children(static_cast<size_t>(d.bodyCount()));
   std::vector<int> roots;

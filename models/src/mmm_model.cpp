@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "builder_util.hpp"
+#include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/mmm_markers.hpp"
 
 namespace mmmsim::models {
@@ -163,12 +164,13 @@ ModelDescription buildMmm(const MmmParams& params) {
 
   ModelSpec spec;
   spec.name = "mmm";
-  spec.comment = "MMM reference model (mmmsim), H = " + std::to_string(H) + " m, mass = " + std::to_string(M) +
+  spec.comment = "MMM reference model (mmmsim), H = " + formatNumber(H) + " m, mass = " + formatNumber(M) +
                  " kg. World: x = subject's right, y = forward, z = up. Joint frames are world-aligned in the zero pose.";
   spec.bodies = std::move(b.bodies);
   // Parent/child pairs are filtered by MuJoCo itself; the full list comes from the
   // allowed-collision generator.
-  return ModelDescription(std::move(spec));
+  ModelDescription description(std::move(spec));
+  return params.allowed_collisions ? withAllowedCollisions(description, params.acm) : description;
 }
 
 }  // namespace mmmsim::models

@@ -50,13 +50,14 @@ void Data::setQpos(const double* qpos, bool collide) {
   const mjModel* m = model_.get();
   mju_copy(data_->qpos, qpos, m->nq);
   mju_zero(data_->qvel, m->nv);
-  mj_kinematics(m, data_.get());
-  if (collide) {
-    mj_comPos(m, data_.get());
-    mj_collision(m, data_.get());
-  }
+  kinematics();
+  if (collide) mj_collision(m, data_.get());
 }
 
-void Data::kinematics() { mj_kinematics(model_.get(), data_.get()); }
+void Data::kinematics() {
+  mj_kinematics(model_.get(), data_.get());
+  mj_comPos(model_.get(), data_.get());
+  mj_camlight(model_.get(), data_.get());
+}
 
 }  // namespace mmmsim::sim

@@ -24,7 +24,7 @@ enum class ExcludeReason { Adjacent, ZeroPose, Always };
 struct AcmEntry {
   std::string body1, body2;
   ExcludeReason reason = ExcludeReason::Adjacent;
-  double sample_fraction = 0.0;  ///< fraction of samples in contact (all reasons)
+  double sample_fraction = 0.0;  ///< fraction of samples in contact (sampled pairs only; 0 otherwise)
   std::string text;              ///< "adjacent", "zero pose", "colliding in 97.3 % of 2000 samples"
 };
 
@@ -32,15 +32,24 @@ struct AcmReport {
   std::string model;
   AcmOptions options;
   std::vector<AcmEntry> excluded;                          ///< sorted by body order
-  std::vector<std::pair<std::string, std::string>> checked;///< every other pair with collision geoms
+  std::vector<std::pair<std::string, std::string>> checked;  ///< every other pair with collision geoms
+  std::vector<double> checked_fraction;  ///< per checked pair: fraction of samples in contact
 };
 
-/// Computes the list for a description (its own excludes are ignored). Uses MuJoCo's narrow
-/// phase on the compiled description with the parent filter disabled.
+/// Computes the list for a description (its own excludes are ignored). Contact = penetration
+/// (distance < 0) found by MuJoCo's own narrow-phase functions (mjCOLLISIONFUNC, margin 0,
+/// contype/conaffinity respected) between the bodies' collision geoms. Only pairs that are
+/// neither adjacent nor touching in the zero pose are sampled.
 AcmReport computeAllowedCollisions(const ModelDescription& description, const AcmOptions& options = {});
 
 /// The description with exactly the report's exclusions (each reason as its text).
 ModelDescription applyAllowedCollisions(const ModelDescription& description, const AcmReport& report);
+
+/// computeAllowedCollisions + applyAllowedCollisions, memoised per process on the model's MJCF
+/// text and the options (the builders call this, so building a model twice costs one sampling
+/// run). Thread-safe. `report` receives the report when given.
+ModelDescription withAllowedCollisions(const ModelDescription& description, const AcmOptions& options = {},
+                                       AcmReport* report = nullptr);
 
 /// Human-readable report (one line per pair: "exclude A B: reason") and JSON.
 std::string formatAcmReportText(const AcmReport& report);

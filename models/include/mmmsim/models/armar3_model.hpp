@@ -6,10 +6,12 @@
 // Names: Simox names made MJCF-safe by replacing every character outside [A-Za-z0-9_] with '_'
 // ("Hip Pitch" → "Hip_Pitch", "Shoulder 1 L" → "Shoulder_1_L"); names already safe stay
 // ("Neck_1_Pitch", "Eye_Left", "X_Platform"). Joint and body share the name.
+#include <map>
 #include <string>
 #include <vector>
 
 #include "mmmsim/core/joint_layout.hpp"
+#include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
 
 namespace mmmsim::models {
@@ -18,6 +20,9 @@ struct Armar3Params {
   double fovy_deg = 48.5;     ///< vertical field of view of both eye cameras [deg]
   int image_width_px = 640;   ///< intended image size (metadata for renderers)
   int image_height_px = 480;
+  /// Add the generated allowed-collision list (<contact><exclude>) to the model.
+  bool allowed_collisions = true;
+  AcmOptions acm;  ///< sampling options of that list
 };
 
 ModelDescription buildArmar3(const Armar3Params& params = {});
@@ -28,6 +33,9 @@ const LayoutPtr& armar3Layout();
 
 /// The Simox joint names in qpos order ("X_Platform", ..., "Hip Pitch", ..., "Wrist 2 R").
 const std::vector<std::string>& armar3SimoxJointNames();
+
+/// Simox joint name → MJCF joint name, for the 27 joints (for RobotProfile::apply).
+const std::map<std::string, std::string>& armar3JointAliases();
 
 /// '_' for every character outside [A-Za-z0-9_].
 std::string mjcfSafeName(const std::string& name);

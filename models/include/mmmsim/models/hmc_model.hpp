@@ -3,6 +3,7 @@
 // (BTtx, BTty, BTtz; slides, absolute position of the torso base) and rotation (BTx, BTz, BTy,
 // X'Z'Y'), shoulders LS/RS (x, z, y), elbows LEx/REx. Primitive shapes (cylinders, cones as
 // tapered capsules, spheres) sized from H with the MMM fractions; world-aligned zero pose.
+#include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
 
 namespace mmmsim::models {
@@ -10,6 +11,9 @@ namespace mmmsim::models {
 struct HmcParams {
   double height_m = 1.75;  ///< body height H [m]
   double mass_kg = 70.0;   ///< only used to give the bodies plausible inertia
+  /// Add the generated allowed-collision list (<contact><exclude>) to the model.
+  bool allowed_collisions = true;
+  AcmOptions acm;  ///< sampling options of that list
 };
 
 /// Bodies "torso", "head" (welded), "LS", "LE", "RS", "RE", "LHand", "RHand" (welded);

@@ -5,6 +5,8 @@
 // group 1 with contype = conaffinity = 0, collision geoms in group 0, sites in the group of their
 // SiteKind, contact excludes as <contact><exclude body1 body2/>. Numbers are written in their
 // shortest round-trip form, so the same description always gives identical bytes.
+// MuJoCo 2.2.2 rejects a joint range with lo = hi: such a locked joint (the KIT model's LSCx and
+// RSCx, 0..0) is written with the range widened by 1e-6 on each side.
 #include <filesystem>
 #include <string>
 

@@ -3,6 +3,7 @@
 // and mass. In the zero pose every joint frame is aligned with the world (x = subject's right,
 // y = forward, z = up). The root body sits at the world origin; RTtx/RTty/RTtz are the absolute
 // root (hip-centre) position, so the standing zero pose has RTtz = 0.530 H.
+#include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
 
 namespace mmmsim::models {
@@ -10,6 +11,9 @@ namespace mmmsim::models {
 struct MmmParams {
   double height_m = 1.75;  ///< body height H [m]
   double mass_kg = 70.0;   ///< total body mass [kg]
+  /// Add the generated allowed-collision list (<contact><exclude>) to the model.
+  bool allowed_collisions = true;
+  AcmOptions acm;  ///< sampling options of that list
 };
 
 /// Segment lengths of the KIT reference model as fractions of H (kinematics_facts §2.1).

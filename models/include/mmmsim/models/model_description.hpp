@@ -109,6 +109,9 @@ struct ModelSpec {
   std::vector<BodyDesc> bodies;
   std::vector<ContactExclude> excludes;
   double timestep_s = 0.002;
+  /// MuJoCo 2.2.2 <size nconmax njmax>: room for contacts and constraint rows (0 = MuJoCo's default).
+  int nconmax = 500;
+  int njmax = 2000;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
 };
 

@@ -63,8 +63,9 @@ class Data {
   mjData* operator->() { return data_.get(); }
   const Model& model() const { return model_; }
 
-  /// Sets qpos (size nq, MuJoCo units), zero qvel, runs mj_kinematics (+ mj_collision if asked).
+  /// Sets qpos (size nq, MuJoCo units), zeroes qvel and runs kinematics() (+ mj_collision if asked).
   void setQpos(const double* qpos, bool collide = false);
+  /// mj_kinematics, mj_comPos and mj_camlight: body, geom, site and camera poses for the current qpos.
   void kinematics();
 
  private:
