@@ -1,0 +1,299 @@
+// fitCapture: height, model, per-capture marker calibration, then the sequential per-frame fit.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "capture_markers.hpp"
+#include "frame_solver.hpp"
+#include "mmmsim/converters/markerfit/fit.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/core/joint_layout.hpp"
+#include "mmmsim/core/rotation.hpp"
+#include "mmmsim/models/mmm_model.hpp"
+#include "mmmsim/sim/qpos_map.hpp"
+#include "rigid_init.hpp"
+
+namespace mmmsim::markerfit {
+namespace {
+
+using detail::FrameSolver;
+using detail::MappedMarkers;
+using Clock = std::chrono::steady_clock;
+
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+/// Root joint qpos addresses: translation x, y, z and the X'Z'Y' hinges.
+struct RootAddresses {
+  int tx, ty, tz, rx, rz, ry;
+};
+
+RootAddresses rootAddresses(const sim::Model& model) {
+  auto adr = [&](const char* name) { return model->jnt_qposadr[model.requireJoint(name)]; };
+  return {adr("RTtx_joint"), adr("RTty_joint"), adr("RTtz_joint"), adr("RTx_joint"), adr("RTz_joint"), adr("RTy_joint")};
+}
+
+/// Per-marker distances [m] at q (visible markers only; others 0).
+void markerErrors(FrameSolver& solver, const Eigen::VectorXd& q, const Eigen::Matrix3Xd& targets, const std::vector<char>& visible,
+                  Eigen::VectorXd& err_m) {
+  solver.kinematics(q);
+  err_m.setZero(solver.markerCount());
+  for (int k = 0; k < solver.markerCount(); ++k)
+    if (visible[static_cast<size_t>(k)]) err_m[k] = (solver.sitePosition(k) - targets.col(k)).norm();
+}
+
+double rmsOf(const Eigen::VectorXd& err_m, const std::vector<char>& visible) {
+  double s = 0;
+  int n = 0;
+  for (int k = 0; k < err_m.size(); ++k)
+    if (visible[static_cast<size_t>(k)]) s += err_m[k] * err_m[k], ++n;
+  return n ? std::sqrt(s / n) : 0.0;
+}
+
+/// Sets the root of q (keeping the other joints) by a Kabsch fit of the init markers (all
+/// visible markers when fewer than 3 init markers are seen). Returns false when < 3 are seen.
+bool rigidInit(FrameSolver& solver, const MappedMarkers& mapped, const RootAddresses& root, const Eigen::Matrix3Xd& targets,
+               const std::vector<char>& visible, Eigen::VectorXd& q) {
+  Eigen::VectorXd q_local = q;
+  for (int a : {root.tx, root.ty, root.tz, root.rx, root.rz, root.ry}) q_local[a] = 0.0;
+  solver.kinematics(q_local);
+  std::vector<int> use;
+  for (int k = 0; k < solver.markerCount(); ++k)
+    if (visible[static_cast<size_t>(k)] && mapped.markers[static_cast<size_t>(k)].init) use.push_back(k);
+  if (use.size() < 3) {
+    use.clear();
+    for (int k = 0; k < solver.markerCount(); ++k)
+      if (visible[static_cast<size_t>(k)]) use.push_back(k);
+  }
+  if (use.size() < 3) return false;
+  Eigen::Matrix3Xd p_model(3, static_cast<long>(use.size())), p_meas(3, static_cast<long>(use.size()));
+  for (size_t i = 0; i < use.size(); ++i) {
+    p_model.col(static_cast<long>(i)) = solver.sitePosition(use[i]);
+    p_meas.col(static_cast<long>(i)) = targets.col(use[i]);
+  }
+  const detail::RigidTransform T = detail::kabsch(p_model, p_meas);
+  const Eigen::Vector3d angles = decomposeEuler(kXZY, T.R).solution[0];
+  q = q_local;
+  q[root.rx] = angles[0];
+  q[root.rz] = angles[1];
+  q[root.ry] = angles[2];
+  q[root.tx] = T.t[0];
+  q[root.ty] = T.t[1];
+  q[root.tz] = T.t[2];
+  return true;
+}
+
+/// Per-capture calibration: alternately fit the poses of the calibration frames and move each
+/// marker site (in its body frame) by the component-wise median of its residual.
+void calibrate(FrameSolver& solver, const c3d::Capture& capture, const MappedMarkers& mapped, const RootAddresses& root,
+               long i0, long i1, const FitOptions& opt, std::vector<Eigen::Vector3d>& offset_m) {
+  const int n = solver.markerCount();
+  const long frames = i1 - i0 + 1;
+  const int K = std::max(1, opt.calibration_frames);
+  const long step = std::max<long>(1, frames / (4L * K));
+  Eigen::Matrix3Xd targets;
+  std::vector<char> visible;
+  // Coarse sequential pass (warm start across `step` frames) to get poses of every candidate.
+  struct Cal {
+    long index;
+    Eigen::VectorXd q;
+  };
+  std::vector<Cal> coarse;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(solver.nq());
+  bool started = false;
+  for (long f = i0; f <= i1; f += step) {
+    const int seen = detail::framePositions(capture, mapped, f, targets, visible);
+    if (!started) {
+      if (!rigidInit(solver, mapped, root, targets, visible, q)) continue;
+      solver.solve(targets, visible, q, q, opt.first_frame_iterations);
+      started = true;
+    } else {
+      solver.solve(targets, visible, q, q, 2 * opt.max_iterations);
+    }
+    if (seen >= std::max(6, (n * 4) / 5)) coarse.push_back({f, q});
+  }
+  if (coarse.empty()) return;
+  std::vector<Cal> cal;
+  const size_t stride = std::max<size_t>(1, coarse.size() / static_cast<size_t>(K));
+  for (size_t i = 0; i < coarse.size(); i += stride) cal.push_back(coarse[i]);
+  const double max_offset = opt.max_offset_mm * 1e-3;
+  std::vector<std::vector<double>> comp(3);
+  for (int round = 0; round < opt.calibration_rounds; ++round) {
+    // Offset update from the current poses.
+    for (int k = 0; k < n; ++k) {
+      for (auto& c : comp) c.clear();
+      for (const Cal& c : cal) {
+        detail::framePositions(capture, mapped, c.index, targets, visible);
+        if (!visible[static_cast<size_t>(k)]) continue;
+        solver.kinematics(c.q);
+        const Eigen::Vector3d e_body = solver.siteBodyRotation(k).transpose() * (targets.col(k) - solver.sitePosition(k));
+        for (int a = 0; a < 3; ++a) comp[static_cast<size_t>(a)].push_back(e_body[a]);
+      }
+      if (comp[0].size() < 3) continue;
+      Eigen::Vector3d delta;
+      for (int a = 0; a < 3; ++a) {
+        auto& v = comp[static_cast<size_t>(a)];
+        std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
+        delta[a] = v[v.size() / 2];
+      }
+      Eigen::Vector3d total = offset_m[static_cast<size_t>(k)] + delta;
+      if (total.norm() > max_offset) total *= max_offset / total.norm();
+      solver.moveSite(k, total - offset_m[static_cast<size_t>(k)]);
+      offset_m[static_cast<size_t>(k)] = total;
+    }
+    // Pose refit with the moved sites.
+    for (Cal& c : cal) {
+      detail::framePositions(capture, mapped, c.index, targets, visible);
+      solver.solve(targets, visible, c.q, c.q, 2 * opt.max_iterations);
+    }
+  }
+}
+
+}  // namespace
+
+Stats statsOf(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  double sum = 0;
+  for (double x : v) sum += x;
+  s.mean = sum / static_cast<double>(v.size());
+  const size_t n = v.size();
+  s.median = n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  const size_t rank = static_cast<size_t>(std::ceil(0.95 * static_cast<double>(n)));
+  s.p95 = v[std::clamp<size_t>(rank, 1, n) - 1];
+  s.max = v.back();
+  return s;
+}
+
+FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const FitOptions& opt) {
+  if (capture.frameCount() <= 0 || capture.pointCount() == 0) throw InputError(capture.source, 0, 0, "the file holds no marker frames");
+  const long first = opt.first_frame < 0 ? capture.first_frame : opt.first_frame;
+  const long last = opt.last_frame < 0 ? capture.last_frame : opt.last_frame;
+  const auto i0 = capture.frameIndex(first), i1 = capture.frameIndex(last);
+  if (!i0 || !i1 || *i1 < *i0)
+    throw UsageError(fmt::format("frames {}:{} are not inside the file's frames {}..{}", first, last, capture.first_frame, capture.last_frame));
+
+  FitResult result;
+  const MappedMarkers mapped = detail::mapMarkers(capture, set);
+  result.unmapped_labels = mapped.unmapped;
+  const int n = static_cast<int>(mapped.markers.size());
+  if (n < 6)
+    throw InputError(capture.source, 0, 0,
+                     fmt::format("only {} of the {} markers of marker set '{}' are in the file", n, set.markers.size(), set.name));
+
+  result.height_m = opt.height_m;
+  if (result.height_m <= 0) {
+    result.height_m = estimateHeight(capture, set);
+    result.height_estimated = result.height_m > 0;
+    if (result.height_m <= 0) result.height_m = 1.75;
+  }
+  models::MmmParams params;
+  params.height_m = result.height_m;
+  params.allowed_collisions = false;
+  const sim::Model model = sim::Model::fromDescription(models::buildMmm(params));
+  std::vector<int> site_ids;
+  std::vector<double> weights;
+  for (const MarkerMapping& m : mapped.markers) {
+    const int sid = model.siteId(m.site);
+    if (sid < 0) throw std::invalid_argument("marker set '" + set.name + "': the MMM model has no site '" + m.site + "'");
+    site_ids.push_back(sid);
+    weights.push_back(m.weight);
+  }
+  FrameSolver solver(model, site_ids, weights, opt.prior_weight);
+  const RootAddresses root = rootAddresses(model);
+
+  std::vector<Eigen::Vector3d> offset_m(static_cast<size_t>(n), Eigen::Vector3d::Zero());
+  const auto t_cal = Clock::now();
+  if (opt.calibrate) {
+    calibrate(solver, capture, mapped, root, *i0, *i1, opt, offset_m);
+    result.calibrated = true;
+  }
+  result.calibration_seconds = seconds(t_cal, Clock::now());
+
+  // Final pass.
+  const long frames = *i1 - *i0 + 1;
+  const sim::QposMap qmap(mmmLayout(), model);
+  result.motion = Motion(mmmLayout(), static_cast<int>(frames));
+  result.frames.resize(static_cast<size_t>(frames));
+  Eigen::Matrix3Xd targets(3, n);
+  std::vector<char> visible(static_cast<size_t>(n), 0);
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(solver.nq()), q_try(solver.nq()), err_m(n), err_try(n);
+  Eigen::VectorXd layout_vec(mmmLayout()->dof());
+  std::vector<double> err_sum(static_cast<size_t>(n), 0.0);
+  std::vector<int> err_count(static_cast<size_t>(n), 0);
+  bool started = false;
+  const auto t_fit = Clock::now();
+  for (long f = *i0; f <= *i1; ++f) {
+    const long row = f - *i0;
+    FrameFit& ff = result.frames[static_cast<size_t>(row)];
+    ff.frame_number = capture.first_frame + f;
+    ff.time_ms = static_cast<double>(f - *i0) * 1000.0 / (capture.rate_hz > 0 ? capture.rate_hz : 1.0);
+    ff.visible = detail::framePositions(capture, mapped, f, targets, visible);
+    FrameSolver::Result sr;
+    if (!started) {
+      if (rigidInit(solver, mapped, root, targets, visible, q)) {
+        sr = solver.solve(targets, visible, q, q, opt.first_frame_iterations);
+        started = true;
+      }
+    } else {
+      const Eigen::VectorXd q_prev = q;
+      sr = solver.solve(targets, visible, q_prev, q, opt.max_iterations);
+      markerErrors(solver, q, targets, visible, err_m);
+      // Lost track (e.g. a long gap): re-initialise the root rigidly and keep the better fit.
+      if (rmsOf(err_m, visible) > 0.05) {
+        q_try = q_prev;
+        if (rigidInit(solver, mapped, root, targets, visible, q_try)) {
+          const FrameSolver::Result s2 = solver.solve(targets, visible, q_try, q_try, opt.first_frame_iterations);
+          markerErrors(solver, q_try, targets, visible, err_try);
+          if (rmsOf(err_try, visible) < rmsOf(err_m, visible)) q = q_try, sr = s2;
+        }
+      }
+    }
+    ff.iterations = sr.iterations;
+    ff.converged = sr.converged;
+    markerErrors(solver, q, targets, visible, err_m);
+    ff.rms_mm = rmsOf(err_m, visible) * 1e3;
+    ff.max_mm = ff.visible ? err_m.maxCoeff() * 1e3 : 0.0;
+    std::array<int, 3> worst{-1, -1, -1};
+    for (int k = 0; k < n; ++k) {
+      if (!visible[static_cast<size_t>(k)]) continue;
+      err_sum[static_cast<size_t>(k)] += err_m[k] * 1e3;
+      ++err_count[static_cast<size_t>(k)];
+      for (int w = 0; w < 3; ++w) {
+        if (worst[static_cast<size_t>(w)] < 0 || err_m[k] > err_m[worst[static_cast<size_t>(w)]]) {
+          for (int s = 2; s > w; --s) worst[static_cast<size_t>(s)] = worst[static_cast<size_t>(s - 1)];
+          worst[static_cast<size_t>(w)] = k;
+          break;
+        }
+      }
+    }
+    ff.worst.clear();
+    for (int w : worst)
+      if (w >= 0) ff.worst.push_back({mapped.markers[static_cast<size_t>(w)].label, err_m[w] * 1e3});
+    qmap.fromQpos(q.data(), layout_vec.data());
+    result.motion.frames.row(row) = layout_vec.transpose();
+    result.motion.timestamps_ms[static_cast<size_t>(row)] = ff.time_ms;
+    if (opt.progress) opt.progress(row + 1, frames);
+  }
+  result.fit_seconds = seconds(t_fit, Clock::now());
+
+  std::vector<double> rms, mx;
+  for (const FrameFit& ff : result.frames)
+    if (ff.visible > 0) rms.push_back(ff.rms_mm), mx.push_back(ff.max_mm);
+  result.rms_mm = statsOf(rms);
+  result.max_mm = statsOf(mx);
+  for (int k = 0; k < n; ++k) {
+    MarkerSummary s;
+    s.label = mapped.markers[static_cast<size_t>(k)].label;
+    s.site = mapped.markers[static_cast<size_t>(k)].site;
+    s.calibration_offset_mm = offset_m[static_cast<size_t>(k)] * 1e3;
+    s.seen_frames = err_count[static_cast<size_t>(k)];
+    s.mean_error_mm = s.seen_frames ? err_sum[static_cast<size_t>(k)] / s.seen_frames : 0.0;
+    result.markers.push_back(s);
+  }
+  return result;
+}
+
+}  // namespace mmmsim::markerfit
