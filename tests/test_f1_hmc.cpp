@@ -98,7 +98,7 @@ TEST(F1Hmc, ProjectionFollowsAContinuousMotionThroughSeveralTurns) {
     auto row = hmc.frames.row(f);
     row[0] = 1000 * t;
     row[3] = 0.3 * std::sin(7 * t);
-    row[4] = 6 * M_PI * t - M_PI;
+    row[4] = 6 * M_PI * t - 0.9 * M_PI;  // (a start at exactly ±π would be ambiguous)
     row[5] = 0.2 * std::cos(5 * t);
     row[6] = -60 * kDeg + 240 * kDeg * t;  // LS x beyond 180°
     row[7] = 50 * kDeg * std::sin(9 * t);

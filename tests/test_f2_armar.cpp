@@ -115,6 +115,8 @@ TEST(F2Armar, CorrespondenceIsTheDocumentedOne) {
   EXPECT_EQ(c.headTilt().sign, 1.0);
   EXPECT_TRUE(c.segment("torso").R_link_segment.isIdentity(1e-12));
   EXPECT_EQ(c.segments().size(), 9u);
+  ASSERT_EQ(c.undrivenJoints().size(), 3u);  // the eyes
+  EXPECT_EQ(models::armar3Layout()->componentName(c.undrivenJoints()[0]), "Cameras");
   // The upper arm hangs 15° out at ARMAR's zero: MMM upper arm there = 15° abduction.
   const auto pa = fixture().armarPoses(Eigen::Matrix<double, kArmarDof, 1>::Zero().eval().data());
   const auto& ua = c.segment("upperarm_l");

@@ -224,6 +224,20 @@ ArmarCorrespondence::ArmarCorrespondence(const models::ModelDescription& d) {
     }
   }
 
+  // Every joint is driven by exactly one rule, except the eyes.
+  std::vector<int> driven(static_cast<size_t>(d.dof()), 0);
+  auto drive = [&](int q) { ++driven[static_cast<size_t>(q)]; };
+  for (int q : {platform_x_, platform_y_, platform_yaw_, head_tilt_.armar_index}) drive(q);
+  for (const ArmarGroup* g : {&hip_, &neck_, &shoulder_[0], &shoulder_[1]})
+    for (int q : g->armar_index) drive(q);
+  for (int side = 0; side < 2; ++side)
+    for (const auto* maps : {&elbow_[side], &wrist_[side]})
+      for (const AngleMap& m : *maps) drive(m.armar_index);
+  for (int q = 0; q < d.dof(); ++q) {
+    if (driven[static_cast<size_t>(q)] > 1) fail("joint " + layout.componentName(q) + " is driven twice");
+    if (driven[static_cast<size_t>(q)] == 0) undriven_.push_back(q);
+  }
+
   for (ArmarGroup* g : {&hip_, &neck_, &shoulder_[0], &shoulder_[1]})
     for (int k = 0; k < 3; ++k) g->ranges[static_cast<size_t>(k)] = ranges_[static_cast<size_t>(g->armar_index[static_cast<size_t>(k)])];
 }

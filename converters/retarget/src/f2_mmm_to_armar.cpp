@@ -32,7 +32,8 @@ void solveGroup(const ArmarGroup& g, const Matrix3d& target, double* armar, cons
 
 // One MMM angle → one ARMAR joint through an affine map, in the joint's range if possible.
 void mapAngle(const AngleMap& m, const std::vector<AngleRange>& ranges, const double* mmm, double* armar, const double* previous) {
-  const double q = wrapAngle(m.toArmar(mmm[m.mmm_index]));
+  double q = m.toArmar(mmm[m.mmm_index]);
+  if (q > M_PI || q < -M_PI) q = wrapAngle(q);  // std::remainder only when needed
   armar[m.armar_index] = bestRepresentative(q, ranges[static_cast<size_t>(m.armar_index)], previous ? previous[m.armar_index] : 0.0);
 }
 
@@ -47,12 +48,12 @@ void MmmToArmar::convert(const double* mmm, double* armar, F2Flags& flags, const
   const ArmarCorrespondence& c = *c_;
   const detail::MmmOffsets& o = detail::mmmOffsets();
   flags = F2Flags{};
-  for (int i = 0; i < kArmarDof; ++i) armar[i] = 0.0;
+  for (int q : c.undrivenJoints()) armar[q] = 0.0;  // the eyes (case 2); every other joint is written below
 
   // Platform yaw: the twist of R_root about world z, ψ = atan2(R10 − R01, R00 + R11).
   const Matrix3d R_world_root = composeXZY(mmm + o.rt);
   const double ys = R_world_root(1, 0) - R_world_root(0, 1), yc = R_world_root(0, 0) + R_world_root(1, 1);
-  const double yh = std::hypot(ys, yc);
+  const double yh = std::sqrt(ys * ys + yc * yc);
   double yaw, cos_yaw, sin_yaw;
   if (yh < kHeadingUndefined) {
     flags.heading_undefined = true;

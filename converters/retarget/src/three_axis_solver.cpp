@@ -26,9 +26,8 @@ Eigen::Vector3d unitAxis(const Eigen::Vector3d& a, const char* which) {
 struct Angle {
   double q, c, s;
 };
-Angle rotationAngle(const Eigen::Vector3d& axis, const Eigen::Vector3d& from_perp, const Eigen::Vector3d& to_perp) {
-  const double s = axis.dot(from_perp.cross(to_perp)), c = from_perp.dot(to_perp);
-  const double h = std::hypot(s, c);
+Angle fromSinCos(double s, double c) {
+  const double h = std::sqrt(s * s + c * c);  // no overflow risk for unit-scale vectors; hypot is 3× slower
   if (!(h > 0)) return {0.0, 1.0, 0.0};
   return {std::atan2(s, c), c / h, s / h};
 }
@@ -51,7 +50,8 @@ double angleAboutAxis(const Eigen::Vector3d& k, const Eigen::Matrix3d& N) {
   const Eigen::Vector3d vee(N(2, 1) - N(1, 2), N(0, 2) - N(2, 0), N(1, 0) - N(0, 1));
   const double s2 = k.dot(vee);
   const double c2 = N.trace() - k.dot(N * k);
-  return wrapAngle(std::atan2(s2, c2));
+  const double q = std::atan2(s2, c2);  // in [−π, π]
+  return q == -M_PI ? M_PI : q;
 }
 
 ThreeAxisChain::ThreeAxisChain(const Eigen::Matrix3d& before, const Eigen::Vector3d& axis1, const Eigen::Matrix3d& between12,
@@ -72,6 +72,14 @@ ThreeAxisChain::ThreeAxisChain(const Eigen::Matrix3d& before, const Eigen::Vecto
   n_ = n.normalized();
   d12_ = v_[0].dot(v_[1]);
   s12_ = 1.0 - d12_ * d12_;
+  // Constants of the q2 and q1 subproblems (see solve).
+  const Eigen::Vector3d u = v_[0] - d12_ * v_[1];
+  w_ = v_[1] - d12_ * v_[0];
+  const Eigen::Vector3d p_perp2 = perpendicularPart(v_[1], v_[2]);
+  k_ = {v_[1].dot(p_perp2.cross(u)), v_[1].dot(p_perp2.cross(n_)), p_perp2.dot(u), p_perp2.dot(n_)};
+  two_phi_u_ = 2.0 * std::atan2(k_[0], k_[2]);
+  mirror_c2_ = std::cos(two_phi_u_);
+  mirror_s2_ = std::sin(two_phi_u_);
 }
 
 ThreeAxisChain::ThreeAxisChain()
@@ -115,16 +123,30 @@ ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const 
   const double g = std::sqrt(g2);
   out.singular = std::sqrt(perp1) < kSingular;
 
+  // q2 (about v2, from v3 to c): c's part ⊥ v2 is a·u ± g·n with u = v1 − d·v2; in the plane ⊥ v2,
+  // written in the basis (p⊥, v2 × p⊥), it is a·U ± g·N (constants k_), so the two branches are
+  // mirror images about U: q2⁻ = 2·φ_U − q2⁺.
+  const double s2p = a * k_[0] + g * k_[1], c2p = a * k_[2] + g * k_[3];
+  Angle q2[2];
+  q2[0] = fromSinCos(s2p, c2p);
+  {
+    // Mirror (c, s) about the direction (cos φ_U, sin φ_U): angle 2φ_U − q.
+    const double c = mirror_c2_ * q2[0].c + mirror_s2_ * q2[0].s, sn = mirror_s2_ * q2[0].c - mirror_c2_ * q2[0].s;
+    double q = two_phi_u_ - q2[0].q;
+    if (q > M_PI) q -= 2 * M_PI;
+    if (q <= -M_PI) q += 2 * M_PI;
+    q2[1] = {q, c, sn};
+  }
+  // q1 (about v1, from c to q): c's part ⊥ v1 is b·w ± g·n with w = v2 − d·v1.
+  const Eigen::Vector3d q_perp1 = perpendicularPart(v1, q);
+  const double e1 = v1.dot(w_.cross(q_perp1)), e2 = v1.dot(n_.cross(q_perp1));
+  const double e3 = w_.dot(q_perp1), e4 = n_.dot(q_perp1);
   for (int branch = 0; branch < 2; ++branch) {
     const double gb = branch == 0 ? g : -g;
-    // Parts of c perpendicular to v2 and to v1, written without cancellation.
-    const Eigen::Vector3d c_perp2 = a * (v1 - d12_ * v2) + gb * n_;
-    const Eigen::Vector3d c_perp1 = b * (v2 - d12_ * v1) + gb * n_;
-    const Angle q2 = rotationAngle(v2, perpendicularPart(v2, p), c_perp2);
-    const Angle q1 = out.singular ? Angle{0.0, 1.0, 0.0} : rotationAngle(v1, c_perp1, perpendicularPart(v1, q));
-    const Eigen::Matrix3d R12 = detail::rodrigues(v1, q1.c, q1.s) * detail::rodrigues(v2, q2.c, q2.s);
+    const Angle q1 = out.singular ? Angle{0.0, 1.0, 0.0} : fromSinCos(b * e1 + gb * e2, b * e3 + gb * e4);
+    const Eigen::Matrix3d R12 = detail::rodrigues(v1, q1.c, q1.s) * detail::rodrigues(v2, q2[branch].c, q2[branch].s);
     const double q3 = angleAboutAxis(v3, R12.transpose() * M);
-    out.q[branch] = Eigen::Vector3d(q1.q, q2.q, q3);  // atan2 is already in [−π, π]
+    out.q[branch] = Eigen::Vector3d(q1.q, q2[branch].q, q3);  // atan2 is already in [−π, π]
     for (int k = 0; k < 2; ++k)
       if (out.q[branch][k] == -M_PI) out.q[branch][k] = M_PI;
   }

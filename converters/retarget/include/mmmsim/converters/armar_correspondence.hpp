@@ -84,6 +84,9 @@ class ArmarCorrespondence {
   AngleRange platformYawRange() const { return ranges_[platform_yaw_]; }
   const Eigen::Vector2d& hipOffsetXY_mm() const { return hip_offset_xy_mm_; }
 
+  /// ARMAR joints f2 does not drive (the eyes: Cameras, Eye_Left, Eye_Right); f2 sets them to 0.
+  const std::vector<int>& undrivenJoints() const { return undriven_; }
+
   /// Ranges of all ARMAR joints in armar3Layout() order (slides: unlimited here).
   const std::vector<AngleRange>& ranges() const { return ranges_; }
   int dof() const { return static_cast<int>(ranges_.size()); }
@@ -99,6 +102,7 @@ class ArmarCorrespondence {
   int platform_x_ = -1, platform_y_ = -1, platform_yaw_ = -1;
   Eigen::Vector2d hip_offset_xy_mm_ = Eigen::Vector2d::Zero();
   std::vector<AngleRange> ranges_;
+  std::vector<int> undriven_;
 };
 
 }  // namespace mmmsim::converters

@@ -25,11 +25,18 @@ inline double rangeViolation(double q, const AngleRange& r) {
   return q < r.lo ? r.lo - q : q - r.hi;
 }
 
-/// Of q + 2πm (m = −2…2), the one inside r if any (the one nearest `reference` if several), else
-/// the least violating one.
+/// Of q + 2πm, the one inside r if any (the one nearest `reference` if several), else the least
+/// violating one (then the nearest). Candidates: m = −1, 0, 1 (with q in [−π, π] this covers any
+/// range within [−3π, 3π]) and the three around `reference` (unbounded unwrapping).
 inline double bestRepresentative(double q, const AngleRange& r, double reference) {
+  if (r.contains(q) && std::abs(q - reference) <= M_PI) return q;  // fast path: no other candidate can win
   double best = q, best_violation = std::numeric_limits<double>::infinity(), best_distance = best_violation;
-  for (int m = -2; m <= 2; ++m) {
+  // With |reference| < 2π the three around it are among m = −2…2; usually −1…1 suffice.
+  const bool far = std::abs(reference) >= 2.0 * M_PI || std::abs(q) > M_PI;
+  const double m0 = far ? std::nearbyint((reference - q) / (2.0 * M_PI)) : 0.0;
+  const double ms[6] = {-1, 0, 1, m0 - 1, m0, m0 + 1};
+  for (int k = 0; k < (far ? 6 : 3); ++k) {
+    const double m = ms[k];
     const double c = q + 2.0 * M_PI * m;
     const double v = rangeViolation(c, r), d = std::abs(c - reference);
     if (v < best_violation || (v == best_violation && d < best_distance)) {

@@ -66,6 +66,9 @@ class ThreeAxisChain {
   Eigen::Vector3d v_[3];
   Eigen::Vector3d n_;  // v1 × v2, normalised
   double d12_ = 0, s12_ = 1;  // v1·v2 and 1 − (v1·v2)²
+  Eigen::Vector3d w_;         // v2 − (v1·v2)·v1
+  std::array<double, 4> k_{};  // q2 subproblem in the plane ⊥ v2 (see solve)
+  double two_phi_u_ = 0, mirror_c2_ = 1, mirror_s2_ = 0;
 };
 
 /// Rotation by `angle_rad` about the unit axis `axis` (Rodrigues).
