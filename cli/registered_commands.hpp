@@ -7,5 +7,7 @@ inline void registerAll(CLI::App& app) {
   registerInfo(app);
   registerModels(app);
   registerMarkers(app);
+  registerFit(app);
+  registerRender(app);
 }
 }  // namespace mmmsim::cli

@@ -21,18 +21,31 @@ bool nearBody(const mjModel* m, int point_body, int body) {
   return body > 0 && m->body_parentid[body] == point_body;
 }
 
+/// Surfaces closer than this to a camera belong to the head the camera sits in (ARMAR-III's eye
+/// cameras are inside its head's collision box; the renderer culls those back faces).
+constexpr double kOwnHeadRadius_m = 0.15;
+
 bool sees(const StereoScene& scene, const PinholeCamera& cam, const mjData* d, const Eigen::Vector3d& p_world,
           int point_body, const Eigen::Vector2d& uv) {
   if (!std::isfinite(uv.x()) || !cam.inImage(uv)) return false;
   const mjModel* m = scene.model.get();
   const Eigen::Vector3d ray = p_world - cam.p_world_cam_m;  // |ray| = distance to the point
+  const double distance = ray.norm();
   mjtByte groups[mjNGROUP] = {0};
   for (int g : kSceneGroups) groups[g] = 1;
-  int geom = -1;
-  const mjtNum t = castRay(m, d, cam.p_world_cam_m.data(), ray.data(), groups, 1, -1, &geom);
-  if (t < 0 || geom < 0) return true;
-  if (t >= 1.0) return true;  // first surface beyond the point
-  return nearBody(m, point_body, m->geom_bodyid[geom]);
+  double travelled = 0;  // in units of |ray|
+  for (int hop = 0; hop < 8; ++hop) {
+    const Eigen::Vector3d from = cam.p_world_cam_m + travelled * ray;
+    int geom = -1;
+    const mjtNum t = castRay(m, d, from.data(), ray.data(), groups, 1, -1, &geom);
+    if (t < 0 || geom < 0 || travelled + t >= 1.0) return true;  // nothing before the point
+    if ((travelled + t) * distance < kOwnHeadRadius_m) {
+      travelled += t + 1e-6;  // skip the camera's own head and look further
+      continue;
+    }
+    return nearBody(m, point_body, m->geom_bodyid[geom]);
+  }
+  return false;
 }
 
 void appendNumber(std::string& s, double v) {

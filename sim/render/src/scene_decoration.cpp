@@ -125,7 +125,7 @@ std::string decorateMjcf(const std::string& mjcf, const SceneDecoration& deco) {
     // The plane's local z is its normal; keep its local x horizontal where possible.
     const Eigen::Quaterniond q = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), p.normal.normalized());
     e->SetAttribute("quat", vec(Eigen::Vector4d(q.w(), q.x(), q.y(), q.z())).c_str());
-    e->SetAttribute("size", (num(p.half_x) + " " + num(p.half_y) + " 0.05").c_str());
+    e->SetAttribute("size", (num(p.half_x) + " " + num(p.half_y) + " " + num(p.grid_spacing_m)).c_str());
     e->SetAttribute("contype", 0);
     e->SetAttribute("conaffinity", 0);
     e->SetAttribute("group", p.group);

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "mmmsim/converters/f1_hmc.hpp"
+#include "mmmsim/render/async_png_writer.hpp"
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
@@ -19,13 +20,6 @@ namespace mmmsim::render {
 namespace {
 
 namespace fs = std::filesystem;
-
-void writePng(const fs::path& path, const cv::Mat& image, std::vector<unsigned char>& buffer) {
-  // Compression 1: about 3× faster than OpenCV's default 3 for ~10 % larger files.
-  if (!cv::imencode(".png", image, buffer, {cv::IMWRITE_PNG_COMPRESSION, 1}))
-    throw std::runtime_error("cannot encode " + path.string());
-  writeFileAtomically(path, std::string(buffer.begin(), buffer.end()));
-}
 
 /// z-depth (m) → 16-bit millimetres, 0 = no surface, saturating at 65.535 m.
 void depthToMillimetres(const cv::Mat& depth_m, cv::Mat& out) { depth_m.convertTo(out, CV_16U, 1000.0); }
@@ -125,7 +119,7 @@ SequenceSummary renderSequence(const StereoScenario& s, const SequenceOptions& o
   std::string csv = groundTruthCsvHeader();
   RenderedImages images;
   cv::Mat noise_scratch, u16;
-  std::vector<unsigned char> png;
+  AsyncPngWriter png;
   ProgressBar progress("render " + scenario.name, frames, frames >= 10 ? o.progress : ProgressBar::Mode::Never);
   const int cameras[2] = {scene.left_camera, scene.right_camera};
   const char* sides[2] = {"left", "right"};
@@ -136,18 +130,19 @@ SequenceSummary renderSequence(const StereoScenario& s, const SequenceOptions& o
       const std::string index = fmt::format("{:06d}", f);
       if (o.depth) {
         depthToMillimetres(images.depth_m, u16);
-        writePng(out / "depth" / (std::string(sides[c]) + "_" + index + ".png"), u16, png);
+        png.write(out / "depth" / (std::string(sides[c]) + "_" + index + ".png"), u16);
       }
       if (o.segmentation) {
         geomIdsToLabels(images.geom_id, u16);
-        writePng(out / "segmentation" / (std::string(sides[c]) + "_" + index + ".png"), u16, png);
+        png.write(out / "segmentation" / (std::string(sides[c]) + "_" + index + ".png"), u16);
       }
       addGaussianNoise(images.bgr, scenario.scene.noise_sigma, o.seed, 2 * static_cast<std::uint64_t>(f) + c, noise_scratch);
-      writePng(out / sides[c] / (index + ".png"), images.bgr, png);
+      png.write(out / sides[c] / (index + ".png"), images.bgr);
     }
     csv += groundTruthCsvRows(f, motion.timestamps_ms[static_cast<size_t>(f)], computeGroundTruth(scene, calibration, d));
     progress.update(f + 1);
   }
+  png.flush();
   writeFileAtomically(out / "groundtruth" / "points.csv", csv);
   writeFileAtomically(out / "sequence.json", sequenceJson(scenario, scene, o, frames, hmc_written));
   progress.finish();

@@ -28,8 +28,34 @@ constexpr const char* kRightCameraArmar = "EyeRightCamera";
 
 Vector4d opaque(const Vector3d& rgb) { return {rgb.x(), rgb.y(), rgb.z(), 1.0}; }
 
-/// Colours the MMM's capsules by the body they belong to (skin, shirt, trousers, shoes).
-void dressHuman(std::vector<models::BodyDesc>& bodies, const Appearance& a) {
+models::GeomDesc visualSphere(const std::string& name, const Vector3d& pos, double r, const Vector4d& rgba) {
+  models::GeomDesc g;
+  g.name = name;
+  g.type = models::GeomType::Sphere;
+  g.role = models::GeomRole::Visual;
+  g.size = Vector3d(r, 0, 0);
+  g.pos = pos;
+  g.rgba = rgba;
+  return g;
+}
+
+models::GeomDesc visualCapsule(const std::string& name, const Vector3d& from, const Vector3d& to, double r,
+                               const Vector4d& rgba) {
+  models::GeomDesc g;
+  g.name = name;
+  g.type = models::GeomType::Capsule;
+  g.role = models::GeomRole::Visual;
+  g.size = Vector3d(r, 0, 0);
+  g.fromto = std::array<Vector3d, 2>{from, to};
+  g.rgba = rgba;
+  return g;
+}
+
+/// Colours the MMM's capsules by the body they belong to (skin, shirt, trousers, shoes) and adds
+/// visual-only flesh (group 1, never colliding) where the collision capsules leave gaps: spheres
+/// at shoulders, elbows, wrists, hips, knees and ankles, the hand up to the wrist and rounder
+/// torso and pelvis volumes. Sizes are fractions of the body height H.
+void dressHuman(std::vector<models::BodyDesc>& bodies, const Appearance& a, double H) {
   const std::set<std::string> skin = a.short_sleeves ? std::set<std::string>{"BUN", "BLN", "LW", "RW", "LE", "RE"}
                                                      : std::set<std::string>{"BUN", "BLN", "LW", "RW"};
   const std::set<std::string> shirt = {"BP", "BT", "LSC", "RSC", "LS", "RS", "LE", "RE"};
@@ -43,6 +69,28 @@ void dressHuman(std::vector<models::BodyDesc>& bodies, const Appearance& a) {
     else if (shoes.count(b.name)) rgba = opaque(a.shoes_rgb);
     else continue;
     for (models::GeomDesc& g : b.geoms) g.rgba = rgba;
+    const std::string& n = b.name;
+    if (n == "LS" || n == "RS") b.geoms.push_back(visualSphere(n + "_flesh", Vector3d::Zero(), 0.026 * H, rgba));
+    if (n == "LE" || n == "RE") b.geoms.push_back(visualSphere(n + "_flesh", Vector3d::Zero(), 0.020 * H, rgba));
+    if (n == "LW" || n == "RW") {
+      b.geoms.push_back(visualSphere(n + "_flesh", Vector3d::Zero(), 0.016 * H, rgba));
+      b.geoms.push_back(visualCapsule(n + "_palm", Vector3d(0, 0.004, -0.005) * H, Vector3d(0, 0.004, -0.035) * H, 0.017 * H, rgba));
+    }
+    if (n == "LH" || n == "RH") b.geoms.push_back(visualSphere(n + "_flesh", Vector3d(0, 0, -0.02) * H, 0.040 * H, rgba));
+    if (n == "LK" || n == "RK") b.geoms.push_back(visualSphere(n + "_flesh", Vector3d::Zero(), 0.031 * H, rgba));
+    if (n == "LA" || n == "RA") b.geoms.push_back(visualSphere(n + "_flesh", Vector3d::Zero(), 0.022 * H, rgba));
+    if (n == "BT") {
+      models::GeomDesc torso = visualSphere("torso_flesh", Vector3d(0, 0, 0.105) * H, 0, rgba);
+      torso.type = models::GeomType::Ellipsoid;
+      torso.size = Vector3d(0.090, 0.060, 0.105) * H;
+      b.geoms.push_back(torso);
+    }
+    if (n == "root") {
+      models::GeomDesc pelvis = visualSphere("pelvis_flesh", Vector3d(0, 0, 0.030) * H, 0, rgba);
+      pelvis.type = models::GeomType::Ellipsoid;
+      pelvis.size = Vector3d(0.095, 0.062, 0.065) * H;
+      b.geoms.push_back(pelvis);
+    }
   }
 }
 
@@ -136,7 +184,7 @@ SceneDecoration decoration(const StereoScenario& s) {
     mat.texuniform = true;
     mat.texrepeat_u = mat.texrepeat_v = a.shirt_texture == "checker" ? 12 : 6;
     d.materials.push_back(mat);
-    for (const char* g : {"abdomen_col", "thorax_low_col", "thorax_high_col"}) d.geom_materials.emplace_back(g, "shirt_mat");
+    for (const char* g : {"abdomen_col", "thorax_low_col", "thorax_high_col", "torso_flesh"}) d.geom_materials.emplace_back(g, "shirt_mat");
   }
   return d;
 }
@@ -146,14 +194,18 @@ SceneDecoration decoration(const StereoScenario& s) {
 const char* gtPointName(int point) { return kPointNames[point]; }
 
 StereoScene buildStereoScene(const StereoScenario& s, const StereoSceneOptions& options) {
-  const models::ModelDescription mmm = models::buildMmm({s.subject.height_m, s.subject.mass_kg});
+  models::MmmParams mmm_params;
+  mmm_params.height_m = s.subject.height_m;
+  mmm_params.mass_kg = s.subject.mass_kg;
+  mmm_params.allowed_collisions = false;  // rendering computes no contacts
+  const models::ModelDescription mmm = models::buildMmm(mmm_params);
   models::ModelSpec spec;
   spec.name = "stereo_" + s.name;
   spec.comment = "Stereo scene of scenario '" + s.name + "' (mmmsim render): the MMM human and " +
                  (s.cameras.rig == CameraSetup::Rig::Armar3 ? "ARMAR-III's eye cameras" : "a free stereo rig") + ".";
   append(spec, mmm);
   const int human_bodies = static_cast<int>(spec.bodies.size());
-  dressHuman(spec.bodies, s.subject.appearance);
+  dressHuman(spec.bodies, s.subject.appearance, s.subject.height_m);
 
   // The head point (a site in the skull body, as in the HMC model).
   for (models::BodyDesc& b : spec.bodies)
@@ -196,6 +248,7 @@ StereoScene buildStereoScene(const StereoScenario& s, const StereoSceneOptions& 
     params.fovy_deg = s.cameras.fovy_deg;
     params.image_width_px = s.cameras.width;
     params.image_height_px = s.cameras.height;
+    params.allowed_collisions = false;  // rendering computes no contacts; sampling takes seconds
     const size_t first_robot = spec.bodies.size();
     append(spec, models::buildArmar3(params));
     const double yaw = s.cameras.robot_yaw_deg * std::numbers::pi / 180.0;

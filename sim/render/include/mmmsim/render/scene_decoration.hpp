@@ -33,6 +33,9 @@ struct PlaneSpec {
   Eigen::Vector3d pos = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  ///< world direction of the visible side
   double half_x = 5, half_y = 5;                      ///< extent (m)
+  /// MuJoCo's size[2]: rendering grid spacing. Every grid cell is drawn as its own quads, so a
+  /// fine grid is expensive on software GL (0.05 m on an 16 m floor: ~35 ms per 640×480 frame).
+  double grid_spacing_m = 4.0;
   std::string material;
   Eigen::Vector4d rgba{1, 1, 1, 1};
   int group = 2;                                       ///< never collides (contype 0)
