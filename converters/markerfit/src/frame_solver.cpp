@@ -99,7 +99,7 @@ FrameSolver::FrameSolver(const sim::Model& model, std::vector<int> site_ids, std
   std::vector<double> sqrt_w;
   for (double w : weights) sqrt_w.push_back(std::sqrt(w));
   impl_ = std::make_unique<Impl>();
-  impl_->cost = std::make_unique<Cost>(model_, data_, site_ids_, sqrt_w, std::sqrt(prior_weight));
+  impl_->cost = std::make_unique<Cost>(model_, data_, site_ids_, sqrt_w, prior_weight);
   impl_->params = Eigen::VectorXd::Zero(nq_);
   impl_->problem.AddResidualBlock(impl_->cost.get(), nullptr, impl_->params.data());
   for (int i = 0; i < nq_; ++i) {

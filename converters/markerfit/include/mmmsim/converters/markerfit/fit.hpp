@@ -26,8 +26,8 @@ struct FitOptions {
   double max_offset_mm = 120.0;  ///< a calibrated site moves at most this far from the nominal
   int max_iterations = 25;       ///< Levenberg–Marquardt iterations per frame (warm start)
   int first_frame_iterations = 200;  ///< iterations for the first frame (rigid initialisation)
-  /// Weight of the prior residual (q − q_previous frame) per DoF, in metres per radian (rotations)
-  /// and metres per metre (root translation): it resolves DoF the markers do not determine
+  /// Scale of the prior residual λ·(q − q_previous frame) per DoF, in metres of marker residual per
+  /// radian (rotations) and per metre (root translation): it resolves DoF the markers do not determine
   /// (e.g. sternoclavicular vs shoulder) without noticeably moving the marker fit.
   double prior_weight = 0.004;
   /// Called after each fitted frame of the final pass with (frames done, frames total).

@@ -1,0 +1,97 @@
+// mmmsim fit FILE.c3d --markerset NAME|PATH [--height H] --out motion.txt [--report fit.json]
+// [--frames A:B] [--no-calibrate] [--quiet]: fits the MMM model to the markers of a C3D file.
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "command.hpp"
+#include "mmmsim/converters/c3d.hpp"
+#include "mmmsim/converters/markerfit/fit.hpp"
+#include "mmmsim/core/atomic_file.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/core/motion_text.hpp"
+
+namespace mmmsim::cli {
+namespace {
+/// "A:B" (C3D frame numbers, inclusive; either side may be empty).
+std::pair<long, long> parseFrames(const std::string& text) {
+  const auto colon = text.find(':');
+  if (colon == std::string::npos) throw UsageError("--frames expects A:B (C3D frame numbers), got '" + text + "'");
+  auto num = [&](const std::string& s) -> long {
+    if (s.empty()) return -1;
+    std::size_t used = 0;
+    long v = 0;
+    try {
+      v = std::stol(s, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != s.size() || v < 0) throw UsageError("--frames expects A:B with non-negative integers, got '" + text + "'");
+    return v;
+  };
+  return {num(text.substr(0, colon)), num(text.substr(colon + 1))};
+}
+}  // namespace
+
+void registerFit(CLI::App& app) {
+  struct Options {
+    std::string file, markerset, out, report, frames;
+    double height_m = 0.0;
+    bool no_calibrate = false, quiet = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("fit", "Fit the MMM model to the markers of a C3D file (markers -> MMM motion)");
+  sub->add_option("FILE", opt->file, "C3D file")->required();
+  sub->add_option("--markerset", opt->markerset, "built-in marker set (cmu, kit) or a mapping file")->required();
+  sub->add_option("--height", opt->height_m, "body height in metres (default: estimated from the markers)");
+  sub->add_option("--out", opt->out, "MMM motion in the seed text format")->required();
+  sub->add_option("--report", opt->report, "JSON report: per-frame marker RMS/max error, worst markers, summary");
+  sub->add_option("--frames", opt->frames, "C3D frame numbers A:B (inclusive) to fit");
+  sub->add_flag("--no-calibrate", opt->no_calibrate, "skip the per-capture marker-offset calibration");
+  sub->add_flag("--quiet", opt->quiet, "no progress bar");
+  addCommand(app, sub, [opt] {
+    if (opt->height_m < 0 || (opt->height_m > 0 && (opt->height_m < 0.5 || opt->height_m > 2.5)))
+      throw UsageError(fmt::format("--height {} m is outside 0.5..2.5 m", opt->height_m));
+    ensureNotAnInput(opt->out, {opt->file});
+    if (!opt->report.empty()) ensureNotAnInput(opt->report, {opt->file, opt->out});
+    const markerfit::MarkerSet set = markerfit::loadMarkerSet(opt->markerset);
+    const c3d::Capture capture = c3d::readC3d(opt->file);
+    markerfit::FitOptions fo;
+    fo.height_m = opt->height_m;
+    fo.calibrate = !opt->no_calibrate;
+    if (!opt->frames.empty()) std::tie(fo.first_frame, fo.last_frame) = parseFrames(opt->frames);
+    const bool bar = !opt->quiet && capture.frameCount() >= 200;
+    int last_percent = -1;
+    if (bar)
+      fo.progress = [&last_percent](long done, long total) {
+        const int percent = static_cast<int>(100 * done / total);
+        if (percent == last_percent) return;
+        last_percent = percent;
+        const int width = 40, filled = percent * width / 100;
+        std::fprintf(stderr, "\rfit [%s%s] %3d%% %ld/%ld frames", std::string(static_cast<size_t>(filled), '#').c_str(),
+                     std::string(static_cast<size_t>(width - filled), '.').c_str(), percent, done, total);
+        if (done == total) std::fprintf(stderr, "\n");
+        std::fflush(stderr);
+      };
+    const markerfit::FitResult r = markerfit::fitCapture(capture, set, fo);
+    writeMotionText(opt->out, r.motion);
+    if (!opt->report.empty()) writeFileAtomically(opt->report, markerfit::fitReportJson(r, opt->file, set.name));
+    if (!r.unmapped_labels.empty()) {
+      std::string l;
+      for (const auto& s : r.unmapped_labels) l += " " + s;
+      std::cerr << "warning: marker-set labels not in the file (not fitted):" << l << "\n";
+    }
+    std::cout << fmt::format(
+        "{}: {} frames fitted with marker set '{}' ({} markers), height {:.3f} m ({}), calibration {}\n"
+        "marker RMS per frame [mm]: mean {:.1f}, median {:.1f}, p95 {:.1f}, max {:.1f}; max error per frame [mm]: median {:.1f}, p95 {:.1f}\n"
+        "fit {:.2f} s ({:.0f} frames/s), calibration {:.2f} s; wrote {}\n",
+        opt->file, r.frames.size(), set.name, r.markers.size(), r.height_m, r.height_estimated ? "estimated" : "given",
+        r.calibrated ? "on" : "off", r.rms_mm.mean, r.rms_mm.median, r.rms_mm.p95, r.rms_mm.max, r.max_mm.median, r.max_mm.p95,
+        r.fit_seconds, r.fit_seconds > 0 ? static_cast<double>(r.frames.size()) / r.fit_seconds : 0.0, r.calibration_seconds, opt->out);
+    return 0;
+  });
+}
+
+}  // namespace mmmsim::cli

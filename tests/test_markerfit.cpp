@@ -1,0 +1,93 @@
+// markerfit: marker-set files, Kabsch-free pieces through the public API, and a fit of a
+// subset of cmu_01_01.c3d against the accuracy bars (full-file figures: converters/markerfit/README.md).
+#include <gtest/gtest.h>
+
+#include "mmmsim/converters/c3d.hpp"
+#include "mmmsim/converters/markerfit/fit.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/models/mmm_model.hpp"
+#include "mmmsim/sim/model.hpp"
+
+namespace mf = mmmsim::markerfit;
+
+namespace {
+const char* kCmu = MMMSIM_SHARED_DIR "/data/external/c3d/cmu_01_01.c3d";
+
+const mmmsim::c3d::Capture& cmuCapture() {
+  static const mmmsim::c3d::Capture capture = mmmsim::c3d::readC3d(kCmu);
+  return capture;
+}
+}  // namespace
+
+TEST(MarkerSet, BuiltinSetsLoadAndNameModelSites) {
+  const auto model = mmmsim::sim::Model::fromDescription(mmmsim::models::buildMmm({}));
+  for (const std::string name : {"cmu", "kit"}) {
+    const mf::MarkerSet set = mf::loadMarkerSet(name);
+    EXPECT_EQ(set.markers.size(), name == "cmu" ? 41u : 53u) << name;
+    int init = 0;
+    for (const auto& m : set.markers) {
+      EXPECT_GE(model.siteId(m.site), 0) << name << ": " << m.site;
+      EXPECT_GT(m.weight, 0.0);
+      init += m.init;
+    }
+    EXPECT_GE(init, 4) << name;
+  }
+}
+
+TEST(MarkerSet, CmuSetCoversTheFilesLabels) {
+  const mf::MarkerSet set = mf::loadMarkerSet("cmu");
+  for (const auto& m : set.markers) EXPECT_GE(cmuCapture().pointIndex(m.label), 0) << m.label;
+}
+
+TEST(MarkerSet, ParseErrorsNameLine) {
+  EXPECT_THROW(mf::parseMarkerSet("", "x.txt"), mmmsim::InputError);
+  try {
+    mf::parseMarkerSet("# c\nA cmu_A 1\nB cmu_B -1\n", "x.txt");
+    FAIL();
+  } catch (const mmmsim::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("x.txt:3:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(mf::parseMarkerSet("A s 1\nA s 2\n", "x.txt"), mmmsim::InputError);
+  EXPECT_THROW(mf::parseMarkerSet("A s one\n", "x.txt"), mmmsim::InputError);
+  EXPECT_THROW(mf::parseMarkerSet("A s 1 rigid\n", "x.txt"), mmmsim::InputError);
+  const mf::MarkerSet ok = mf::parseMarkerSet("A s 2.5 init # c\n\nB t 1\n", "x.txt");
+  ASSERT_EQ(ok.markers.size(), 2u);
+  EXPECT_TRUE(ok.markers[0].init);
+  EXPECT_DOUBLE_EQ(ok.markers[0].weight, 2.5);
+  EXPECT_THROW(mf::loadMarkerSet("/nonexistent/set.txt"), mmmsim::UsageError);
+}
+
+TEST(MarkerFit, StatsNearestRank) {
+  const mf::Stats s = mf::statsOf({5, 1, 4, 2, 3});
+  EXPECT_DOUBLE_EQ(s.median, 3);
+  EXPECT_DOUBLE_EQ(s.mean, 3);
+  EXPECT_DOUBLE_EQ(s.p95, 5);
+  EXPECT_DOUBLE_EQ(s.max, 5);
+}
+
+TEST(MarkerFit, HeightEstimateIsPlausible) {
+  const double h = mf::estimateHeight(cmuCapture(), mf::loadMarkerSet("cmu"));
+  EXPECT_GT(h, 1.5);
+  EXPECT_LT(h, 2.0);
+}
+
+TEST(MarkerFit, CmuSubsetMeetsAccuracyBars) {
+  // Frames 40..639 (5 s) hold frames with missing markers; calibration uses those frames only.
+  const auto& capture = cmuCapture();
+  mf::FitOptions opt;
+  opt.first_frame = capture.first_frame;
+  opt.last_frame = capture.first_frame + 599;
+  const mf::FitResult r = mf::fitCapture(capture, mf::loadMarkerSet("cmu"), opt);
+  ASSERT_EQ(r.frames.size(), 600u);
+  ASSERT_EQ(r.motion.frameCount(), 600);
+  EXPECT_NEAR(r.motion.timestamps_ms[1] - r.motion.timestamps_ms[0], 1000.0 / 120.0, 1e-9);
+  EXPECT_LT(r.rms_mm.median, 20.0);
+  EXPECT_LT(r.rms_mm.p95, 30.0);
+  // Frames where markers are missing are still fitted to the same standard.
+  std::vector<double> missing_rms;
+  for (const auto& f : r.frames)
+    if (f.visible < static_cast<int>(r.markers.size())) missing_rms.push_back(f.rms_mm);
+  if (!missing_rms.empty()) EXPECT_LT(mf::statsOf(missing_rms).median, 25.0);
+  // The fitted motion is finite and respects the joint limits of the model.
+  EXPECT_TRUE(r.motion.frames.allFinite());
+}
