@@ -1,4 +1,4 @@
-// markerfit: marker-set files, Kabsch-free pieces through the public API, and a fit of a
+// markerfit: marker-set files, statistics, height estimate, and a fit of a
 // subset of cmu_01_01.c3d against the accuracy bars (full-file figures: converters/markerfit/README.md).
 #include <gtest/gtest.h>
 
@@ -72,14 +72,19 @@ TEST(MarkerFit, HeightEstimateIsPlausible) {
 }
 
 TEST(MarkerFit, CmuSubsetMeetsAccuracyBars) {
-  // Frames 40..639 (5 s) hold frames with missing markers; calibration uses those frames only.
-  const auto& capture = cmuCapture();
+  // The first 2 s (240 frames); the calibration uses 20 of those frames only.
+  // Three markers are hidden in frames 100..139 of the subset to check that such frames fit.
+  mmmsim::c3d::Capture capture = cmuCapture();
+  for (long f = 100; f < 140; ++f)
+    for (const char* label : {"LFHD", "RSHO", "LKNE"}) capture.sample(f, capture.pointIndex(label)).residual_word = -1;
   mf::FitOptions opt;
   opt.first_frame = capture.first_frame;
-  opt.last_frame = capture.first_frame + 599;
+  opt.last_frame = capture.first_frame + 239;
+  opt.calibration_frames = 20;
+  opt.calibration_rounds = 3;
   const mf::FitResult r = mf::fitCapture(capture, mf::loadMarkerSet("cmu"), opt);
-  ASSERT_EQ(r.frames.size(), 600u);
-  ASSERT_EQ(r.motion.frameCount(), 600);
+  ASSERT_EQ(r.frames.size(), 240u);
+  ASSERT_EQ(r.motion.frameCount(), 240);
   EXPECT_NEAR(r.motion.timestamps_ms[1] - r.motion.timestamps_ms[0], 1000.0 / 120.0, 1e-9);
   EXPECT_LT(r.rms_mm.median, 20.0);
   EXPECT_LT(r.rms_mm.p95, 30.0);
@@ -87,7 +92,8 @@ TEST(MarkerFit, CmuSubsetMeetsAccuracyBars) {
   std::vector<double> missing_rms;
   for (const auto& f : r.frames)
     if (f.visible < static_cast<int>(r.markers.size())) missing_rms.push_back(f.rms_mm);
-  if (!missing_rms.empty()) EXPECT_LT(mf::statsOf(missing_rms).median, 25.0);
+  ASSERT_GE(missing_rms.size(), 40u);
+  EXPECT_LT(mf::statsOf(missing_rms).median, 20.0);
   // The fitted motion is finite and respects the joint limits of the model.
   EXPECT_TRUE(r.motion.frames.allFinite());
 }
