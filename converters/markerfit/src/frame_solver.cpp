@@ -112,9 +112,9 @@ FrameSolver::FrameSolver(const sim::Model& model, std::vector<int> site_ids, std
   o.logging_type = ceres::SILENT;
   o.minimizer_progress_to_stdout = false;
   o.num_threads = 1;
-  o.function_tolerance = 1e-7;
-  o.gradient_tolerance = 1e-10;
-  o.parameter_tolerance = 1e-7;
+  o.function_tolerance = 1e-5;
+  o.gradient_tolerance = 1e-9;
+  o.parameter_tolerance = 1e-5;
 }
 
 FrameSolver::~FrameSolver() {
