@@ -2,7 +2,9 @@
 // 10⁴ random MMM configurations, 1e-9 m and 1e-9 rad), and the MMM's X'Z'Y' convention.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <random>
+#include <sstream>
 
 #include "mmmsim/core/rotation.hpp"
 #include "mmmsim/models/armar3_model.hpp"
@@ -84,8 +86,10 @@ TEST(ForwardKinematics, BodyOrderIsMuJoCosBodyOrder) {
 
 TEST(ForwardKinematics, MmmAgreesWithMuJoCoOn10000RandomConfigurations) {
   const Worst w = compare(bareMmm(), 10000, 1);
-  RecordProperty("max_position_error_m", std::to_string(w.position_m));
-  RecordProperty("max_rotation_error_rad", std::to_string(w.rotation_rad));
+  std::ostringstream numbers;
+  numbers << "max position error " << w.position_m << " m, max rotation error " << w.rotation_rad << " rad";
+  RecordProperty("fk_agreement", numbers.str());
+  std::cout << numbers.str() << "\n";
   EXPECT_LT(w.position_m, 1e-9);
   EXPECT_LT(w.rotation_rad, 1e-9);
 }

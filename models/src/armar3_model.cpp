@@ -54,12 +54,8 @@ struct Builder {
     b.name = mjcfSafeName(simox_name);
     b.parent = parent;
     const Isometry3d X_parent_body = parent < 0 ? X_world_body : world[static_cast<size_t>(parent)].inverse() * X_world_body;
-    b.pos = X_parent_body.translation();
-    b.quat = quatFromMatrix(X_parent_body.linear());
-    // Exact identity when the frames are aligned up to rounding, for clean MJCF.
-    if (std::abs(std::abs(b.quat.w()) - 1.0) < 1e-15) b.quat = Eigen::Quaterniond::Identity();
-    for (int i = 0; i < 3; ++i)
-      if (std::abs(b.pos[i]) < 1e-15) b.pos[i] = 0.0;
+    b.pos = detail::snap(Vector3d(X_parent_body.translation()));
+    b.quat = detail::snap(quatFromMatrix(X_parent_body.linear()));
     bodies.push_back(std::move(b));
     world.push_back(X_world_body);
     return static_cast<int>(bodies.size()) - 1;
@@ -78,8 +74,8 @@ struct Builder {
                 GeomRole role = GeomRole::Collision) {
     const Isometry3d X_body_world = world[static_cast<size_t>(body)].inverse();
     const Vector3d centre_world = 0.5 * (lo_mm + hi_mm) * 1e-3;
-    GeomDesc g = detail::box(name, X_body_world * centre_world, 0.5 * (hi_mm - lo_mm) * 1e-3, rgba,
-                             quatFromMatrix(X_body_world.linear()));
+    GeomDesc g = detail::box(name, detail::snap(Vector3d(X_body_world * centre_world)), detail::snap(Vector3d(0.5 * (hi_mm - lo_mm) * 1e-3)),
+                             rgba, detail::snap(quatFromMatrix(X_body_world.linear())));
     g.role = role;
     at(body).geoms.push_back(g);
   }
@@ -89,7 +85,7 @@ struct Builder {
     BodyDesc& b = at(body);
     const Isometry3d X_body_world = world[static_cast<size_t>(body)].inverse();
     b.mass = kg;
-    b.com = X_body_world * (0.5 * (lo_mm + hi_mm) * 1e-3);
+    b.com = detail::snap(Vector3d(X_body_world * (0.5 * (lo_mm + hi_mm) * 1e-3)));
     // Principal axes are taken along the body axes; the box is world-aligned, so use the
     // world extents permuted into body axes (exact for the world-aligned links).
     const Matrix3d R = X_body_world.linear();
@@ -213,27 +209,32 @@ ModelDescription buildArmar3(const Armar3Params& params) {
   b.massWorldBox(head_base, 4.0, {-42, 59, 1428}, {44, 188, 1506});
   b.worldBox(head_base, "Head_Base_col", {-42, 59, 1428}, {44, 188, 1506}, kGrey);
   Isometry3d F = X_head_trafo * dh(90, 0, 0, 90);  // Head Base DH frame
-  const Vector3d p_neck = F.translation() * 1e3;
   const int neck1 = b.add("Neck_1_Pitch", head_base, F * rotZ(90));
   b.joint(neck1, "Neck_1_Pitch", kZ, -45, 45);
   b.massAtJoint(neck1, 4.0, 0.04);
-  b.worldBox(neck1, "Neck_1_Pitch_col", p_neck + Vector3d(-21, -25, -28), p_neck + Vector3d(21, 25, 32), kDark);
+  // Neck links (hulls 42 × 50 × 163, 70 × 106 × 79, 115 × 32 × 98 mm; their placement is not in
+  // the facts): the pitch and roll housings as spheres on the neck pivot, the yaw link as a
+  // capsule along the yaw axis, so that the neck's own rotations do not sweep box corners.
+  b.at(neck1).geoms.push_back(detail::sphere("Neck_1_Pitch_col", Vector3d::Zero(), 0.025, kDark));
   F = b.world.back() * dh(0, 0, 0, 90);
   const int neck2 = b.add("Neck_2_Roll", neck1, F * rotZ(90));
   b.joint(neck2, "Neck_2_Roll", kZ, -45, 45);
   b.massAtJoint(neck2, 2.0, 0.04);
-  b.worldBox(neck2, "Neck_2_Roll_col", p_neck + Vector3d(-35, -53, -28), p_neck + Vector3d(35, 53, 32), kDark);
+  b.at(neck2).geoms.push_back(detail::sphere("Neck_2_Roll_col", Vector3d::Zero(), 0.035, kDark));
   F = b.world.back() * dh(0, 0, 0, 90);
   const int neck3 = b.add("Neck_3_Yaw", neck2, F * rotZ(90));
   b.joint(neck3, "Neck_3_Yaw", kZ, -45, 45);
   b.massAtJoint(neck3, 2.0, 0.04);
-  b.worldBox(neck3, "Neck_3_Yaw_col", p_neck + Vector3d(-57.5, -16, 32), p_neck + Vector3d(57.5, 16, 130), kDark);
+  b.at(neck3).geoms.push_back(detail::capsule("Neck_3_Yaw_col", Vector3d(0, 0, 0.045), Vector3d(0, 0, 0.100), 0.020, kDark));
   F = b.world.back() * dh(0, 120, 0, 90);
   const int head = b.add("Head_Tilt", neck3, F * rotZ(0));
   b.joint(head, "Head_Tilt", kZ, -45, 45);
   b.massWorldBox(head, 6.79877, {-118, 80, 1550}, {118, 263, 1787});
+  // Head: the ellipsoid inscribed in the hull box (236 × 183 × 237 mm); the box's corners would
+  // reach into the torso box at 13° of neck roll.
   b.worldBox(head, "Head_Tilt_col", {-118, 80, 1550}, {118, 263, 1787}, kGrey);
-  b.at(head).sites.push_back(detail::site("Head_Top", b.world.back().inverse() * Vector3d(0, 0.1715, 1.787), SiteKind::Scoring, 0.01, kTcp));
+  b.at(head).geoms.back().type = GeomType::Ellipsoid;
+  b.at(head).sites.push_back(detail::site("Head_Top", detail::snap(Vector3d(b.world.back().inverse() * Vector3d(0, 0.1715, 1.787))), SiteKind::Scoring, 0.01, kTcp));
   F = b.world.back() * dh(0, 0, 0, -90) * dh(0, 54.5, 0, -90);  // Head_Tilt DH, then Head Center
   // Common eye tilt: 100 mm in front of Head Center, about its z.
   const int cameras = b.add("Cameras", head, F * trans(100, 0, 0));
@@ -255,8 +256,8 @@ ModelDescription buildArmar3(const Armar3Params& params) {
     P << 0, 1, 0, 1, 0, 0, 0, 0, -1;
     CameraDesc cam;
     cam.name = left ? "EyeLeftCamera" : "EyeRightCamera";
-    cam.pos = X_eye_simoxcam.translation();
-    cam.quat = quatFromMatrix(X_eye_simoxcam.linear() * P);
+    cam.pos = detail::snap(Vector3d(X_eye_simoxcam.translation()));
+    cam.quat = detail::snap(quatFromMatrix(X_eye_simoxcam.linear() * P));
     cam.fovy_deg = params.fovy_deg;
     cam.width_px = params.image_width_px;
     cam.height_px = params.image_height_px;
@@ -289,7 +290,10 @@ ModelDescription buildArmar3(const Armar3Params& params) {
     b.worldBox(s1, b.at(s1).name + "_col", s1_lo, s1_hi, kGrey);
     auto [s2_lo, s2_hi] = side_box({-290, 73, 1295}, {-182, 175, 1406});
     b.massWorldBox(s2, kArm[1].mass, s2_lo, s2_hi);
-    b.worldBox(s2, b.at(s2).name + "_col", s2_lo, s2_hi, kGrey);
+    // Shoulder 2 (hull 102 × 106 × 102 mm around the shoulder point): a sphere of the hull's
+    // half-size centred on the point where the three shoulder axes meet, so that turning the
+    // shoulder does not sweep box corners into the torso 1 mm away.
+    b.at(s2).geoms.push_back(detail::sphere(b.at(s2).name + "_col", Vector3d::Zero(), 0.048, kGrey));
     // Upper arm and forearm: capsules along the limb (local z), from the hull's local extents.
     b.at(ua).geoms.push_back(detail::capsule(b.at(ua).name + "_col", Vector3d(0, 0, -0.062), Vector3d(0, 0, -0.280), 0.041, kBlue));
     b.at(ua).mass = kArm[2].mass;

@@ -10,6 +10,20 @@ namespace mmmsim::models::detail {
 constexpr double kPi = 3.14159265358979323846;
 inline double deg(double d) { return d * kPi / 180.0; }
 
+/// Rounds to a 1e-12 grid (1e-9 mm): removes the 1e-17 noise of chained rotations from the MJCF
+/// text without changing any value that matters.
+inline double snap(double v) {
+  const double r = std::round(v * 1e12) / 1e12;
+  return r == 0.0 ? 0.0 : r;
+}
+inline Eigen::Vector3d snap(const Eigen::Vector3d& v) { return Eigen::Vector3d(snap(v.x()), snap(v.y()), snap(v.z())); }
+inline Eigen::Quaterniond snap(const Eigen::Quaterniond& q) {
+  Eigen::Quaterniond s(snap(q.w()), snap(q.x()), snap(q.y()), snap(q.z()));
+  s.normalize();
+  if (s.w() < 0 || (s.w() == 0 && s.x() < 0)) s.coeffs() = -s.coeffs();
+  return s;
+}
+
 inline JointDesc hinge(std::string name, const Eigen::Vector3d& axis, double lo_rad, double hi_rad) {
   JointDesc j;
   j.name = std::move(name);

@@ -143,7 +143,7 @@ void addMmmMarkerSites(std::vector<BodyDesc>& bodies, double height_m) {
       carrier = rb.parent;
       pos += rb.pos;
     }
-    bodies[static_cast<size_t>(carrier)].sites.push_back(detail::site(prefix + m.label, pos, SiteKind::Marker, 0.008, rgba));
+    bodies[static_cast<size_t>(carrier)].sites.push_back(detail::site(prefix + m.label, detail::snap(pos), SiteKind::Marker, 0.008, rgba));
   };
   for (const MarkerDef& m : kitMarkers()) add(m, "kit_", {0.9, 0.1, 0.9, 1});
   for (const MarkerDef& m : cmuMarkers()) add(m, "cmu_", {0.1, 0.6, 0.9, 1});

@@ -45,22 +45,22 @@ struct Builder {
     BodyDesc b;
     b.name = name;
     b.parent = parent;
-    b.pos = pos_fraction * H;
+    b.pos = detail::snap(Vector3d(pos_fraction * H));
     bodies.push_back(std::move(b));
     return static_cast<int>(bodies.size()) - 1;
   }
   BodyDesc& at(int i) { return bodies[static_cast<size_t>(i)]; }
   void mass(int i, double fraction, const Vector3d& com_fraction, const Vector3d& inertia) {
     at(i).mass = fraction * M;
-    at(i).com = com_fraction * H;
+    at(i).com = detail::snap(Vector3d(com_fraction * H));
     at(i).inertia = inertia;
   }
   void scoring(int i, const std::string& name, const Vector3d& pos_fraction = Vector3d::Zero()) {
-    at(i).sites.push_back(site("score_" + name, pos_fraction * H, SiteKind::Scoring, 0.008, kScoreColour));
+    at(i).sites.push_back(site("score_" + name, detail::snap(Vector3d(pos_fraction * H)), SiteKind::Scoring, 0.008, kScoreColour));
   }
   // Capsule from a to b (fractions of H, body frame), radius r (fraction of H).
   void col(int i, const std::string& name, const Vector3d& a, const Vector3d& b, double r, const Vector4d& rgba = kSkin) {
-    at(i).geoms.push_back(capsule(name, a * H, b * H, r * H, rgba));
+    at(i).geoms.push_back(capsule(name, detail::snap(Vector3d(a * H)), detail::snap(Vector3d(b * H)), detail::snap(r * H), rgba));
   }
 };
 
