@@ -12,15 +12,18 @@ add_library(mmmsim_validate
   src/nonfinite_check.cpp
   src/timestamp_check.cpp
   src/start_state_check.cpp
+  src/collision_probe.cpp
   src/self_collision_check.cpp
   src/run_checks.cpp
   src/report_common.cpp
   src/report_json.cpp
   src/report_text.cpp
   src/report_html.cpp
-  src/svg.cpp)
+  src/svg.cpp
+  src/robot.cpp
+  src/trajectory_generator.cpp)
 target_include_directories(mmmsim_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mmmsim_validate PUBLIC mmmsim_core mmmsim_sim mmmsim_models mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+target_link_libraries(mmmsim_validate PUBLIC mmmsim_core mmmsim_sim mmmsim_models mmmsim_retarget mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 
 # The converter engineer's accuracy scoring lives in score/ when present.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/score/CMakeLists.txt)

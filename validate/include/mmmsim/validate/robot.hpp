@@ -1,0 +1,56 @@
+#pragma once
+// The robots `mmmsim check` knows, ready for checking: the compiled model (with its
+// allowed-collision list as <contact><exclude>), its joint layout, its default robot profile and
+// the converter that brings an MMM motion onto it (f2 for ARMAR-III). Also: limits from a
+// description or model plus a profile, and models given only as an MJCF file.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "mmmsim/core/motion.hpp"
+#include "mmmsim/models/model_description.hpp"
+#include "mmmsim/models/robot_profile.hpp"
+#include "mmmsim/sim/model.hpp"
+#include "mmmsim/validate/limits.hpp"
+#include "mmmsim/validate/trajectory.hpp"
+
+namespace mmmsim::converters {
+class MmmToArmar;
+}
+
+namespace mmmsim::validate {
+
+struct Robot {
+  std::string name;                                     ///< "armar3", or the MJCF file's model name
+  sim::Model model;                                     ///< compiled, immutable, shareable
+  LayoutPtr layout;                                     ///< the layout of its trajectories
+  std::optional<models::ModelDescription> description;  ///< with the allowed-collision excludes (generated robots)
+  std::optional<models::RobotProfile> default_profile;  ///< used when no --profile is given
+  std::map<std::string, std::string> alias;             ///< MJCF joint name → original (e.g. Simox) name
+  std::shared_ptr<const converters::MmmToArmar> from_mmm;  ///< MMM → this robot, when there is one
+};
+
+/// ARMAR-III: buildArmar3() with its allowed-collision list (seeded, memoised by models), the
+/// shipped profile models/profiles/armar3.json, f2. Thread-safe; the same object every call.
+std::shared_ptr<const Robot> armar3Robot();
+
+/// A robot by name ("armar3"); throws UsageError for any other name.
+std::shared_ptr<const Robot> robotByName(const std::string& name);
+
+/// Any MJCF file: its hinge and slide joints in qpos order are the layout (layoutOfModel);
+/// position limits from the file, no profile. Throws InputError when MuJoCo rejects the file.
+std::shared_ptr<const Robot> robotFromMjcfFile(const std::filesystem::path& path);
+
+/// Limits for the trajectory's joints: ranges of the compiled model; velocity, acceleration and
+/// torque limits and ranges of the description (when the robot has one); then the profile
+/// (when given: `profile`, else the robot's default), joint by joint (MJCF name or alias).
+/// Throws InputError naming the profile file when it names a joint the robot does not have.
+Limits robotLimits(const Robot& robot, const Trajectory& trajectory, const models::RobotProfile* profile = nullptr);
+
+/// The motion on the robot: unchanged when it is in the robot's layout; MMM → robot through the
+/// robot's converter when it is an MMM motion. Throws InputError for any other layout.
+Motion motionForRobot(const Robot& robot, const Motion& motion);
+
+}  // namespace mmmsim::validate

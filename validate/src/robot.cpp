@@ -1,0 +1,88 @@
+#include "mmmsim/validate/robot.hpp"
+
+#include <mutex>
+#include <set>
+
+#include "mmmsim/converters/f2_armar.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/models/armar3_model.hpp"
+
+namespace mmmsim::validate {
+
+std::shared_ptr<const Robot> armar3Robot() {
+  static std::once_flag once;
+  static std::shared_ptr<const Robot> robot;
+  std::call_once(once, [] {
+    // buildArmar3() carries the generated allowed-collision list as contact excludes.
+    models::ModelDescription description = models::buildArmar3();
+    std::map<std::string, std::string> alias;
+    const LayoutPtr& layout = models::armar3Layout();
+    const auto& simox = models::armar3SimoxJointNames();
+    for (int i = 0; i < layout->dof() && i < static_cast<int>(simox.size()); ++i) alias[layout->componentName(i)] = simox[i];
+    auto from_mmm = std::make_shared<const converters::MmmToArmar>(description);
+    robot = std::make_shared<const Robot>(Robot{"armar3", sim::Model::fromDescription(description), layout, description,
+                                                models::armar3DefaultProfile(), alias, from_mmm});
+  });
+  return robot;
+}
+
+std::shared_ptr<const Robot> robotByName(const std::string& name) {
+  if (name == "armar3") return armar3Robot();
+  throw UsageError("unknown robot '" + name + "' (known: armar3; or give --model FILE.xml)");
+}
+
+std::shared_ptr<const Robot> robotFromMjcfFile(const std::filesystem::path& path) {
+  sim::Model model = sim::Model::fromFile(path.string());
+  const char* name = model->nnames > 0 ? model->names : "";  // the model's name comes first in names
+  std::string robot_name = name && *name ? name : path.stem().string();
+  LayoutPtr layout = layoutOfModel(*model.get(), robot_name);
+  return std::make_shared<const Robot>(Robot{robot_name, std::move(model), layout, std::nullopt, std::nullopt, {}, nullptr});
+}
+
+Limits robotLimits(const Robot& robot, const Trajectory& trajectory, const models::RobotProfile* profile) {
+  Limits limits = limitsFromModel(*robot.model.get(), trajectory);
+  if (robot.description) {
+    for (size_t i = 0; i < trajectory.joints.size(); ++i) {
+      const int q = robot.description->jointIndex(trajectory.joints[i].name);
+      if (q < 0) continue;
+      const models::JointDesc& j = robot.description->joint(q);
+      JointLimit& l = limits.joint[i];
+      if (j.limited) l.lo = j.range_lo, l.hi = j.range_hi;
+      if (j.velocity_limit > 0) l.velocity = j.velocity_limit;
+      if (j.acceleration_limit > 0) l.acceleration = j.acceleration_limit;
+      if (j.torque_limit) l.torque = *j.torque_limit;
+    }
+  }
+  const models::RobotProfile* p = profile ? profile : (robot.default_profile ? &*robot.default_profile : nullptr);
+  if (!p) return limits;
+  std::set<std::string> known;
+  for (const JointBinding& b : trajectory.joints) {
+    known.insert(b.name);
+    if (auto a = robot.alias.find(b.name); a != robot.alias.end()) known.insert(a->second);
+  }
+  for (const auto& [name, value] : p->joints)
+    if (!known.count(name)) throw InputError(p->source + ": joint '" + name + "' is not a joint of robot " + robot.name);
+  for (size_t i = 0; i < trajectory.joints.size(); ++i) {
+    const std::string& name = trajectory.joints[i].name;
+    const auto a = robot.alias.find(name);
+    const models::JointLimits jl = p->limitsFor(name, a != robot.alias.end() ? a->second : std::string());
+    JointLimit& l = limits.joint[i];
+    if (jl.velocity_limit) l.velocity = *jl.velocity_limit;
+    if (jl.acceleration_limit) l.acceleration = *jl.acceleration_limit;
+    if (jl.torque_limit) l.torque = *jl.torque_limit;
+    if (jl.position_margin) l.margin = *jl.position_margin;
+    if (jl.range_lo) l.lo = *jl.range_lo;
+    if (jl.range_hi) l.hi = *jl.range_hi;
+  }
+  return limits;
+}
+
+Motion motionForRobot(const Robot& robot, const Motion& motion) {
+  if (!motion.layout) throw InputError("motion has no layout");
+  if (motion.layout->name() == robot.layout->name() && motion.layout->dof() == robot.layout->dof()) return motion;
+  if (motion.layout->name() == mmmLayout()->name() && robot.from_mmm) return robot.from_mmm->convert(motion);
+  throw InputError("a motion in layout " + motion.layout->name() + " cannot be checked on robot " + robot.name +
+                   (robot.from_mmm ? " (give it in layout " + robot.layout->name() + " or mmm)" : " (give it in the robot's own layout)"));
+}
+
+}  // namespace mmmsim::validate
