@@ -79,20 +79,20 @@ ModelDescription buildMmm(const MmmParams& params) {
                        detail::freeHinge("RTz_joint", kZ), detail::freeHinge("RTy_joint", kY)};
   b.mass(root, 0.11, {0, 0, F::kRootToPelvis - 0.0358}, detail::boxInertia(0.11 * M, Vector3d(0.19, 0.12, 0.10) * H));
   b.scoring(root, "root");
-  b.col(root, "pelvis_col", {-0.035, 0, 0.015}, {0.035, 0, 0.015}, 0.050, kTrunk);
+  b.col(root, "pelvis_col", {-0.032, 0, 0.015}, {0.032, 0, 0.015}, 0.045, kTrunk);
 
   const int bp = b.add("BP", root, {0, 0, F::kRootToPelvis});
   addBall(b.at(bp), "BP", {-50, 35, -45, 45, -20, 20});
   b.mass(bp, 0.10, {0, 0, F::kPelvisToBT - 0.0336}, detail::boxInertia(0.10 * M, Vector3d(0.16, 0.11, 0.06) * H));
   b.scoring(bp, "BP");
-  b.col(bp, "abdomen_col", {-0.030, 0, 0.030}, {0.030, 0, 0.030}, 0.050, kTrunk);
+  b.col(bp, "abdomen_col", {-0.028, 0, 0.030}, {0.028, 0, 0.030}, 0.048, kTrunk);
 
   const int bt = b.add("BT", bp, {0, 0, F::kPelvisToBT});
   addBall(b.at(bt), "BT", {-35, 27, -36, 36, -20, 20});
   b.mass(bt, 0.17, {0, 0, F::kBTToClavicle - 0.0338}, detail::boxInertia(0.17 * M, Vector3d(0.174, 0.12, 0.188) * H));
   b.scoring(bt, "BT");
-  b.col(bt, "thorax_low_col", {-0.025, 0, 0.060}, {0.025, 0, 0.060}, 0.055, kTrunk);
-  b.col(bt, "thorax_high_col", {-0.025, 0, 0.133}, {0.025, 0, 0.133}, 0.055, kTrunk);
+  b.col(bt, "thorax_low_col", {-0.024, 0, 0.060}, {0.024, 0, 0.060}, 0.054, kTrunk);
+  b.col(bt, "thorax_high_col", {-0.024, 0, 0.133}, {0.024, 0, 0.133}, 0.054, kTrunk);
 
   const int bln = b.add("BLN", bt, {0, 0, F::kBTToNeck});
   addBall(b.at(bln), "BLN", {-45, 15, -15, 15, -20, 20});
@@ -137,14 +137,14 @@ ModelDescription buildMmm(const MmmParams& params) {
     b.scoring(wr, P + "W");
     b.scoring(wr, P + "Hand", {0, 0, -0.5 * F::kHand});
     b.scoring(wr, P + "Fingertip", {0, 0, -F::kHand});
-    b.col(wr, P + "hand_col", {0, 0.004, -0.030}, {0, 0.004, -F::kHand + 0.015}, 0.015);
+    b.col(wr, P + "hand_col", {0, 0.004, -0.030}, {0, 0.004, -F::kHand + 0.014}, 0.014);
 
     // Leg.
     const int hip = b.add(P + "H", root, {s * F::kHipLateral, 0, 0});
     addBall(b.at(hip), P + "H", left ? BallLimits{-50, 95, -45, 45, -20, 65} : BallLimits{-50, 95, -45, 45, -65, 20});
     b.mass(hip, 0.14, {0, 0, -0.504 * F::kThigh}, segmentInertia(0.14 * M, F::kThigh * H, 0.035 * H, 2, 0.323));
     b.scoring(hip, P + "H");
-    b.col(hip, P + "thigh_col", {0, 0, -0.040}, {0, 0, -F::kThigh + 0.030}, 0.035);
+    b.col(hip, P + "thigh_col", {0, 0, -0.040}, {0, 0, -F::kThigh + 0.030}, 0.033);
 
     const int knee = b.add(P + "K", hip, {0, 0, -F::kThigh});
     addBall(b.at(knee), P + "K", {-130, 0, 0, 0, 0, 0}, {true, false, false});
