@@ -1,8 +1,9 @@
 #pragma once
 // The 14-DoF upper-body human model of the seed's markerless tracker (SPEC §4): base translation
 // (BTtx, BTty, BTtz; slides, absolute position of the torso base) and rotation (BTx, BTz, BTy,
-// X'Z'Y'), shoulders LS/RS (x, z, y), elbows LEx/REx. Primitive shapes (cylinders, cones as
-// tapered capsules, spheres) sized from H with the MMM fractions; world-aligned zero pose.
+// X'Z'Y'), shoulders LS/RS (x, z, y), elbows LEx/REx. Primitive shapes sized from H with the MMM
+// fractions: cylinders (torso, neck, upper arms, forearms; MuJoCo has no cones) and spheres (head,
+// hands); world-aligned zero pose, angles unlimited.
 #include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
 
