@@ -10,6 +10,7 @@
 #include "mmmsim/converters/bvh_fk.hpp"
 #include "mmmsim/converters/bvh_mapping.hpp"
 #include "mmmsim/converters/bvh_to_mmm.hpp"
+#include "mmmsim/converters/kit_mmm.hpp"
 #include "mmmsim/converters/mmm_to_bvh.hpp"
 #include "mmmsim/core/error.hpp"
 
@@ -150,6 +151,20 @@ TEST(BvhToMmm, MmmToBvhToMmmRoundTripsWithin1e9) {
     // And the forward kinematics of both agree to round-off.
     EXPECT_LT(compareBvhWithMmm(bvh, mapping, back).max_mm_all, 1e-6);
   }
+}
+
+TEST(BvhToMmm, RealKitMotionThroughBvhComesBackWithin1e9) {
+  const KitImport kit = readKitAsMmm(fs::path(MMMSIM_SHARED_DIR) / "data/external/mmm/kitml_00001_mmm.xml");
+  MmmToBvhOptions options;
+  options.height_m = *kit.height_m;
+  const BvhMotion bvh = parseBvh(formatMmmAsBvh(kit.motion, options).text, "kitml_00001.bvh");
+  const BvhToMmmResult back = bvhToMmm(bvh, builtinBvhMapping("mmm"));
+  EXPECT_NEAR(back.height_m, 1.82, 1e-12);
+  double err = 0;
+  for (int f = 0; f < kit.motion.frameCount(); ++f)
+    for (int i = 0; i < kit.motion.dof(); ++i) err = std::max(err, std::abs(back.motion.frames(f, i) - kit.motion.frames(f, i)));
+  std::printf("kitml_00001 → BVH → MMM: max error %.3g (rad / mm)\n", err);
+  EXPECT_LT(err, 1e-9);
 }
 
 TEST(BvhToMmm, WrittenBvhIsReadableAndNamesTheMmmSkeleton) {

@@ -12,6 +12,7 @@ add_library(mmmsim_bvh
   src/bvh_fk.cpp
   src/bvh_mapping.cpp
   src/mmm_geometry.cpp
+  src/reduced_joints.cpp
   src/bvh_to_mmm.cpp
   src/mmm_to_bvh.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_mappings.cpp)
