@@ -19,6 +19,18 @@ using namespace mmmsim::converters;
 
 constexpr int kFrames = 4096;
 
+// Kinematics only: no allowed-collision sampling (it is slow and f2/f3 do not need it).
+models::ModelDescription kinematicArmar3() {
+  models::Armar3Params p;
+  p.allowed_collisions = false;
+  return models::buildArmar3(p);
+}
+models::ModelDescription kinematicMmm() {
+  models::MmmParams p;
+  p.allowed_collisions = false;
+  return models::buildMmm(p);
+}
+
 std::vector<double> randomMmmFrames() {
   std::mt19937_64 rng(1);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -57,7 +69,7 @@ void BM_Baseline_DecomposeEuler(benchmark::State& state) {
 BENCHMARK(BM_Baseline_DecomposeEuler);
 
 void runF2(benchmark::State& state, const std::vector<double>& frames) {
-  const MmmToArmar f2(models::buildArmar3());
+  const MmmToArmar f2(kinematicArmar3());
   double out[2][kArmarDof] = {};
   F2Flags flags;
   size_t i = 0;
@@ -79,8 +91,8 @@ void BM_F2_MmmToArmar_RandomFrames(benchmark::State& state) { runF2(state, rando
 BENCHMARK(BM_F2_MmmToArmar_RandomFrames);
 
 void BM_F2_ArmarToMmm(benchmark::State& state) {
-  const ArmarToMmm inverse(models::buildArmar3(), models::buildMmm());
-  const MmmToArmar f2(models::buildArmar3());
+  const ArmarToMmm inverse(kinematicArmar3(), kinematicMmm());
+  const MmmToArmar f2(kinematicArmar3());
   const std::vector<double> mmm = randomMmmFrames();
   std::vector<double> armar(static_cast<size_t>(kFrames) * kArmarDof);
   F2Flags flags;

@@ -18,9 +18,21 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
+// Kinematics only: no allowed-collision sampling (it is slow and f2/f3 do not need it).
+models::ModelDescription kinematicArmar3() {
+  models::Armar3Params p;
+  p.allowed_collisions = false;
+  return models::buildArmar3(p);
+}
+models::ModelDescription kinematicMmm() {
+  models::MmmParams p;
+  p.allowed_collisions = false;
+  return models::buildMmm(p);
+}
+
 struct Fixture {
-  models::ModelDescription armar = models::buildArmar3();
-  models::ModelDescription mmm = models::buildMmm();
+  models::ModelDescription armar = kinematicArmar3();
+  models::ModelDescription mmm = kinematicMmm();
   std::shared_ptr<const ArmarCorrespondence> corr = std::make_shared<const ArmarCorrespondence>(armar);
   MmmToArmar f2{corr};
   ArmarToMmm inverse{corr, mmm};
@@ -40,12 +52,13 @@ struct Fixture {
     for (int i = 0; i < kArmarDof; ++i) qpos[i] = q[i] * (models::armar3Layout()->componentKind(i) == JointKind::Translation ? 1e-3 : 1.0);
     return models::forwardKinematics(armar, qpos);
   }
-  // Largest orientation difference over the corresponding segments [rad]; `skip` names one to leave out.
-  double worstSegmentError(const double* mmm_q, const double* armar_q, const std::string& skip = "neck") const {
+  // Largest orientation difference over the exactly corresponding segments [rad] (with
+  // `all`, also over the root and neck).
+  double worstSegmentError(const double* mmm_q, const double* armar_q, bool all = false) const {
     const auto pm = mmmPoses(mmm_q), pa = armarPoses(armar_q);
     double worst = 0;
     for (const SegmentCorrespondence& s : corr->segments()) {
-      if (s.segment == skip) continue;
+      if (!s.exact && !all) continue;
       const Eigen::Matrix3d R_m = pm[static_cast<size_t>(mmm.bodyIndex(s.mmm_body))].R;
       const Eigen::Matrix3d R_a = pa[static_cast<size_t>(armar.bodyIndex(s.armar_body))].R * s.R_link_segment;
       worst = std::max(worst, rotationDistance(R_m, R_a));
@@ -114,7 +127,10 @@ TEST(F2Armar, CorrespondenceIsTheDocumentedOne) {
   EXPECT_EQ(c.wrist(0)[0].sign, -c.wrist(1)[0].sign);
   EXPECT_EQ(c.headTilt().sign, 1.0);
   EXPECT_TRUE(c.segment("torso").R_link_segment.isIdentity(1e-12));
-  EXPECT_EQ(c.segments().size(), 9u);
+  EXPECT_EQ(c.segments().size(), 10u);
+  int exact = 0;
+  for (const SegmentCorrespondence& s : c.segments()) exact += s.exact;
+  EXPECT_EQ(exact, 8);  // torso, head, 2 × (upper arm, forearm, hand); not root, neck
   ASSERT_EQ(c.undrivenJoints().size(), 3u);  // the eyes
   EXPECT_EQ(models::armar3Layout()->componentName(c.undrivenJoints()[0]), "Cameras");
   // The upper arm hangs 15° out at ARMAR's zero: MMM upper arm there = 15° abduction.
@@ -160,8 +176,9 @@ TEST(F2Armar, RoundTripArmarMmmArmarRandomConfigurations) {
     ambiguous += flags.ambiguous != 0;
     worst_joint = std::max(worst_joint, jointGap(q.data(), back.data(), skip));
     // Where a second solution was taken, the links still coincide.
-    worst_links = std::max(worst_links, fx.worstSegmentError(mmm.data(), q.data(), ""));
-    worst_links = std::max(worst_links, fx.worstSegmentError(mmm.data(), back.data(), "neck"));
+    // (MMM made from ARMAR: root level and SB a pure flexion, so even root and neck correspond.)
+    worst_links = std::max(worst_links, fx.worstSegmentError(mmm.data(), q.data(), true));
+    worst_links = std::max(worst_links, fx.worstSegmentError(mmm.data(), back.data(), true));
   }
   std::printf("ARMAR → MMM → ARMAR: worst joint gap %.3g (rad; mm/1000), %d/10000 frames with a second in-limit solution; "
               "worst link orientation gap %.3g rad\n", worst_joint, ambiguous, worst_links);

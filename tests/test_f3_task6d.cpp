@@ -20,7 +20,11 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 const models::ModelDescription& mmm() {
-  static const models::ModelDescription d = models::buildMmm();
+  static const models::ModelDescription d = [] {
+    models::MmmParams p;
+    p.allowed_collisions = false;  // kinematics only
+    return models::buildMmm(p);
+  }();
   return d;
 }
 

@@ -120,6 +120,8 @@ ArmarCorrespondence::ArmarCorrespondence(const models::ModelDescription& d) {
     platform_yaw_ = A.qIndex(p.joints[2].name);
     A.requireParent("Hip_Pitch", "Platform");
     hip_offset_xy_mm_ = (A.desc("Hip_Pitch").pos * 1000.0).head<2>();
+    segments_.push_back({"root", "root", "Platform", A.R0("Platform").transpose(),
+                         "the platform stays level: only the root's heading corresponds (its tilt goes to the hip)", false});
   }
 
   // --- Hip: R_platform_torso(q)·C_torso = R_P·R_VT6 (root tilt merged in by f2).
@@ -150,7 +152,7 @@ ArmarCorrespondence::ArmarCorrespondence(const models::ModelDescription& d) {
   head_tilt_ = {A.qIndex("Head_Tilt"), mmm.at("SB").offset + 0,
                 alignedSign(C_head_.transpose() * tilt_axis_, Vector3d::UnitX(), "Head_Tilt axis is not the head's x axis"), 0.0};
   segments_.push_back({"neck", "BLN", "Neck_3_Yaw", Q_neck3_tilt_ * C_head_,
-                       "neck link at zero tilt = head frame (exact when SB has flexion only)"});
+                       "neck link at zero tilt = head frame (exact only when SB is a pure flexion)", false});
 
   // --- Arms.
   for (int side = 0; side < 2; ++side) {

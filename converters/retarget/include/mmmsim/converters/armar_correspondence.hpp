@@ -29,6 +29,10 @@ struct SegmentCorrespondence {
   std::string armar_body;  ///< e.g. "Hip_Yaw", "Head_Tilt", "Upperarm_L", "Underarm_L", "Hand_L"
   Eigen::Matrix3d R_link_segment = Eigen::Matrix3d::Identity();
   std::string rule;        ///< how R_link_segment was fixed (one line, for reports and the README)
+  /// True where f2 reproduces the segment's orientation exactly for every MMM input (limits
+  /// aside): torso, head, upper arms, forearms, hands. False where the structures differ (the
+  /// level platform vs the MMM root; ARMAR's neck link vs the MMM's vc7–skullbase segment).
+  bool exact = true;
 };
 
 /// mmm_angle = sign · armar_angle + offset_rad (one MMM Euler angle ↔ one ARMAR joint).
