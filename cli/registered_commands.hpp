@@ -5,9 +5,14 @@
 namespace mmmsim::cli {
 inline void registerAll(CLI::App& app) {
   registerInfo(app);
+  registerCheck(app);
+  registerScenario(app);
   registerModels(app);
+  registerConvert(app);
+  registerScore(app);
   registerMarkers(app);
   registerFit(app);
   registerRender(app);
+  registerTrack(app);
 }
 }  // namespace mmmsim::cli

@@ -2,6 +2,7 @@
 # converts, checks and compares with the expected verdict.
 add_library(mmmsim_scenarios
   src/min_jerk.cpp
-  src/scenario.cpp)
+  src/scenario.cpp
+  src/runner.cpp)
 target_include_directories(mmmsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mmmsim_scenarios PUBLIC mmmsim_core mmmsim_validate PRIVATE nlohmann_json::nlohmann_json)

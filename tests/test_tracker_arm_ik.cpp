@@ -9,7 +9,9 @@
 using namespace mmmsim::tracker;
 
 TEST(TrackerArmIk, ReproducesElbowAndHandOfRandomArms) {
-  const HmcGeometry g = HmcGeometry::fromHeight(1.8);
+  for (bool short_sleeves : {false, true}) {
+  HmcGeometry g = HmcGeometry::fromHeight(1.8);
+  g.updateSkinCentroids(short_sleeves);
   std::mt19937_64 rng(7);
   int checked = 0;
   for (int trial = 0; trial < 500; ++trial) {
@@ -21,10 +23,10 @@ TEST(TrackerArmIk, ReproducesElbowAndHandOfRandomArms) {
     for (int side = 0; side < 2; ++side) {
       if (q[elbowIndex(side)] < 0.05) continue;  // a straight arm leaves the twist free
       const Eigen::Matrix3d& R_t = pose.R(Segment::Torso);
-      const double swivel = swivelAngle(R_t, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_m[side]);
+      const double swivel = swivelAngle(R_t, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_cue_m[side]);
       HmcState start = q;
       start.segment<4>(shoulderIndex(side)).setZero();
-      const ArmIkResult ik = solveArmIk(g, side, R_t, pose.p_world_shoulder_m[side], pose.p_world_hand_m[side], swivel, start);
+      const ArmIkResult ik = solveArmIk(g, side, R_t, pose.p_world_shoulder_m[side], pose.p_world_hand_cue_m[side], swivel, start);
       ASSERT_TRUE(ik.reachable);
       HmcState q2 = q;
       q2.segment<3>(shoulderIndex(side)) = ik.shoulder_xzy;
@@ -39,6 +41,7 @@ TEST(TrackerArmIk, ReproducesElbowAndHandOfRandomArms) {
     }
   }
   EXPECT_GT(checked, 500);
+  }
 }
 
 TEST(TrackerArmIk, UnreachableTargetIsMarkedAndPointedAt) {

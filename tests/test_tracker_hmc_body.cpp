@@ -27,7 +27,7 @@ TEST(TrackerHmcBody, RotationXZYMatchesCore) {
 TEST(TrackerHmcBody, ForwardKinematicsAgreesWithMujoco) {
   const double H = 1.83;
   const models::ModelDescription desc = models::buildHmc({H, 70});
-  const HmcGeometry g = hmcGeometryFromDescription(desc, H);
+  const HmcGeometry g = hmcGeometryFromDescription(desc, H, Appearance::Model);
   const sim::Model model = sim::Model::fromDescription(desc);
   sim::Data data(model);
   const sim::QposMap map(hmcLayout(), model);

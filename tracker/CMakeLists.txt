@@ -11,6 +11,8 @@ add_library(mmmsim_tracker
   src/cues.cpp
   src/particle_filter.cpp
   src/tracker.cpp
+  src/sequence.cpp
+  src/evaluation.cpp
 )
 target_include_directories(mmmsim_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mmmsim_tracker PUBLIC mmmsim_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)

@@ -21,9 +21,17 @@ add_library(mmmsim_validate
   src/report_html.cpp
   src/svg.cpp
   src/robot.cpp
-  src/trajectory_generator.cpp)
+  src/trajectory_generator.cpp
+  src/worst_frame.cpp)
 target_include_directories(mmmsim_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mmmsim_validate PUBLIC mmmsim_core mmmsim_sim mmmsim_models mmmsim_retarget mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+
+# The worst-frame picture of the HTML report needs the offscreen renderer; without it the
+# report says so and everything else works.
+if(TARGET mmmsim_render)
+  target_link_libraries(mmmsim_validate PRIVATE mmmsim_render opencv_core)
+  target_compile_definitions(mmmsim_validate PRIVATE MMMSIM_HAVE_RENDER=1)
+endif()
 
 # The converter engineer's accuracy scoring lives in score/ when present.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/score/CMakeLists.txt)

@@ -24,33 +24,51 @@ const GradientCostTable kTable;
 double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObservation& frame, const CueOptions& o, EnergyParts* parts) {
   EnergyParts e;
   if (o.gradient) {
-    double sum = 0;
-    int count = 0;
+    std::array<double, kPartCount> sum{};
+    std::array<int, kPartCount> count{};
     for (int c = 0; c < 2; ++c) {
       const GradientMap& map = frame.gradient[c];
       const PinholeCamera& cam = frame.rig->camera[c];
-      forEachContourPoint(g, pose, cam, o.contour, [&](const Eigen::Vector2d& px) {
-        sum += kTable.cost[map.at(px.x(), px.y())];
-        ++count;
-      });
+      for (const Primitive& prim : g.primitives) {
+        if (!prim.contour) continue;
+        const int part = partOf(prim.segment);
+        double& s = sum[part];
+        int& n = count[part];
+        forEachContourPoint(place(prim, pose), cam, o.contour, [&](const Eigen::Vector2d& px) {
+          s += kTable.cost[map.at(px.x(), px.y())];
+          ++n;
+        });
+      }
     }
-    e.contour_points = count;
-    e.gradient = count > 0 ? sum / count : 1.0;
-    e.total += o.gradient_weight * e.gradient;
+    const double arm_share = 0.5 * (1.0 - o.torso_gradient_share);
+    const double share[kPartCount] = {o.torso_gradient_share, arm_share, arm_share};
+    double all = 0;
+    for (int p = 0; p < kPartCount; ++p) {
+      const double mean = count[p] > 0 ? sum[p] / count[p] : 1.0;
+      e.part[p] += o.gradient_weight * share[p] * mean;
+      all += sum[p];
+      e.contour_points += count[p];
+    }
+    e.gradient = e.contour_points > 0 ? all / e.contour_points : 1.0;
   }
   if (o.distance) {
     const auto points = entityPoints(pose);
     const double inv_var = 1.0 / (o.distance_sigma_m * o.distance_sigma_m);
-    for (int i = 0; i < kEntityCount; ++i)
-      if (frame.measurement.valid[i]) e.distance += (points[i] - frame.measurement.p_world_m[i]).squaredNorm() * inv_var;
-    e.total += e.distance;
+    static constexpr int kEntityPart[kEntityCount] = {kPartTorso, kPartLeftArm, kPartRightArm};
+    for (int i = 0; i < kEntityCount; ++i) {
+      if (!frame.measurement.valid[i]) continue;
+      const double d = (points[i] - frame.measurement.p_world_m[i]).squaredNorm() * inv_var;
+      e.distance += d;
+      e.part[kEntityPart[i]] += d;
+    }
   }
   if (o.upright_sigma_rad > 0) {
     const double cos_tilt = std::clamp(pose.R(Segment::Torso)(2, 2), -1.0, 1.0);
     const double tilt = std::acos(cos_tilt) / o.upright_sigma_rad;
     e.prior = tilt * tilt;
-    e.total += e.prior;
+    e.part[kPartTorso] += e.prior;
   }
+  e.total = e.part[0] + e.part[1] + e.part[2];
   if (parts) *parts = e;
   return e.total;
 }

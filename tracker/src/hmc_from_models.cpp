@@ -27,7 +27,7 @@ Eigen::Vector3d requireSite(const BodyDesc& b, const std::string& name) {
 }
 
 // A body's geoms as primitives of `segment`, moved into the segment frame by (R, t).
-void addGeoms(HmcGeometry& g, const BodyDesc& b, Segment segment, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, bool skin) {
+void addGeoms(HmcGeometry& g, const BodyDesc& b, Segment segment, const Eigen::Matrix3d& R, const Eigen::Vector3d& t, Skin skin) {
   for (const GeomDesc& geom : b.geoms) {
     if (geom.role != models::GeomRole::Collision && geom.role != models::GeomRole::Visual) continue;
     Primitive p;
@@ -70,7 +70,7 @@ double modelsTorsoOffset(double height_m) {
   return (F::kRootToPelvis + F::kPelvisToBT) * height_m;
 }
 
-HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& d, double height_m) {
+HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& d, double height_m, Appearance appearance) {
   HmcGeometry g;
   g.height_m = height_m;
   const Eigen::Matrix3d I = Eigen::Matrix3d::Identity();
@@ -78,10 +78,10 @@ HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& d, double
   const Eigen::Vector3d p_base_torso(0, 0, modelsTorsoOffset(height_m));
   const BodyDesc& torso = requireBody(d, "torso");
   const BodyDesc& head = requireBody(d, "head");
-  addGeoms(g, torso, Segment::Torso, I, p_base_torso, false);
+  addGeoms(g, torso, Segment::Torso, I, p_base_torso, Skin::None);
   const Eigen::Matrix3d R_torso_head = head.quat.toRotationMatrix();
   const Eigen::Vector3d p_base_head = p_base_torso + head.pos;
-  addGeoms(g, head, Segment::Head, R_torso_head, p_base_head, true);
+  addGeoms(g, head, Segment::Head, R_torso_head, p_base_head, Skin::Head);
   g.p_torso_head_m = R_torso_head * requireSite(head, "score_Head") + p_base_head;
   for (int side = 0; side < 2; ++side) {
     const std::string P = side == 0 ? "L" : "R";
@@ -91,10 +91,16 @@ HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& d, double
     g.p_torso_shoulder_m[side] = p_base_torso + sh.pos;
     g.upper_arm_m = -el.pos.z();
     g.forearm_m = -hand.pos.z();
-    addGeoms(g, sh, upperArm(side), I, Eigen::Vector3d::Zero(), false);
-    addGeoms(g, el, forearm(side), I, Eigen::Vector3d::Zero(), false);
-    addGeoms(g, hand, forearm(side), I, hand.pos, true);
+    addGeoms(g, sh, upperArm(side), I, Eigen::Vector3d::Zero(), Skin::None);
+    addGeoms(g, el, forearm(side), I, Eigen::Vector3d::Zero(), Skin::Forearm);
+    addGeoms(g, hand, forearm(side), I, hand.pos, Skin::Hand);
     g.wrist_to_hand_m = -requireSite(hand, "score_" + P + "Hand").z();
+  }
+  if (appearance == Appearance::RenderedHuman) {
+    g.wrist_to_hand_m = 0.5 * models::MmmSegmentFractions::kHand * height_m;
+    setHumanAppearance(g);
+  } else {
+    g.updateSkinCentroids(false);
   }
   // Limits: the MMM's human limits for the shoulders and elbows; the base within a workspace.
   const models::ModelDescription mmm = models::buildMmm({height_m, 70.0});
@@ -125,7 +131,10 @@ HmcGeometry scaledGeometry(const HmcGeometry& unit, double height_m) {
     p.p1_seg_m *= height_m;
     p.r0_m *= height_m;
     p.r1_m *= height_m;
+    p.radii_m *= height_m;
   }
+  g.p_torso_head_cue_m *= height_m;
+  g.p_forearm_hand_cue_m *= height_m;
   g.lower.head<3>() = unit.lower.head<3>();
   g.upper.head<3>() = unit.upper.head<3>();
   return g;

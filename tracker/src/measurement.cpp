@@ -16,6 +16,7 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
   if (head < 0) return m;
   m.valid[kHead] = true;
   m.p_world_m[kHead] = blobs[head].p_world_m;
+  m.size_m[kHead] = blobs[head].size_m;
   // The person's right axis when facing the left camera: forward = horizontal direction to the camera.
   Eigen::Vector3d forward = rig.camera[0].p_world_centre_m - blobs[head].p_world_m;
   forward.z() = 0;
@@ -31,10 +32,13 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
     m.valid[kLeftHand] = m.valid[kRightHand] = true;
     m.p_world_m[kLeftHand] = blobs[hands[0]].p_world_m;
     m.p_world_m[kRightHand] = blobs[hands[1]].p_world_m;
+    m.size_m[kLeftHand] = blobs[hands[0]].size_m;
+    m.size_m[kRightHand] = blobs[hands[1]].size_m;
   } else if (hands.size() == 1) {
     const int e = side(hands[0]) > 0 ? kRightHand : kLeftHand;
     m.valid[e] = true;
     m.p_world_m[e] = blobs[hands[0]].p_world_m;
+    m.size_m[e] = blobs[hands[0]].size_m;
   }
   return m;
 }
@@ -72,6 +76,7 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
     if (best_assign[e] < 0) continue;
     m.valid[e] = true;
     m.p_world_m[e] = blobs[best_assign[e]].p_world_m;
+    m.size_m[e] = blobs[best_assign[e]].size_m;
   }
   return m;
 }

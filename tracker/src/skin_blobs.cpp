@@ -1,6 +1,8 @@
 #include "mmmsim/tracker/skin_blobs.hpp"
 
 #include <algorithm>
+#include <array>
+#include <limits>
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
@@ -59,41 +61,86 @@ double epipolarDistancePx(const StereoRig& rig, const Eigen::Vector2d& pl, const
   return std::abs(sin_angle) * rig.camera[1].fy;
 }
 
-std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector<Blob>& left, const std::vector<Blob>& right,
+std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector<Blob>& left_in, const std::vector<Blob>& right_in,
                                          const StereoMatchOptions& o) {
-  struct Candidate {
-    double cost;
-    int l, r;
-    double epi;
-  };
-  std::vector<Candidate> cands;
-  for (int i = 0; i < static_cast<int>(left.size()); ++i) {
-    for (int j = 0; j < static_cast<int>(right.size()); ++j) {
-      const double ratio = left[i].area_px / std::max(1.0, right[j].area_px);
+  // At most kMax blobs per image (the largest), so that every one-to-one matching can be tried.
+  constexpr int kMax = 5;
+  const int nl = std::min<int>(kMax, static_cast<int>(left_in.size()));
+  const int nr = std::min<int>(kMax, static_cast<int>(right_in.size()));
+  // Pairwise costs; infinity = not a possible pair (epipolar distance, size, depth range).
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  double cost[kMax][kMax];
+  double epi[kMax][kMax];
+  for (int i = 0; i < nl; ++i) {
+    for (int j = 0; j < nr; ++j) {
+      cost[i][j] = kInf;
+      const Blob& a = left_in[static_cast<size_t>(i)];
+      const Blob& b = right_in[static_cast<size_t>(j)];
+      const double ratio = a.area_px / std::max(1.0, b.area_px);
       if (ratio > o.max_area_ratio || ratio < 1.0 / o.max_area_ratio) continue;
-      const double epi = epipolarDistancePx(rig, left[i].centroid_px, right[j].centroid_px);
-      const double tol = o.max_epipolar_px + 0.25 * std::sqrt(std::min(left[i].area_px, right[j].area_px));
-      if (epi > tol) continue;
-      const Eigen::Vector3d p = rig.triangulate(left[i].centroid_px, right[j].centroid_px);
+      epi[i][j] = epipolarDistancePx(rig, a.centroid_px, b.centroid_px);
+      const double tol = o.max_epipolar_px + 0.25 * std::sqrt(std::min(a.area_px, b.area_px));
+      if (epi[i][j] > tol) continue;
+      const Eigen::Vector3d p = rig.triangulate(a.centroid_px, b.centroid_px);
       const Eigen::Vector3d p_cam = rig.camera[0].R_cam_world * p + rig.camera[0].t_cam_world_m;
       if (p_cam.z() < o.min_depth_m || p_cam.z() > o.max_depth_m) continue;
-      cands.push_back({epi / tol + std::abs(std::log(ratio)), i, j, epi});
+      const double shape = std::abs(std::log(std::max(1, a.box.width) / static_cast<double>(std::max(1, b.box.width)))) +
+                           std::abs(std::log(std::max(1, a.box.height) / static_cast<double>(std::max(1, b.box.height))));
+      cost[i][j] = epi[i][j] / tol + std::abs(std::log(ratio)) + shape;
     }
   }
-  std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
-    if (a.cost != b.cost) return a.cost < b.cost;
-    return a.l != b.l ? a.l < b.l : a.r < b.r;
-  });
-  std::vector<bool> used_l(left.size()), used_r(right.size());
+  // Exhaustive search: most pairs first, then the smallest summed cost; pairs whose left-right order
+  // differs between the images (on overlapping rows) cost one extra unit each.
+  int best_count = -1;
+  double best_cost = kInf;
+  std::array<int, kMax> assign{}, best{};
+  assign.fill(-1);
+  best.fill(-1);
+  std::array<bool, kMax> used{};
+  auto crossingPenalty = [&](const std::array<int, kMax>& m) {
+    double pen = 0;
+    for (int i = 0; i < nl; ++i)
+      for (int k = i + 1; k < nl; ++k) {
+        if (m[i] < 0 || m[k] < 0) continue;
+        const Blob &a = left_in[static_cast<size_t>(i)], &c = left_in[static_cast<size_t>(k)];
+        const bool rows_overlap = a.box.y < c.box.y + c.box.height && c.box.y < a.box.y + a.box.height;
+        const double du_left = a.centroid_px.x() - c.centroid_px.x();
+        const double du_right = right_in[static_cast<size_t>(m[i])].centroid_px.x() - right_in[static_cast<size_t>(m[k])].centroid_px.x();
+        if (rows_overlap && du_left * du_right < 0) pen += 1.0;
+      }
+    return pen;
+  };
+  auto search = [&](auto&& self, int i, int count, double sum) -> void {
+    if (i == nl) {
+      const double total = sum + crossingPenalty(assign);
+      if (count > best_count || (count == best_count && total < best_cost)) {
+        best_count = count;
+        best_cost = total;
+        best = assign;
+      }
+      return;
+    }
+    assign[i] = -1;
+    self(self, i + 1, count, sum);
+    for (int j = 0; j < nr; ++j) {
+      if (used[j] || !std::isfinite(cost[i][j])) continue;
+      used[j] = true;
+      assign[i] = j;
+      self(self, i + 1, count + 1, sum + cost[i][j]);
+      used[j] = false;
+      assign[i] = -1;
+    }
+  };
+  search(search, 0, 0, 0.0);
+
   std::vector<StereoBlob> out;
-  for (const Candidate& c : cands) {
-    if (used_l[c.l] || used_r[c.r]) continue;
-    used_l[c.l] = used_r[c.r] = true;
+  for (int i = 0; i < nl; ++i) {
+    if (best[i] < 0) continue;
     StereoBlob sb;
-    sb.left = left[c.l];
-    sb.right = right[c.r];
+    sb.left = left_in[static_cast<size_t>(i)];
+    sb.right = right_in[static_cast<size_t>(best[i])];
     sb.p_world_m = rig.triangulate(sb.left.centroid_px, sb.right.centroid_px);
-    sb.epipolar_px = c.epi;
+    sb.epipolar_px = epi[i][best[i]];
     const double depth = (rig.camera[0].R_cam_world * sb.p_world_m + rig.camera[0].t_cam_world_m).z();
     sb.size_m = 2.0 * std::sqrt(sb.left.area_px / std::numbers::pi) * depth / rig.camera[0].fx;
     out.push_back(sb);

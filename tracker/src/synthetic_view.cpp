@@ -18,6 +18,14 @@ std::vector<cv::Point> outline(const PlacedPrimitive& p, const PinholeCamera& ca
   auto add = [&](const Eigen::Vector2d& q) { poly.emplace_back(cvRound(q.x() * 16), cvRound(q.y() * 16)); };
   double za = 0, zb = 0;
   const Eigen::Vector2d ca = cam.project(p.a_m, &za);
+  if (p.shape == Shape::Ellipsoid) {
+    Eigen::Vector3d u1, u2;
+    ellipsoidRimBasis(p, cam.p_world_centre_m, u1, u2);
+    for (int k = 0; k < 48; ++k) add(cam.project(p.a_m + std::cos(k * std::numbers::pi / 24) * u1 + std::sin(k * std::numbers::pi / 24) * u2));
+    std::vector<cv::Point> hull;
+    cv::convexHull(poly, hull);
+    return hull;
+  }
   if (p.shape == Shape::Sphere) {
     const double d = (p.a_m - cam.p_world_centre_m).norm();
     const double r = cam.fx * p.ra_m / std::sqrt(d * d - p.ra_m * p.ra_m);
@@ -67,7 +75,8 @@ cv::Mat drawSyntheticView(const HmcGeometry& g, const HmcPose& pose, const Pinho
     const Primitive& prim = g.primitives[it.index];
     // A little shading per segment so that overlapping limbs of one colour still show an edge.
     const double shade = 1.0 - 0.08 * static_cast<int>(prim.segment);
-    const cv::Scalar colour = (prim.skin ? a.skin_bgr : a.clothing_bgr) * (prim.skin ? 1.0 : shade);
+    const bool skin = prim.skin == Skin::Head || prim.skin == Skin::Hand || (a.short_sleeves && prim.skin == Skin::Forearm);
+    const cv::Scalar colour = skin ? a.skin_bgr : a.clothing_bgr * shade;
     const std::vector<cv::Point> poly = outline(place(prim, pose), cam);
     cv::fillConvexPoly(img, poly, colour, cv::LINE_AA, 4);
   }

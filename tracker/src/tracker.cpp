@@ -60,10 +60,10 @@ Eigen::Vector3d nearestEuler(const Eigen::Matrix3d& R, const Eigen::Vector3d& ne
 
 HmcState defaultNoise() {
   HmcState s;
-  s << 0.02, 0.02, 0.015,   // base translation (m)
-      0.03, 0.05, 0.03,     // base rotation (rad)
-      0.12, 0.12, 0.12, 0.12,
-      0.12, 0.12, 0.12, 0.12;
+  s << 0.010, 0.010, 0.008,  // base translation (m)
+      0.015, 0.025, 0.015,   // base rotation (rad)
+      0.06, 0.06, 0.06, 0.06,
+      0.06, 0.06, 0.06, 0.06;
   return s;
 }
 
@@ -140,15 +140,57 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
   }
 }
 
-void Tracker::evaluate(std::vector<HmcState>& particles, std::vector<double>& energies) {
+void Tracker::evaluate(std::vector<HmcState>& particles) {
   const int n = static_cast<int>(particles.size());
-  energies.resize(particles.size());
+  for (auto& e : part_energy_) e.resize(particles.size());
+  total_energy_.resize(particles.size());
 #pragma omp parallel for num_threads(options_.threads) schedule(static)
   for (int i = 0; i < n; ++i) {
     HmcPose pose;
     forwardKinematics(geometry_, particles[static_cast<size_t>(i)], pose, R_world_ref_);
-    energies[static_cast<size_t>(i)] = evaluateEnergy(geometry_, pose, obs_, options_.cues);
+    EnergyParts parts;
+    total_energy_[static_cast<size_t>(i)] = evaluateEnergy(geometry_, pose, obs_, options_.cues, &parts);
+    for (int p = 0; p < kPartCount; ++p) part_energy_[p][static_cast<size_t>(i)] = parts.part[p];
   }
+}
+
+void Tracker::weigh() {
+  if (options_.partitioned) {
+    for (int p = 0; p < kPartCount; ++p) annealingWeights(part_energy_[p], options_.ess_fraction, 1e6, part_weight_[p]);
+  } else {
+    annealingWeights(total_energy_, options_.ess_fraction, 1e6, part_weight_[0]);
+    part_weight_[1] = part_weight_[2] = part_weight_[0];
+  }
+}
+
+namespace {
+// The DoF of each energy part: torso 0–5, left arm 6–9, right arm 10–13.
+constexpr int kPartFirst[kPartCount] = {0, kLSx, kRSx};
+constexpr int kPartSize[kPartCount] = {6, 4, 4};
+}  // namespace
+
+void Tracker::resample(int count, std::uint64_t stream) {
+  scratch_.resize(static_cast<size_t>(count));
+  for (int p = 0; p < kPartCount; ++p) {
+    // Without partitioning all parts share one index set (the whole particle is copied).
+    const bool own = options_.partitioned || p == 0;
+    if (own) {
+      CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), stream, static_cast<std::uint64_t>(p));
+      systematicResample(part_weight_[p], count, rng.uniform(), indices_);
+    }
+    for (int i = 0; i < count; ++i)
+      scratch_[static_cast<size_t>(i)].segment(kPartFirst[p], kPartSize[p]) =
+          particles_[static_cast<size_t>(indices_[static_cast<size_t>(i)])].segment(kPartFirst[p], kPartSize[p]);
+  }
+  particles_.swap(scratch_);
+}
+
+HmcState Tracker::estimate() const {
+  HmcState m = HmcState::Zero();
+  for (int p = 0; p < kPartCount; ++p)
+    for (size_t i = 0; i < particles_.size(); ++i)
+      m.segment(kPartFirst[p], kPartSize[p]) += part_weight_[p][i] * particles_[i].segment(kPartFirst[p], kPartSize[p]);
+  return m;
 }
 
 void Tracker::diffuse(std::vector<HmcState>& particles, double factor, std::uint64_t stream, bool ik) const {
@@ -181,7 +223,7 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
   for (int side = 0; side < 2; ++side) {
     if (!m.valid[side == 0 ? kLeftHand : kRightHand]) continue;
     const Eigen::Vector3d shoulder = pose.p_world_shoulder_m[side] + shift;
-    const double swivel_now = swivelAngle(R_world_torso, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_m[side]);
+    const double swivel_now = swivelAngle(R_world_torso, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_cue_m[side]);
     const double swivel = swivel_now + factor * options_.ik_swivel_sigma_rad * rng.normal();
     const Eigen::Vector3d target =
         m.p_world_m[side == 0 ? kLeftHand : kRightHand] + s * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
@@ -194,19 +236,10 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
 
 void Tracker::anneal(int layers, std::uint64_t stream) {
   for (int l = 0; l < layers; ++l) {
-    evaluate(particles_, energies_);
-    if (std::getenv("MMMSIM_TRACKER_DEBUG")) {
-      double e_even = 1e300, e_odd = 1e300;
-      for (size_t i = 0; i < energies_.size(); ++i) (i % 2 ? e_odd : e_even) = std::min(i % 2 ? e_odd : e_even, energies_[i]);
-      std::fprintf(stderr, "frame %d layer %d: min E even %.2f odd %.2f\n", frame_, l, e_even, e_odd);
-    }
-    annealingWeights(energies_, options_.ess_fraction, 1e6, weights_);
+    evaluate(particles_);
+    weigh();
     if (l == layers - 1) break;
-    CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), stream + kStreamResample + 10 * l);
-    systematicResample(weights_, static_cast<int>(particles_.size()), rng.uniform(), indices_);
-    scratch_.resize(particles_.size());
-    for (size_t i = 0; i < particles_.size(); ++i) scratch_[i] = particles_[static_cast<size_t>(indices_[i])];
-    particles_.swap(scratch_);
+    resample(static_cast<int>(particles_.size()), stream + kStreamResample + 10 * l);
     diffuse(particles_, std::pow(options_.layer_noise_decay, l + 1), stream + kStreamLayer + 10 * l, true);
   }
 }
@@ -217,9 +250,29 @@ void Tracker::searchFirstFrame() {
     double H = 1.75;
     if (m.valid[kHead] && rig_.world_pose_known) {
       const HmcGeometry unit = factory_(1.0);
-      H = m.p_world_m[kHead].z() / (kRootHeightFraction + unit.p_torso_head_m.z());
+      H = m.p_world_m[kHead].z() / (kRootHeightFraction + unit.p_torso_head_cue_m.z());
     }
     setGeometry(std::clamp(H, 1.3, 2.2));
+  }
+  // Sleeves: compare the hand blobs with the equivalent diameters of the two skin models.
+  if (options_.short_sleeves) {
+    geometry_.updateSkinCentroids(*options_.short_sleeves);
+  } else {
+    double area_long = 0, area_short = 0;
+    for (const Primitive& p : geometry_.primitives) {
+      if (p.segment != Segment::LeftForearm) continue;
+      if (p.skin == Skin::Hand) area_long += p.sideArea();
+      if (p.skin == Skin::Hand || p.skin == Skin::Forearm) area_short += p.sideArea();
+    }
+    const double threshold = 2.0 * std::sqrt(std::sqrt(area_long * area_short) / std::numbers::pi);
+    double sum = 0;
+    int n = 0;
+    for (int e : {kLeftHand, kRightHand})
+      if (m.valid[e]) {
+        sum += m.size_m[e];
+        ++n;
+      }
+    geometry_.updateSkinCentroids(n > 0 && sum / n > threshold);
   }
   // Standing-pose hypothesis: upright, facing the left camera, head at the measured head.
   Eigen::Vector3d head;
@@ -265,22 +318,13 @@ void Tracker::searchFirstFrame() {
   anneal(options_.init_layers, kStreamInit + 100);
   options_.layer_noise_decay = decay;
   // Down to the tracking particle count.
-  CounterRng rng(options_.seed, 0, kStreamInit + 50);
-  systematicResample(weights_, options_.particles, rng.uniform(), indices_);
-  scratch_.resize(static_cast<size_t>(options_.particles));
-  for (int i = 0; i < options_.particles; ++i) scratch_[static_cast<size_t>(i)] = particles_[static_cast<size_t>(indices_[static_cast<size_t>(i)])];
-  mean_ = weightedMean(particles_, weights_);
-  particles_.swap(scratch_);
-  weights_.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
+  mean_ = estimate();
+  resample(options_.particles, kStreamInit + 50);
+  for (auto& w : part_weight_) w.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
 }
 
 void Tracker::predict() {
-  const int n = options_.particles;
-  CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), kStreamResample);
-  systematicResample(weights_, n, rng.uniform(), indices_);
-  scratch_.resize(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) scratch_[static_cast<size_t>(i)] = particles_[static_cast<size_t>(indices_[static_cast<size_t>(i)])];
-  particles_.swap(scratch_);
+  resample(options_.particles, kStreamResample);
   const HmcState velocity = have_previous_mean_ ? HmcState(options_.velocity_gain * (mean_ - previous_mean_)) : HmcState::Zero();
   for (HmcState& q : particles_) q += velocity;
   diffuse(particles_, 1.0, kStreamPredict, true);
@@ -293,7 +337,7 @@ void Tracker::initialiseFrom(const HmcState& q, double height_m) {
   last_output_ = q;
   const HmcState internal = fromHmc(q);
   particles_.assign(static_cast<size_t>(options_.particles), internal);
-  weights_.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
+  for (auto& w : part_weight_) w.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
   mean_ = internal;
   have_previous_mean_ = false;
   initialised_ = true;
@@ -308,7 +352,7 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   if (!initialised_) {
     searchFirstFrame();
     anneal(options_.layers, kStreamLayer);
-    mean_ = weightedMean(particles_, weights_);
+    mean_ = estimate();
     initialised_ = true;
     have_previous_mean_ = false;
     last_output_.setZero();
@@ -319,7 +363,7 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
     anneal(options_.layers, kStreamLayer);
     previous_mean_ = before;
     have_previous_mean_ = true;
-    mean_ = weightedMean(particles_, weights_);
+    mean_ = estimate();
   }
   out.filter_ms = msSince(t1);
   out.q = toHmc(mean_);

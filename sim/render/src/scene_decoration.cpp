@@ -19,7 +19,10 @@ std::string num(double v) { return formatNumber(v == 0.0 ? 0.0 : v); }
 template <typename V>
 std::string vec(const V& v) {
   std::string s;
-  for (Eigen::Index i = 0; i < v.size(); ++i) s += (i ? " " : "") + num(v[i]);
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i) s += ' ';
+    s += num(v[i]);
+  }
   return s;
 }
 
@@ -64,6 +67,7 @@ std::string decorateMjcf(const std::string& mjcf, const SceneDecoration& deco) {
   quality->SetAttribute("shadowsize", deco.shadow_size);
   quality->SetAttribute("offsamples", 0);
   if (deco.numslices > 0) quality->SetAttribute("numslices", deco.numslices);
+  if (deco.numstacks > 0) quality->SetAttribute("numstacks", deco.numstacks);
 
   if (!deco.textures.empty() || !deco.materials.empty()) {
     XMLElement* asset = doc.NewElement("asset");
@@ -80,6 +84,7 @@ std::string decorateMjcf(const std::string& mjcf, const SceneDecoration& deco) {
       if (!t.mark.empty()) {
         e->SetAttribute("mark", t.mark.c_str());
         e->SetAttribute("markrgb", vec(t.markrgb).c_str());
+        if (t.mark == "random") e->SetAttribute("random", num(t.random).c_str());
       }
       asset->InsertEndChild(e);
     }

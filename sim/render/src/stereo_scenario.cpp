@@ -113,7 +113,7 @@ Subject readSubject(Reader r) {
   a.trousers_rgb = r.rgb("trousers_rgb", a.trousers_rgb);
   a.shoes_rgb = r.rgb("shoes_rgb", a.shoes_rgb);
   a.short_sleeves = r.text("sleeves", "long", {"long", "short"}) == "short";
-  a.shirt_texture = r.text("shirt_texture", a.shirt_texture, {"none", "checker", "stripes"});
+  a.shirt_texture = r.text("shirt_texture", a.shirt_texture, {"none", "checker", "speckle"});
   r.done();
   return s;
 }

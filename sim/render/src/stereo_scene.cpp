@@ -55,7 +55,9 @@ models::GeomDesc visualCapsule(const std::string& name, const Vector3d& from, co
 /// visual-only flesh (group 1, never colliding) where the collision capsules leave gaps: spheres
 /// at shoulders, elbows, wrists, hips, knees and ankles, the hand up to the wrist and rounder
 /// torso and pelvis volumes. Sizes are fractions of the body height H.
-void dressHuman(std::vector<models::BodyDesc>& bodies, const Appearance& a, double H) {
+/// Returns the names of the shirt's geoms (for the shirt texture).
+std::vector<std::string> dressHuman(std::vector<models::BodyDesc>& bodies, const Appearance& a, double H) {
+  std::vector<std::string> shirt_geoms;
   const std::set<std::string> skin = a.short_sleeves ? std::set<std::string>{"BUN", "BLN", "LW", "RW", "LE", "RE"}
                                                      : std::set<std::string>{"BUN", "BLN", "LW", "RW"};
   const std::set<std::string> shirt = {"BP", "BT", "LSC", "RSC", "LS", "RS", "LE", "RE"};
@@ -69,6 +71,7 @@ void dressHuman(std::vector<models::BodyDesc>& bodies, const Appearance& a, doub
     else if (shoes.count(b.name)) rgba = opaque(a.shoes_rgb);
     else continue;
     for (models::GeomDesc& g : b.geoms) g.rgba = rgba;
+    const bool is_shirt = shirt.count(b.name) && !skin.count(b.name);
     const std::string& n = b.name;
     if (n == "LS" || n == "RS") b.geoms.push_back(visualSphere(n + "_flesh", Vector3d::Zero(), 0.026 * H, rgba));
     if (n == "LE" || n == "RE") b.geoms.push_back(visualSphere(n + "_flesh", Vector3d::Zero(), 0.020 * H, rgba));
@@ -91,7 +94,10 @@ void dressHuman(std::vector<models::BodyDesc>& bodies, const Appearance& a, doub
       pelvis.size = Vector3d(0.095, 0.062, 0.065) * H;
       b.geoms.push_back(pelvis);
     }
+    if (is_shirt)
+      for (const models::GeomDesc& g : b.geoms) shirt_geoms.push_back(g.name);
   }
+  return shirt_geoms;
 }
 
 /// MuJoCo camera orientation (x right, y up, looking along −z) looking from `from` to `to`, up ≈ +z.
@@ -117,12 +123,16 @@ void append(models::ModelSpec& into, const models::ModelDescription& part) {
   into.excludes.insert(into.excludes.end(), part.excludes().begin(), part.excludes().end());
 }
 
-SceneDecoration decoration(const StereoScenario& s) {
+SceneDecoration decoration(const StereoScenario& s, const std::vector<std::string>& shirt_geoms) {
   SceneDecoration d;
   const SceneLook& look = s.scene;
   d.headlight_ambient = look.ambient;
   d.headlight_diffuse = look.headlight;
   d.headlight_specular = 0.05;
+  // Finer than MuJoCo's 28 × 16 so that depth of the 18 cm torso stays within 1 mm of the true
+  // surface up to 60° incidence.
+  d.numslices = 48;
+  d.numstacks = 24;
   TextureSpec floor_tex;
   floor_tex.name = "floor_tex";
   floor_tex.rgb1 = look.floor_rgb1;
@@ -176,15 +186,20 @@ SceneDecoration decoration(const StereoScenario& s) {
     shirt.rgb1 = Vector3d(1, 1, 1);
     shirt.rgb2 = Vector3d(0.55, 0.55, 0.55);
     shirt.size_px = 64;
-    shirt.builtin = a.shirt_texture == "checker" ? "checker" : "gradient";
+    if (a.shirt_texture == "speckle") {
+      shirt.builtin = "flat";
+      shirt.rgb2 = shirt.rgb1;
+      shirt.mark = "random";
+      shirt.random = 0.15;
+      shirt.markrgb = Vector3d(0.5, 0.5, 0.5);
+    }
     d.textures.push_back(shirt);
     MaterialSpec mat;
     mat.name = "shirt_mat";
     mat.texture = "shirt_tex";
     mat.texuniform = true;
-    mat.texrepeat_u = mat.texrepeat_v = a.shirt_texture == "checker" ? 12 : 6;
     d.materials.push_back(mat);
-    for (const char* g : {"abdomen_col", "thorax_low_col", "thorax_high_col", "torso_flesh"}) d.geom_materials.emplace_back(g, "shirt_mat");
+    for (const std::string& g : shirt_geoms) d.geom_materials.emplace_back(g, "shirt_mat");
   }
   return d;
 }
@@ -205,7 +220,7 @@ StereoScene buildStereoScene(const StereoScenario& s, const StereoSceneOptions& 
                  (s.cameras.rig == CameraSetup::Rig::Armar3 ? "ARMAR-III's eye cameras" : "a free stereo rig") + ".";
   append(spec, mmm);
   const int human_bodies = static_cast<int>(spec.bodies.size());
-  dressHuman(spec.bodies, s.subject.appearance, s.subject.height_m);
+  const std::vector<std::string> shirt_geoms = dressHuman(spec.bodies, s.subject.appearance, s.subject.height_m);
 
   // The head point (a site in the skull body, as in the HMC model).
   for (models::BodyDesc& b : spec.bodies)
@@ -282,7 +297,7 @@ StereoScene buildStereoScene(const StereoScenario& s, const StereoSceneOptions& 
   }
 
   const models::ModelDescription description(std::move(spec));
-  SceneDecoration deco = decoration(s);
+  SceneDecoration deco = decoration(s, shirt_geoms);
   deco.geom_groups = marker_groups;
   std::string mjcf = decorateMjcf(models::writeMjcf(description), deco);
   sim::Model compiled = sim::Model::fromMjcf(mjcf, s.name + "_scene.xml");

@@ -22,8 +22,8 @@ struct ArmIkResult {
   bool in_limits = true;  ///< false when no solution respects the limits (the least violating is returned)
 };
 
-/// Angles of side `side` (0 left, 1 right) that put the hand point at `p_world_target_m` with the
-/// given swivel. `current` supplies the upper-arm twist when the arm is straight and breaks ties
+/// Angles of side `side` (0 left, 1 right) that put the hand's distance-cue point (the skin centroid
+/// on the forearm axis, HmcGeometry::p_forearm_hand_cue_m) at `p_world_target_m` with the given swivel. `current` supplies the upper-arm twist when the arm is straight and breaks ties
 /// between the two Euler solutions (the one nearer to it is chosen).
 ArmIkResult solveArmIk(const HmcGeometry& geometry, int side, const Eigen::Matrix3d& R_world_torso,
                        const Eigen::Vector3d& p_world_shoulder_m, const Eigen::Vector3d& p_world_target_m, double swivel_rad,

@@ -26,13 +26,30 @@ struct PlacedPrimitive {
   Shape shape;
   Eigen::Vector3d a_m, b_m;
   double ra_m, rb_m;
+  const Eigen::Matrix3d* R_world_segment = nullptr;  ///< ellipsoid axes
+  Eigen::Vector3d radii_m = Eigen::Vector3d::Zero();
+  bool cap0 = true;  ///< capsules: sample the end cap at a
 };
 
 inline PlacedPrimitive place(const Primitive& p, const HmcPose& pose) {
   const int s = static_cast<int>(p.segment);
   const Eigen::Matrix3d& R = pose.R_world_segment[s];
   const Eigen::Vector3d& t = pose.p_world_segment_m[s];
-  return {p.shape, R * p.p0_seg_m + t, R * p.p1_seg_m + t, p.r0_m, p.r1_m};
+  return {p.shape, R * p.p0_seg_m + t, R * p.p1_seg_m + t, p.r0_m, p.r1_m, &R, p.radii_m, p.cap0};
+}
+
+/// The rim of an ellipsoid seen from `eye` (the curve where the view ray grazes it, for the
+/// direction to its centre): centre + R·S·(cos t·e1 + sin t·e2) with e1, e2 ⊥ S⁻¹·Rᵀ·view.
+inline void ellipsoidRimBasis(const PlacedPrimitive& p, const Eigen::Vector3d& eye, Eigen::Vector3d& u1_world, Eigen::Vector3d& u2_world) {
+  const Eigen::Vector3d view = p.a_m - eye;
+  const Eigen::Vector3d v_seg = p.R_world_segment->transpose() * view;
+  Eigen::Vector3d w = v_seg.cwiseQuotient(p.radii_m);
+  w.normalize();
+  Eigen::Vector3d e1 = std::abs(w.z()) < 0.9 ? w.cross(Eigen::Vector3d::UnitZ()) : w.cross(Eigen::Vector3d::UnitX());
+  e1.normalize();
+  const Eigen::Vector3d e2 = w.cross(e1);
+  u1_world = *p.R_world_segment * e1.cwiseProduct(p.radii_m);
+  u2_world = *p.R_world_segment * e2.cwiseProduct(p.radii_m);
 }
 
 /// Calls sink(Eigen::Vector2d pixel) for the contour samples of one placed primitive.
@@ -51,6 +68,16 @@ void forEachContourPoint(const PlacedPrimitive& p, const PinholeCamera& cam, con
     const double d = (p.a_m - cam.p_world_centre_m).norm();
     const double r_px = cam.fx * p.ra_m / std::sqrt(std::max(1e-9, d * d - p.ra_m * p.ra_m));
     circle(ca, r_px, 0.0, 2 * std::numbers::pi, o.points_per_circle);
+    return;
+  }
+  if (p.shape == Shape::Ellipsoid) {
+    Eigen::Vector3d u1, u2;
+    ellipsoidRimBasis(p, cam.p_world_centre_m, u1, u2);
+    const int n = 2 * o.points_per_circle;
+    for (int k = 0; k < n; ++k) {
+      const double t = 2 * std::numbers::pi * (k + 0.5) / n;
+      sink(cam.project(p.a_m + std::cos(t) * u1 + std::sin(t) * u2));
+    }
     return;
   }
   const Eigen::Vector2d cb = cam.project(p.b_m, &zb);
@@ -76,14 +103,15 @@ void forEachContourPoint(const PlacedPrimitive& p, const PinholeCamera& cam, con
     const double dir = std::atan2(d.y(), d.x());
     const int half = std::max(2, o.points_per_circle / 2);
     circle(cb, cam.fx * p.rb_m / zb, dir - 0.5 * std::numbers::pi, std::numbers::pi, half);
-    circle(ca, cam.fx * p.ra_m / za, dir + 0.5 * std::numbers::pi, std::numbers::pi, half);
+    if (p.cap0) circle(ca, cam.fx * p.ra_m / za, dir + 0.5 * std::numbers::pi, std::numbers::pi, half);
   }
 }
 
 /// The contour samples of the whole model.
 template <class Sink>
 void forEachContourPoint(const HmcGeometry& g, const HmcPose& pose, const PinholeCamera& cam, const ContourOptions& o, Sink&& sink) {
-  for (const Primitive& prim : g.primitives) forEachContourPoint(place(prim, pose), cam, o, sink);
+  for (const Primitive& prim : g.primitives)
+    if (prim.contour) forEachContourPoint(place(prim, pose), cam, o, sink);
 }
 
 }  // namespace mmmsim::tracker

@@ -1,9 +1,12 @@
 #pragma once
 // The likelihood of one hmc configuration given one stereo frame, as an energy E (negative log
-// likelihood up to a constant; the particle filter weighs with exp(−β·E)):
-//   E = w_g · (1/M) Σ_m (1 − g_m)²  +  Σ_i d_i(s, c) / σ_d²  (+ an optional upright prior),
-// with g_m the gradient map at the M contour samples of the model in both images and
-// d_i = |f_i(s) − c_i|² for the measured head and hands (0 for a missing one), SPEC §8.
+// likelihood up to a constant; the particle filter weighs with exp(−β·E)), split into three parts
+// that depend on disjoint groups of DoF given the torso — torso (with head), left arm, right arm:
+//   E_part = w_part · (1/M_part) Σ_m (1 − g_m)²  +  Σ_{i ∈ part} d_i(s, c) / σ_d²  (+ prior, torso),
+// with g_m the gradient map at the M_part contour samples of the part in both images and
+// d_i = |f_i(s) − c_i|² for the measured head (torso part) and hands (arm parts), 0 for a missing
+// one (SPEC §8). The seed uses one mean over all M_g samples; per-part means let the particle
+// filter weigh and resample the parts separately (partitioned sampling).
 #include <array>
 #include <cstdint>
 
@@ -18,7 +21,9 @@ namespace mmmsim::tracker {
 struct CueOptions {
   bool gradient = true;
   bool distance = true;
-  double gradient_weight = 40.0;    ///< w_g: energy of a mean (1 − g)² of 1
+  double gradient_weight = 40.0;    ///< w_g: energy of a mean (1 − g)² of 1 over the whole model
+  /// Share of w_g of the torso part; each arm gets half of the rest.
+  double torso_gradient_share = 0.4;
   double distance_sigma_m = 0.04;   ///< σ_d
   /// Prior on the torso tilt (rad): adds (tilt/σ)² with tilt the angle of the torso axis from the
   /// world vertical; 0 = off.
@@ -33,22 +38,32 @@ struct FrameObservation {
   Measurement measurement;
 };
 
-/// The parts of E, for diagnostics.
+/// Index of the energy parts.
+enum Part : int { kPartTorso = 0, kPartLeftArm = 1, kPartRightArm = 2 };
+inline constexpr int kPartCount = 3;
+inline constexpr int partOf(Segment s) {
+  return (s == Segment::LeftUpperArm || s == Segment::LeftForearm) ? kPartLeftArm
+         : (s == Segment::RightUpperArm || s == Segment::RightForearm) ? kPartRightArm
+                                                                         : kPartTorso;
+}
+
+/// The parts of E, for diagnostics and the partitioned filter.
 struct EnergyParts {
-  double gradient = 0;     ///< mean (1 − g)² (before weighting)
+  std::array<double, kPartCount> part{};  ///< E_torso, E_left_arm, E_right_arm
+  double gradient = 0;     ///< mean (1 − g)² over all samples (before weighting)
   double distance = 0;     ///< Σ d_i / σ_d²
   double prior = 0;
   int contour_points = 0;
-  double total = 0;
+  double total = 0;        ///< Σ parts
 };
 
 /// E of a configuration whose forward kinematics is `pose`. No allocation.
 double evaluateEnergy(const HmcGeometry& geometry, const HmcPose& pose, const FrameObservation& frame, const CueOptions& options,
                       EnergyParts* parts = nullptr);
 
-/// The model points the distance cue compares: head, left hand, right hand.
+/// The model points the distance cue compares (skin-region centroids): head, left hand, right hand.
 inline std::array<Eigen::Vector3d, kEntityCount> entityPoints(const HmcPose& pose) {
-  return {pose.p_world_head_m, pose.p_world_hand_m[0], pose.p_world_hand_m[1]};
+  return {pose.p_world_head_cue_m, pose.p_world_hand_cue_m[0], pose.p_world_hand_cue_m[1]};
 }
 
 }  // namespace mmmsim::tracker

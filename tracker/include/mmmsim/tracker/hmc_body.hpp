@@ -1,7 +1,8 @@
 #pragma once
-// The tracker's view of the 14-DoF hmc model: its state vector, the sizes of its primitive shapes
-// and a fixed-size forward kinematics used in the particle filter's hot loop. Units: metres and
-// radians (the hmc text files use millimetres; convert with toHmcFileVector/fromHmcFileVector).
+// The tracker's view of the 14-DoF hmc model: its state vector, its kinematics, the primitive
+// shapes whose contours the gradient cue projects (the subject's appearance model), the points the
+// distance cue compares, and a fixed-size forward kinematics for the particle filter's hot loop.
+// Units: metres and radians (the hmc text files use millimetres: toHmcFileVector/fromHmcFileVector).
 // Frames: world x = subject's right, y = forward, z = up (SPEC §1). The base frame ("torso") sits
 // at the MMM root (hip-joint height on the midline), so f1 maps the hmc base onto the MMM root.
 #include <Eigen/Core>
@@ -32,9 +33,18 @@ inline constexpr Segment upperArm(int side) { return side == 0 ? Segment::LeftUp
 inline constexpr Segment forearm(int side) { return side == 0 ? Segment::LeftForearm : Segment::RightForearm; }
 
 enum class Shape {
-  Sphere,   ///< centre p0, radius r0
-  Cone,     ///< truncated cone from p0 (radius r0) to p1 (radius r1); a cylinder when r0 == r1
-  Capsule,  ///< cylinder p0–p1 of radius r0 with hemispherical ends
+  Sphere,     ///< centre p0, radius r0
+  Cone,       ///< truncated cone from p0 (radius r0) to p1 (radius r1); a cylinder when r0 == r1
+  Capsule,    ///< cylinder p0–p1 of radius r0 with hemispherical ends
+  Ellipsoid,  ///< centre p0, semi-axes radii (along the segment axes)
+};
+
+/// Which skin region a primitive belongs to (what the skin-colour segmentation finds).
+enum class Skin {
+  None,       ///< clothing
+  Head,       ///< head and neck
+  Hand,       ///< hand (and wrist)
+  Forearm,    ///< skin only when the sleeves are short
 };
 
 /// One primitive shape rigidly attached to a segment; positions in the segment frame (m).
@@ -44,7 +54,14 @@ struct Primitive {
   Eigen::Vector3d p0_seg_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d p1_seg_m = Eigen::Vector3d::Zero();
   double r0_m = 0, r1_m = 0;
-  bool skin = false;  ///< head and hands: what the skin-colour segmentation is expected to find
+  Eigen::Vector3d radii_m = Eigen::Vector3d::Zero();  ///< ellipsoid semi-axes
+  Skin skin = Skin::None;
+  bool contour = true;  ///< false: only counts for the skin regions (hidden inside others' outline)
+  bool cap0 = true;     ///< capsules: the end cap at p0 is part of the outline
+
+  /// Area of its silhouette seen from the side (m²): the weight of its centre in a skin blob.
+  double sideArea() const;
+  Eigen::Vector3d centre() const { return 0.5 * (p0_seg_m + p1_seg_m); }
 };
 
 /// Sizes and limits of the hmc model of one subject.
@@ -54,14 +71,31 @@ struct HmcGeometry {
   std::array<Eigen::Vector3d, 2> p_torso_shoulder_m;
   double upper_arm_m = 0;         ///< shoulder → elbow, along −z of the upper arm in the zero pose
   double forearm_m = 0;           ///< elbow → wrist
-  double wrist_to_hand_m = 0;     ///< wrist → hand centre (the distance-cue point of a hand)
-  Eigen::Vector3d p_torso_head_m = Eigen::Vector3d::Zero();  ///< head centre (the distance-cue point)
+  double wrist_to_hand_m = 0;     ///< wrist → hand centre (the reported hand point, MMM score_Hand)
+  Eigen::Vector3d p_torso_head_m = Eigen::Vector3d::Zero();  ///< head centre (the reported head point)
   std::vector<Primitive> primitives;
   HmcState lower, upper;          ///< joint limits (translations in m)
 
-  /// The hmc proportions of SPEC §2 (KIT fractions of H) with primitive sizes from typical widths.
+  /// Distance-cue points: where the centroid of each skin region lies (area-weighted centres of
+  /// its primitives), head in the torso frame, hand in the forearm frame (same for both sides up to
+  /// the mirror, which does not change a point on the axis). Set by updateSkinCentroids().
+  Eigen::Vector3d p_torso_head_cue_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d p_forearm_hand_cue_m = Eigen::Vector3d::Zero();
+  bool short_sleeves = false;
+
+  /// Recomputes the distance-cue points for the given clothing.
+  void updateSkinCentroids(bool short_sleeves_);
+  /// Distance from the elbow to the hand cue point along the forearm (m).
+  double handCueFromElbow() const { return -p_forearm_hand_cue_m.z(); }
+
+  /// The hmc proportions of SPEC §2 (KIT fractions of H) with the human appearance below.
   static HmcGeometry fromHeight(double height_m);
 };
+
+/// Replaces the primitives by the appearance of the mmmsim human as rendered (MMM capsules plus
+/// the renderer's flesh volumes, fractions of H): torso and pelvis ellipsoids, head capsule and
+/// neck, tapered upper arms and forearms, hands; then updates the skin centroids (long sleeves).
+void setHumanAppearance(HmcGeometry& geometry);
 
 /// Forward kinematics of one state, world frame, metres.
 struct HmcPose {
@@ -69,6 +103,9 @@ struct HmcPose {
   std::array<Eigen::Vector3d, kSegmentCount> p_world_segment_m;  ///< segment frame origins
   std::array<Eigen::Vector3d, 2> p_world_shoulder_m, p_world_elbow_m, p_world_wrist_m, p_world_hand_m;
   Eigen::Vector3d p_world_head_m;
+  /// The distance-cue points (skin-region centroids).
+  Eigen::Vector3d p_world_head_cue_m;
+  std::array<Eigen::Vector3d, 2> p_world_hand_cue_m;
 
   const Eigen::Matrix3d& R(Segment s) const { return R_world_segment[static_cast<int>(s)]; }
   const Eigen::Vector3d& p(Segment s) const { return p_world_segment_m[static_cast<int>(s)]; }

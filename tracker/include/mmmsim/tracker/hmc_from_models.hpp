@@ -18,8 +18,18 @@ namespace mmmsim::tracker {
 /// Height of the models' hmc torso frame above the tracker's base (m): (0.040 + 0.060)·H.
 double modelsTorsoOffset(double height_m);
 
+/// What the primitives and the reported hand point are.
+enum class Appearance {
+  /// The description's own geoms and its score_LHand/score_RHand sites (tests against MuJoCo).
+  Model,
+  /// The mmmsim human as the renderer draws it (setHumanAppearance) and the MMM hand centre
+  /// (half the hand length below the wrist, where the ground truth's hand point is): the tracker.
+  RenderedHuman,
+};
+
 /// Geometry of the given hmc description (built for `height_m`).
-HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& hmc, double height_m);
+HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& hmc, double height_m,
+                                       Appearance appearance = Appearance::RenderedHuman);
 
 /// models::buildHmc(height) → geometry: the tracker's default GeometryFactory. Built once for
 /// H = 1 m and scaled (all hmc sizes are fractions of H).

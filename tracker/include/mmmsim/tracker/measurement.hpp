@@ -17,6 +17,7 @@ inline constexpr int kEntityCount = 3;
 struct Measurement {
   std::array<bool, kEntityCount> valid{};
   std::array<Eigen::Vector3d, kEntityCount> p_world_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<double, kEntityCount> size_m{};  ///< equivalent diameter of the blob (StereoBlob::size_m)
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 

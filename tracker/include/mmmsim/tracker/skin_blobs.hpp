@@ -10,12 +10,13 @@
 namespace mmmsim::tracker {
 
 /// HSV thresholds in OpenCV's 8-bit ranges (H 0–180, S and V 0–255). Hue wraps: a pixel is skin
-/// when H ≤ hue_high or H ≥ hue_wrap_low.
+/// when H ≤ hue_high or H ≥ hue_wrap_low. The defaults are the common skin rule (hue 0–50°,
+/// saturation 0.23–0.68, value ≥ 0.35), which keeps saturated reds and dark floors out.
 struct SkinOptions {
   int hue_high = 25;
-  int hue_wrap_low = 170;
-  int sat_low = 40, sat_high = 210;
-  int val_low = 60, val_high = 255;
+  int hue_wrap_low = 176;
+  int sat_low = 58, sat_high = 173;
+  int val_low = 40, val_high = 255;
   int min_area_px = 30;   ///< smaller blobs are noise
   int open_radius_px = 1; ///< morphological opening of the mask (0 = none)
   int max_blobs = 6;      ///< largest blobs kept per image
@@ -38,7 +39,7 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image_bgr, const SkinOptions& opt
 struct StereoMatchOptions {
   double max_epipolar_px = 4.0;     ///< plus 0.25 × sqrt(area) for large blobs
   double max_area_ratio = 2.5;
-  double min_depth_m = 0.3, max_depth_m = 8.0;
+  double min_depth_m = 0.5, max_depth_m = 8.0;
 };
 
 /// A blob seen in both images and triangulated.
@@ -49,7 +50,9 @@ struct StereoBlob {
   double size_m = 0;  ///< equivalent diameter at its depth (2·sqrt(area/π)·depth/f)
 };
 
-/// Matches blobs one-to-one (greedy by epipolar distance and area similarity) and triangulates them.
+/// Matches the (up to 5 largest) blobs one-to-one and triangulates them: of all matchings of pairs
+/// that pass the epipolar, size and depth tests, the one with most pairs and then the smallest
+/// cost (epipolar distance, area and box-shape differences, left-right order changes).
 std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector<Blob>& left, const std::vector<Blob>& right,
                                          const StereoMatchOptions& options);
 

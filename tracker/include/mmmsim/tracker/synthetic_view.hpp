@@ -14,6 +14,7 @@ struct SyntheticAppearance {
   cv::Scalar background_bgr{90, 110, 100};
   cv::Scalar clothing_bgr{160, 60, 40};
   cv::Scalar skin_bgr{120, 150, 210};
+  bool short_sleeves = false;    ///< forearms in skin colour
   double noise_sigma = 3.0;      ///< grey levels, per channel
   std::uint64_t noise_seed = 1;
 };

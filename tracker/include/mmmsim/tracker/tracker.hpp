@@ -19,6 +19,9 @@ struct TrackerOptions {
   int particles = 600;
   int layers = 3;                  ///< annealing layers per frame (1 = a plain particle filter)
   double ess_fraction = 0.3;       ///< survival rate that sets each layer's annealing exponent
+  /// Weigh and resample torso, left arm and right arm separately (partitioned sampling); false =
+  /// one weight per particle from the total energy (the seed's filter).
+  bool partitioned = true;
   double layer_noise_decay = 0.5;  ///< diffusion noise factor from one layer to the next
   bool ik_sampling = true;         ///< propose part of the particles by IK from the measured hands
   double ik_fraction = 0.5;
@@ -31,6 +34,9 @@ struct TrackerOptions {
   std::uint64_t seed = 1;
   /// Subject height (m); unset = estimated on the first frame from the head height above the floor.
   std::optional<double> height_m;
+  /// Clothing: short sleeves make the forearms part of the hand blobs. Unset = decided on the
+  /// first frame from the size of the hand blobs.
+  std::optional<bool> short_sleeves;
   int init_particles = 3000;
   int init_layers = 10;
 
@@ -80,7 +86,14 @@ class Tracker {
   /// Re-solves the arms of q for the measured hands (and moves the base to the measured head),
   /// target and swivel noise scaled by `factor`.
   void proposeByIk(HmcState& q, CounterRng& rng, double factor) const;
-  void evaluate(std::vector<HmcState>& particles, std::vector<double>& energies);
+  /// Energies of every particle (total and per part), in parallel.
+  void evaluate(std::vector<HmcState>& particles);
+  /// Annealing weights from the energies: per part (partitioned) or from the total.
+  void weigh();
+  /// Draws `count` particles: each part's DoF from its own weights (partitioned sampling).
+  void resample(int count, std::uint64_t stream);
+  /// Weighted mean, per part with the part's weights.
+  HmcState estimate() const;
   void anneal(int layers, std::uint64_t stream);
   /// Adds noise σ·factor; with `ik`, the IK share of the particles is then re-solved by proposeByIk.
   void diffuse(std::vector<HmcState>& particles, double factor, std::uint64_t stream, bool ik) const;
@@ -105,7 +118,8 @@ class Tracker {
   std::vector<StereoBlob> stereo_;
 
   std::vector<HmcState> particles_, scratch_;
-  std::vector<double> energies_, weights_;
+  std::array<std::vector<double>, kPartCount> part_energy_, part_weight_;
+  std::vector<double> total_energy_;
   std::vector<int> indices_;
   HmcState mean_, previous_mean_;
   bool have_previous_mean_ = false;

@@ -16,6 +16,7 @@ struct TextureSpec {
   Eigen::Vector3d rgb1{1, 1, 1}, rgb2{0.7, 0.7, 0.7};
   int size_px = 256;
   std::string mark;                 ///< "", "edge", "cross", "random" (MuJoCo's mark attribute)
+  double random = 0.01;             ///< fraction of random marks (mark = "random")
   Eigen::Vector3d markrgb{0, 0, 0};
 };
 
@@ -60,7 +61,10 @@ struct SceneDecoration {
   std::vector<std::pair<std::string, int>> geom_groups;
   double headlight_ambient = 0.1, headlight_diffuse = 0.4, headlight_specular = 0.1;
   int shadow_size = 2048;
-  int numslices = 0;  ///< capsule/sphere tessellation (0 = MuJoCo's default 28)
+  /// Tessellation of spheres, capsules, ellipsoids (0 = MuJoCo's defaults 28 and 16). The flat
+  /// facets lie inside the true surface: depth is off by about r·(1 − cos(π/slices)) / cos(incidence).
+  int numslices = 0;
+  int numstacks = 0;
 };
 
 /// Returns the decorated MJCF text. Throws std::invalid_argument when the input is not MJCF or a

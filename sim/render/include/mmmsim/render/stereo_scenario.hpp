@@ -20,7 +20,8 @@ struct Appearance {
   Eigen::Vector3d trousers_rgb{0.15, 0.15, 0.20};
   Eigen::Vector3d shoes_rgb{0.10, 0.08, 0.06};
   bool short_sleeves = false;   ///< forearms in skin colour
-  /// "none", "checker" or "stripes": a texture on the shirt (modulates shirt_rgb).
+  /// "none", "checker" (large checks) or "speckle" (random dots): a texture on the shirt
+  /// (modulates shirt_rgb).
   std::string shirt_texture = "none";
 };
 

@@ -1,0 +1,307 @@
+// mmmsim convert --from FMT --to FMT IN OUT: converts a motion between formats/models, always
+// through the MMM (read: IN → MMM, write: MMM → OUT). Each format is one entry in formatTable():
+// add a format by adding an entry (a reader to the MMM and/or a writer from it).
+// Per-frame notes (marked, clamped, unreachable frames) go to a JSON file with --flags.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "command.hpp"
+#include "mmmsim/converters/f1_hmc.hpp"
+#include "mmmsim/converters/f2_armar.hpp"
+#include "mmmsim/converters/f3_task6d.hpp"
+#include "mmmsim/converters/layout_ranges.hpp"
+#include "mmmsim/core/atomic_file.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/core/motion_text.hpp"
+#include "mmmsim/models/armar3_model.hpp"
+#include "mmmsim/models/mmm_model.hpp"
+#include "mmmsim/models/robot_profile.hpp"
+
+namespace mmmsim::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::ordered_json;
+using namespace mmmsim::converters;
+
+struct ConvertOptions {
+  std::string from, to, input, output;
+  std::string side = "right";
+  std::string torso;          // task6d: MMM motion giving the torso pose
+  std::string euler = "ZYX";  // task6d: Euler convention of the hand orientation
+  bool clamp = false;         // armar3: clamp to the joint ranges (reported)
+  std::string flags;          // JSON file for per-frame notes
+  std::string profile;        // armar3: robot profile overriding ranges
+  double height_m = 1.75, mass_kg = 70.0;
+};
+
+// What the conversion saw, frame by frame, plus lazily built models.
+class ConvertContext {
+ public:
+  explicit ConvertContext(const ConvertOptions& o) : opt(o) {}
+  const ConvertOptions& opt;
+
+  const models::ModelDescription& mmm() {
+    if (!mmm_) {
+      models::MmmParams p;
+      p.height_m = opt.height_m;
+      p.mass_kg = opt.mass_kg;
+      p.allowed_collisions = false;  // kinematics only
+      mmm_ = std::make_unique<models::ModelDescription>(models::buildMmm(p));
+    }
+    return *mmm_;
+  }
+  const std::shared_ptr<const ArmarCorrespondence>& armar() {
+    if (!armar_) {
+      models::Armar3Params params;
+      params.allowed_collisions = false;  // kinematics only
+      models::ModelDescription d = models::buildArmar3(params);
+      if (!opt.profile.empty()) {
+        std::map<std::string, std::string> alias;
+        for (const std::string& n : models::armar3SimoxJointNames()) alias[n] = models::mjcfSafeName(n);
+        d = models::RobotProfile::load(opt.profile).apply(d, alias);
+      }
+      armar_ = std::make_shared<const ArmarCorrespondence>(d);
+    }
+    return armar_;
+  }
+
+  /// A note about one frame from one stage ("f2", "f3", ...); the frame counts as marked if `marked`.
+  void note(int frame, double t_ms, const std::string& stage, json details, bool marked) {
+    json n;
+    n["frame"] = frame;
+    n["t_ms"] = t_ms;
+    n["stage"] = stage;
+    for (auto& [k, v] : details.items()) n[k] = v;
+    notes.push_back(std::move(n));
+    if (marked) marked_frames[frame] = true;
+  }
+  json notes = json::array();
+  std::map<int, bool> marked_frames;
+  int clamp_count = 0;
+  int continuity_choices = 0;  // f2 frames where a second solution was within limits too
+  std::vector<std::string> stages;  // e.g. "task6d → mmm (f3)", "mmm → armar3 (f2)"
+
+ private:
+  std::unique_ptr<models::ModelDescription> mmm_;
+  std::shared_ptr<const ArmarCorrespondence> armar_;
+};
+
+/// One format: how to read it into an MMM motion and how to write an MMM motion as it.
+struct Format {
+  std::string name;
+  std::string description;
+  std::function<Motion(const fs::path&, ConvertContext&)> read;                 // empty: cannot be read
+  std::function<void(const Motion& mmm, const fs::path&, ConvertContext&)> write;  // empty: cannot be written
+};
+
+int sideOf(const std::string& s) {
+  if (s == "left") return 0;
+  if (s == "right") return 1;
+  throw UsageError("--side must be left or right, not '" + s + "'");
+}
+
+std::string jointName(int i) { return models::armar3Layout()->componentName(i); }
+
+// --- readers -------------------------------------------------------------------------------------
+
+Motion readMmm(const fs::path& p, ConvertContext&) { return readMotionText(p, mmmLayout()); }
+
+Motion readHmc(const fs::path& p, ConvertContext& ctx) {
+  ctx.stages.push_back("hmc → mmm (f1)");
+  return hmcToMmm(readMotionText(p, hmcLayout()));
+}
+
+Motion readArmar3(const fs::path& p, ConvertContext& ctx) {
+  ctx.stages.push_back("armar3 → mmm (inverse of f2)");
+  const ArmarToMmm inverse(ctx.armar(), ctx.mmm());
+  return inverse.convert(readMotionText(p, models::armar3Layout()));
+}
+
+Motion readTask6d(const fs::path& p, ConvertContext& ctx) {
+  const ConvertOptions& o = ctx.opt;
+  F3Options f3;
+  f3.side = sideOf(o.side);
+  const std::optional<EulerSequence> seq = EulerSequence::parse(o.euler);
+  if (!seq) throw UsageError("--euler: unknown Euler sequence '" + o.euler + "' (e.g. ZYX, XZY, ZXZ)");
+  f3.euler = *seq;
+  const Motion task = readMotionText(p, task6dLayout());
+  std::optional<Motion> torso;
+  if (!o.torso.empty()) torso = readMotionText(o.torso, mmmLayout());
+  ctx.stages.push_back(fmt::format("task6d → mmm (f3, {} arm, Euler {})", o.side, f3.euler.name()));
+  std::vector<F3FrameReport> reports;
+  Motion out = taskToMmm(task, torso ? &*torso : nullptr, ctx.mmm(), f3, &reports);
+  for (int f = 0; f < out.frameCount(); ++f) {
+    const F3FrameReport& r = reports[static_cast<size_t>(f)];
+    if (!r.marked()) continue;
+    ctx.note(f, out.timestamps_ms[static_cast<size_t>(f)], "f3",
+             {{"reachable", r.reachable},
+              {"outside_human_limits", r.outside_human_limits},
+              {"position_error_mm", r.position_error_mm},
+              {"orientation_error_rad", r.orientation_error_rad}},
+             true);
+  }
+  return out;
+}
+
+// --- writers -------------------------------------------------------------------------------------
+
+void writeMmm(const Motion& mmm, const fs::path& p, ConvertContext&) { writeMotionText(p, mmm); }
+
+void writeHmc(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
+  ctx.stages.push_back("mmm → hmc (projection)");
+  writeMotionText(p, mmmToHmc(mmm, hmcProjectionRanges(ctx.mmm())));
+}
+
+json groupNames(uint8_t mask) {
+  static const char* names[kGroupCount] = {"hip", "neck", "shoulder_l", "shoulder_r"};
+  json a = json::array();
+  for (int g = 0; g < kGroupCount; ++g)
+    if (mask & (1u << g)) a.push_back(names[g]);
+  return a;
+}
+
+void writeArmar3(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
+  ctx.stages.push_back(ctx.opt.clamp ? "mmm → armar3 (f2, clamped)" : "mmm → armar3 (f2)");
+  const ArmarCorrespondence& c = *ctx.armar();
+  const MmmToArmar f2(ctx.armar());
+  Motion out(models::armar3Layout(), mmm.frameCount());
+  out.timestamps_ms = mmm.timestamps_ms;
+  std::vector<Clamp> clamps;
+  std::vector<double> previous(static_cast<size_t>(kArmarDof));  // unclamped: continuity follows the true solution
+  for (int f = 0; f < mmm.frameCount(); ++f) {
+    F2Flags flags;
+    double* row = out.frames.row(f).data();
+    f2.convert(mmm.frames.row(f).data(), row, flags, f > 0 ? previous.data() : nullptr);
+    std::copy(row, row + kArmarDof, previous.begin());
+    json d;
+    if (flags.out_of_limits) {
+      json joints = json::array();
+      for (int i = 0; i < c.dof(); ++i)
+        if (flags.out_of_limits & (1u << i))
+          joints.push_back({{"joint", jointName(i)}, {"value_rad", row[i]},
+                            {"range_rad", {c.ranges()[static_cast<size_t>(i)].lo, c.ranges()[static_cast<size_t>(i)].hi}}});
+      d["out_of_limits"] = joints;
+      d["max_violation_rad"] = flags.max_violation_rad;
+    }
+    if (flags.heading_undefined) d["heading_undefined"] = true;
+    if (flags.ambiguous) ++ctx.continuity_choices;  // counted, not listed: common and harmless
+    if (flags.singular) d["singular"] = groupNames(flags.singular);
+    if (ctx.opt.clamp) {
+      clamps.clear();
+      if (clampToRanges(c, row, flags, &clamps) > 0) {
+        json cl = json::array();
+        for (const Clamp& k : clamps) cl.push_back({{"joint", jointName(k.joint)}, {"value_rad", k.value}, {"clamped_to_rad", k.limit}});
+        d["clamped"] = cl;
+        ctx.clamp_count += static_cast<int>(clamps.size());
+      }
+    }
+    if (!d.empty()) ctx.note(f, out.timestamps_ms[static_cast<size_t>(f)], "f2", d, flags.marked());
+  }
+  writeMotionText(p, out);
+}
+
+// --- the table -----------------------------------------------------------------------------------
+
+const std::vector<Format>& formatTable() {
+  static const std::vector<Format> table = {
+      {"mmm", "the seed's text format, MMM layout (52 + t)", readMmm, writeMmm},
+      {"hmc", "the seed's text format, HMC layout (14 + t); read with f1, written by projection", readHmc, writeHmc},
+      {"armar3", "the seed's text format, ARMAR-III layout (27 + t); written with f2, read with its inverse", readArmar3,
+       writeArmar3},
+      {"task6d", "hand poses 'x y z α β γ t' (mm, rad, ms); read with f3 (--side, --torso, --euler)", readTask6d, nullptr},
+      // Further formats (kit, bvh, c3d, ...): one entry each here.
+  };
+  return table;
+}
+
+const Format& formatByName(const std::string& name, bool for_reading) {
+  std::string known;
+  for (const Format& f : formatTable()) {
+    if ((for_reading ? bool(f.read) : bool(f.write))) known += (known.empty() ? "" : ", ") + f.name;
+  }
+  for (const Format& f : formatTable())
+    if (f.name == name) {
+      if (for_reading && !f.read) throw UsageError("format '" + name + "' cannot be read (readable: " + known + ")");
+      if (!for_reading && !f.write) throw UsageError("format '" + name + "' cannot be written (writable: " + known + ")");
+      return f;
+    }
+  throw UsageError("unknown format '" + name + "' (" + (for_reading ? "readable: " : "writable: ") + known + ")");
+}
+
+std::string formatHelp() {
+  std::string s;
+  for (const Format& f : formatTable()) s += "\n  " + f.name + ": " + f.description;
+  return s;
+}
+
+}  // namespace
+
+void registerConvert(CLI::App& app) {
+  auto opt = std::make_shared<ConvertOptions>();
+  CLI::App* sub = app.add_subcommand("convert", "Convert a motion between formats and models, through the MMM" + formatHelp());
+  sub->add_option("--from", opt->from, "format of IN")->required();
+  sub->add_option("--to", opt->to, "format of OUT")->required();
+  sub->add_option("IN", opt->input, "input motion")->required();
+  sub->add_option("OUT", opt->output, "output motion (written atomically; never over an input)")->required();
+  sub->add_option("--side", opt->side, "task6d: which arm the hand poses belong to (left|right)")->capture_default_str();
+  sub->add_option("--torso", opt->torso, "task6d: MMM motion giving the torso pose (1 frame, or one per hand pose); default standing");
+  sub->add_option("--euler", opt->euler, "task6d: Euler sequence of the hand orientation (intrinsic)")->capture_default_str();
+  sub->add_flag("--clamp", opt->clamp, "armar3: clamp joints to their ranges (every clamp is reported)");
+  sub->add_option("--flags", opt->flags, "write per-frame notes (marked/clamped/unreachable frames) to this JSON file");
+  sub->add_option("--profile", opt->profile, "armar3: robot profile JSON overriding joint ranges");
+  sub->add_option("--height", opt->height_m, "MMM body height [m]")->capture_default_str();
+  sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg]")->capture_default_str();
+  addCommand(app, sub, [opt] {
+    const Format& from = formatByName(opt->from, true);
+    const Format& to = formatByName(opt->to, false);
+    std::vector<fs::path> inputs{opt->input};
+    if (!opt->torso.empty()) inputs.push_back(opt->torso);
+    if (!opt->profile.empty()) inputs.push_back(opt->profile);
+    ensureNotAnInput(opt->output, inputs);
+    if (!opt->flags.empty()) {
+      ensureNotAnInput(opt->flags, inputs);
+      if (fs::path(opt->flags) == fs::path(opt->output)) throw UsageError("--flags and OUT name the same file");
+    }
+    if (from.name != "task6d" && (!opt->torso.empty() || opt->side != "right" || opt->euler != "ZYX"))
+      throw UsageError("--side, --torso and --euler apply to --from task6d only");
+    if (opt->clamp && to.name != "armar3") throw UsageError("--clamp applies to --to armar3 only");
+
+    ConvertContext ctx(*opt);
+    const Motion mmm = from.read(opt->input, ctx);
+    to.write(mmm, opt->output, ctx);
+
+    const int frames = mmm.frameCount();
+    const int marked = static_cast<int>(ctx.marked_frames.size());
+    if (!opt->flags.empty()) {
+      json j;
+      j["input"] = opt->input;
+      j["output"] = opt->output;
+      j["from"] = from.name;
+      j["to"] = to.name;
+      j["stages"] = ctx.stages;
+      j["frames"] = frames;
+      j["marked_frames"] = marked;
+      j["clamped_joints"] = ctx.clamp_count;
+      j["frames_decided_by_continuity"] = ctx.continuity_choices;
+      j["notes"] = ctx.notes;
+      writeFileAtomically(opt->flags, j.dump(2) + "\n");
+    }
+    std::string chain;
+    for (const std::string& s : ctx.stages) chain += (chain.empty() ? "" : "; ") + s;
+    std::cout << fmt::format("{}: {} frames {} → {}{}{}: {} marked ({:.1f} %){}{}\n", opt->output, frames, from.name, to.name,
+                             chain.empty() ? "" : " via ", chain, marked, frames ? 100.0 * marked / frames : 0.0,
+                             ctx.clamp_count ? fmt::format(", {} joint values clamped", ctx.clamp_count) : "",
+                             opt->flags.empty() ? "" : fmt::format("; notes in {}", opt->flags));
+    return 0;
+  });
+}
+
+}  // namespace mmmsim::cli

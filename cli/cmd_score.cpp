@@ -1,0 +1,105 @@
+// mmmsim score --from mmm --to armar3 MOTION [--json]: converter accuracy measured on the models
+// in MuJoCo (validate/score). JSON keys: docs/score.md.
+#include <fmt/format.h>
+
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "command.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/core/motion_text.hpp"
+#include "mmmsim/models/armar3_model.hpp"
+#include "mmmsim/models/mmm_model.hpp"
+#include "mmmsim/models/robot_profile.hpp"
+#include "mmmsim/validate/converter_score.hpp"
+
+namespace mmmsim::cli {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+json summaryJson(const validate::Summary& s) { return {{"mean", s.mean}, {"median", s.median}, {"p95", s.p95}, {"max", s.max}}; }
+
+}  // namespace
+
+void registerScore(CLI::App& app) {
+  struct Options {
+    std::string from = "mmm", to = "armar3", motion, profile;
+    bool json = false, per_frame = false, clamp = false;
+    double height_m = 1.75, mass_kg = 70.0;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("score", "Score a converter in MuJoCo: per-segment orientation errors and hand positions between the models");
+  sub->add_option("--from", opt->from, "source model of MOTION (mmm)")->capture_default_str();
+  sub->add_option("--to", opt->to, "target model (armar3)")->capture_default_str();
+  sub->add_option("MOTION", opt->motion, "source motion in the seed's text format")->required();
+  sub->add_flag("--json", opt->json, "print one JSON object (keys: docs/score.md)");
+  sub->add_flag("--per-frame", opt->per_frame, "with --json: include the per-frame errors");
+  sub->add_flag("--clamp", opt->clamp, "score the clamped conversion (as `convert --clamp` writes it)");
+  sub->add_option("--profile", opt->profile, "robot profile JSON overriding the ARMAR-III joint ranges");
+  sub->add_option("--height", opt->height_m, "MMM body height [m]")->capture_default_str();
+  sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg]")->capture_default_str();
+  addCommand(app, sub, [opt] {
+    if (opt->from != "mmm" || opt->to != "armar3")
+      throw UsageError("score supports --from mmm --to armar3 (got --from " + opt->from + " --to " + opt->to + ")");
+    const Motion mmm = readMotionText(opt->motion, mmmLayout());
+    models::Armar3Params armar_params;
+    armar_params.allowed_collisions = false;  // kinematics only: no contacts are evaluated
+    models::ModelDescription armar = models::buildArmar3(armar_params);
+    if (!opt->profile.empty()) {
+      std::map<std::string, std::string> alias;
+      for (const std::string& n : models::armar3SimoxJointNames()) alias[n] = models::mjcfSafeName(n);
+      armar = models::RobotProfile::load(opt->profile).apply(armar, alias);
+    }
+    models::MmmParams mmm_params;
+    mmm_params.height_m = opt->height_m;
+    mmm_params.mass_kg = opt->mass_kg;
+    mmm_params.allowed_collisions = false;
+    const models::ModelDescription human = models::buildMmm(mmm_params);
+    const validate::ConverterScore s = validate::scoreMmmToArmar(mmm, human, armar, {opt->clamp});
+
+    if (opt->json) {
+      json j;
+      j["motion"] = opt->motion;
+      j["from"] = s.from;
+      j["to"] = s.to;
+      j["frames"] = s.frames;
+      j["clamped"] = s.clamped;
+      j["marked_frames"] = s.marked_frames;
+      j["marked_share"] = s.marked_share;
+      j["clamped_frames"] = s.clamped_frames;
+      json segs = json::object();
+      for (const validate::SegmentScore& g : s.segments) {
+        json e{{"mmm_body", g.mmm_body}, {"armar_body", g.armar_body}, {"exact_by_structure", g.exact_by_structure},
+               {"orientation_error_deg", summaryJson(g.summary)}};
+        if (opt->per_frame) e["per_frame_deg"] = g.error_deg;
+        segs[g.segment] = e;
+      }
+      j["segments"] = segs;
+      json hands = json::object();
+      for (const validate::HandScore& h : s.hands) {
+        json e{{"position_error_normalised", summaryJson(h.summary)},
+               {"mmm_arm_length_mm", h.mmm_arm_length_mm},
+               {"armar_arm_length_mm", h.armar_arm_length_mm}};
+        if (opt->per_frame) e["per_frame"] = h.error;
+        hands[h.side] = e;
+      }
+      j["hands"] = hands;
+      std::cout << j.dump(2) << "\n";
+      return 0;
+    }
+    std::cout << fmt::format("{}: {} frames mmm → armar3{}; {} marked ({:.1f} %){}\n", opt->motion, s.frames, s.clamped ? " (clamped)" : "",
+                             s.marked_frames, 100.0 * s.marked_share, s.clamped ? fmt::format(", {} frames clamped", s.clamped_frames) : "");
+    std::cout << fmt::format("  {:<12} {:>12} {:>12} {:>12} {:>12}   (orientation error, degrees)\n", "segment", "mean", "median", "p95", "max");
+    for (const validate::SegmentScore& g : s.segments)
+      std::cout << fmt::format("  {:<12} {:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g}{}\n", g.segment, g.summary.mean, g.summary.median, g.summary.p95,
+                               g.summary.max, g.exact_by_structure ? "" : "   structures differ: expected");
+    for (const validate::HandScore& h : s.hands)
+      std::cout << fmt::format("  hand_{:<7} {:>12.4g} {:>12.4g} {:>12.4g} {:>12.4g}   (wrist − shoulder, fraction of arm length; arms {:.0f} / {:.0f} mm)\n",
+                               h.side, h.summary.mean, h.summary.median, h.summary.p95, h.summary.max, h.mmm_arm_length_mm, h.armar_arm_length_mm);
+    return 0;
+  });
+}
+
+}  // namespace mmmsim::cli
