@@ -214,14 +214,17 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
   forwardKinematics(geometry_, q, pose, R_world_ref_);
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   const double s = options_.ik_target_sigma_m * factor;
-  if (m.valid[kHead]) {
+  // Only parts that have lost their measurement are re-solved: near it, the cues do better than a
+  // proposal built on the (biased) blob centroid.
+  if (m.valid[kHead] && (pose.p_world_head_cue_m - m.p_world_m[kHead]).norm() > options_.ik_gate_m) {
     const Eigen::Vector3d target = m.p_world_m[kHead] + s * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
-    shift = target - pose.p_world_head_m;
+    shift = target - pose.p_world_head_cue_m;
     q.head<3>() += shift;
   }
   const Eigen::Matrix3d& R_world_torso = pose.R(Segment::Torso);
   for (int side = 0; side < 2; ++side) {
-    if (!m.valid[side == 0 ? kLeftHand : kRightHand]) continue;
+    const int e = side == 0 ? kLeftHand : kRightHand;
+    if (!m.valid[e] || (pose.p_world_hand_cue_m[side] + shift - m.p_world_m[e]).norm() <= options_.ik_gate_m) continue;
     const Eigen::Vector3d shoulder = pose.p_world_shoulder_m[side] + shift;
     const double swivel_now = swivelAngle(R_world_torso, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_cue_m[side]);
     const double swivel = swivel_now + factor * options_.ik_swivel_sigma_rad * rng.normal();
@@ -240,7 +243,7 @@ void Tracker::anneal(int layers, std::uint64_t stream) {
     weigh();
     if (l == layers - 1) break;
     resample(static_cast<int>(particles_.size()), stream + kStreamResample + 10 * l);
-    diffuse(particles_, std::pow(options_.layer_noise_decay, l + 1), stream + kStreamLayer + 10 * l, true);
+    diffuse(particles_, std::pow(options_.layer_noise_decay, l + 1), stream + kStreamLayer + 10 * l, options_.ik_in_layers);
   }
 }
 

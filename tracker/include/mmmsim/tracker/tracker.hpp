@@ -27,6 +27,10 @@ struct TrackerOptions {
   double ik_fraction = 0.5;
   double ik_target_sigma_m = 0.015;   ///< noise on the measured hand/head used as IK target
   double ik_swivel_sigma_rad = 0.25;  ///< swivel noise around the particle's own swivel
+  /// A particle's hand (head) is re-solved only when its cue point is farther than this from the
+  /// measurement (m): IK rescues lost parts and leaves well-placed ones to the cues.
+  double ik_gate_m = 0.06;
+  bool ik_in_layers = false;       ///< also propose by IK after the resampling of every layer
   double velocity_gain = 0.8;      ///< prediction: q + gain·(last mean − the mean before)
   /// Per-DoF diffusion noise σ of the first layer (m, rad); zero = the defaults.
   HmcState noise = HmcState::Zero();
