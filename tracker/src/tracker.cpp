@@ -297,7 +297,7 @@ void Tracker::searchFirstFrame() {
     q[kTy] += 0.03 * rng.normal();
     q[kTz] += 0.03 * rng.normal();
     q[kBTx] += 0.05 * rng.normal();
-    q[kBTz] += 0.25 * rng.normal();
+    q[kBTz] += 0.5 * rng.normal();
     q[kBTy] += 0.05 * rng.normal();
     HmcPose pose;
     forwardKinematics(geometry_, q, pose, R_world_ref_);
