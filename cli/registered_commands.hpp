@@ -13,6 +13,7 @@ inline void registerAll(CLI::App& app) {
   registerMarkers(app);
   registerFit(app);
   registerRender(app);
+  registerRenderModel(app);
   registerTrack(app);
 }
 }  // namespace mmmsim::cli

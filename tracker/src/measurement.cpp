@@ -17,6 +17,7 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
   m.valid[kHead] = true;
   m.p_world_m[kHead] = blobs[head].p_world_m;
   m.size_m[kHead] = blobs[head].size_m;
+  m.blob[kHead] = head;
   // The person's right axis when facing the left camera: forward = horizontal direction to the camera.
   Eigen::Vector3d forward = rig.camera[0].p_world_centre_m - blobs[head].p_world_m;
   forward.z() = 0;
@@ -25,7 +26,9 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
   const Eigen::Vector3d right = forward.cross(Eigen::Vector3d::UnitZ());
   std::vector<int> hands;
   for (int i = 0; i < static_cast<int>(blobs.size()) && hands.size() < 2; ++i)
-    if (i != head && blobs[i].size_m <= o.max_hand_size_m && blobs[i].p_world_m.z() < blobs[head].p_world_m.z()) hands.push_back(i);
+    if (i != head && blobs[i].size_m <= o.max_hand_size_m && blobs[i].p_world_m.z() < blobs[head].p_world_m.z() &&
+        (blobs[i].p_world_m - blobs[head].p_world_m).norm() <= o.max_hand_from_head_m)
+      hands.push_back(i);
   auto side = [&](int i) { return (blobs[i].p_world_m - blobs[head].p_world_m).dot(right); };
   if (hands.size() == 2 && side(hands[0]) > side(hands[1])) std::swap(hands[0], hands[1]);
   if (hands.size() == 2) {
@@ -34,11 +37,14 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
     m.p_world_m[kRightHand] = blobs[hands[1]].p_world_m;
     m.size_m[kLeftHand] = blobs[hands[0]].size_m;
     m.size_m[kRightHand] = blobs[hands[1]].size_m;
+    m.blob[kLeftHand] = hands[0];
+    m.blob[kRightHand] = hands[1];
   } else if (hands.size() == 1) {
     const int e = side(hands[0]) > 0 ? kRightHand : kLeftHand;
     m.valid[e] = true;
     m.p_world_m[e] = blobs[hands[0]].p_world_m;
     m.size_m[e] = blobs[hands[0]].size_m;
+    m.blob[e] = hands[0];
   }
   return m;
 }
@@ -77,6 +83,7 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
     m.valid[e] = true;
     m.p_world_m[e] = blobs[best_assign[e]].p_world_m;
     m.size_m[e] = blobs[best_assign[e]].size_m;
+    m.blob[e] = best_assign[e];
   }
   return m;
 }

@@ -18,7 +18,7 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
     std::uint8_t* out = s.mask.ptr<std::uint8_t>(y);
     for (int x = 0; x < image.cols; ++x) {
       const int h = in[x][0], sat = in[x][1], v = in[x][2];
-      const bool hue_ok = h <= o.hue_high || h >= o.hue_wrap_low;
+      const bool hue_ok = (h >= o.hue_low && h <= o.hue_high) || h >= o.hue_wrap_low;
       out[x] = (hue_ok && sat >= o.sat_low && sat <= o.sat_high && v >= o.val_low && v <= o.val_high) ? 255 : 0;
     }
   }
@@ -33,6 +33,7 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
     const int area = s.stats.at<int>(i, cv::CC_STAT_AREA);
     if (area < o.min_area_px) continue;
     Blob b;
+    b.label = i;
     b.area_px = area;
     b.centroid_px = {s.centroids.at<double>(i, 0), s.centroids.at<double>(i, 1)};
     b.box = cv::Rect(s.stats.at<int>(i, cv::CC_STAT_LEFT), s.stats.at<int>(i, cv::CC_STAT_TOP), s.stats.at<int>(i, cv::CC_STAT_WIDTH),
@@ -44,7 +45,45 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
     return a.centroid_px.x() < b.centroid_px.x();
   });
   if (static_cast<int>(blobs.size()) > o.max_blobs) blobs.resize(o.max_blobs);
+  // Mean colour of each kept blob (one pass over their boxes).
+  for (Blob& b : blobs) {
+    double sh = 0, ss = 0, sv = 0;
+    int n = 0;
+    for (int y = b.box.y; y < b.box.y + b.box.height; ++y) {
+      const cv::Vec3b* hsv = s.hsv.ptr<cv::Vec3b>(y);
+      const int* lab = s.labels.ptr<int>(y);
+      for (int x = b.box.x; x < b.box.x + b.box.width; ++x) {
+        if (lab[x] != b.label) continue;
+        const int h = hsv[x][0];
+        sh += h > 90 ? h - 180 : h;
+        ss += hsv[x][1];
+        sv += hsv[x][2];
+        ++n;
+      }
+    }
+    if (n > 0) {
+      b.mean_hue = sh / n;
+      b.mean_sat = ss / n;
+      b.mean_val = sv / n;
+    }
+  }
   return blobs;
+}
+
+SkinOptions adaptedSkinOptions(const SkinOptions& g, double mean_hue, double mean_sat, int hue_tol, int sat_tol) {
+  SkinOptions o = g;
+  const int lo = static_cast<int>(std::floor(mean_hue)) - hue_tol, hi = static_cast<int>(std::ceil(mean_hue)) + hue_tol;
+  o.hue_high = std::min(g.hue_high, hi);
+  if (lo > 0) {
+    o.hue_low = lo;
+    o.hue_wrap_low = 181;  // no wrapped reds
+  } else {
+    o.hue_low = 0;
+    o.hue_wrap_low = std::max(g.hue_wrap_low, 180 + lo);
+  }
+  o.sat_low = std::max(g.sat_low, static_cast<int>(mean_sat) - sat_tol);
+  o.sat_high = std::min(g.sat_high, static_cast<int>(mean_sat) + sat_tol);
+  return o;
 }
 
 double epipolarDistancePx(const StereoRig& rig, const Eigen::Vector2d& pl, const Eigen::Vector2d& pr) {

@@ -137,6 +137,18 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     obs_.measurement = labelWithPrior(stereo_, entityPoints(pose), options_.labels);
   } else {
     obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
+    // Narrow the skin colour to this person's (the head blob's) and look again.
+    if (options_.adapt_skin_colour && obs_.measurement.valid[kHead]) {
+      const StereoBlob& head = stereo_[static_cast<size_t>(obs_.measurement.blob[kHead])];
+      options_.skin = adaptedSkinOptions(options_.skin, 0.5 * (head.left.mean_hue + head.right.mean_hue),
+                                         0.5 * (head.left.mean_sat + head.right.mean_sat));
+      for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], options_.skin, skin_scratch_[c]);
+      stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
+      obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
+      out.blobs_left = static_cast<int>(blobs_[0].size());
+      out.blobs_right = static_cast<int>(blobs_[1].size());
+      out.stereo_blobs = static_cast<int>(stereo_.size());
+    }
   }
 }
 

@@ -18,6 +18,7 @@ struct Measurement {
   std::array<bool, kEntityCount> valid{};
   std::array<Eigen::Vector3d, kEntityCount> p_world_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<double, kEntityCount> size_m{};  ///< equivalent diameter of the blob (StereoBlob::size_m)
+  std::array<int, kEntityCount> blob{-1, -1, -1};  ///< index of the stereo blob used, −1 = none
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 
@@ -25,6 +26,8 @@ struct LabelOptions {
   double gate_m = 0.30;            ///< a blob farther than this from the prediction is not that entity
   double max_head_size_m = 0.40;   ///< larger blobs are merges (hand in front of the face …): not used
   double max_hand_size_m = 0.25;
+  /// First frame: a hand blob is farther than this from the head blob only when it is not a hand.
+  double max_hand_from_head_m = 1.0;
 };
 
 /// First frame: the highest blob (world z) is the head, the next two largest are the hands; the

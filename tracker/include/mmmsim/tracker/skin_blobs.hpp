@@ -10,8 +10,10 @@
 namespace mmmsim::tracker {
 
 /// HSV thresholds in OpenCV's 8-bit ranges (H 0–180, S and V 0–255). Hue wraps: a pixel is skin
-/// when H ≤ hue_high or H ≥ hue_wrap_low. The defaults are the common skin rule (hue 0–50°,
-/// saturation 0.23–0.68, value ≥ 0.35), which keeps saturated reds and dark floors out.
+/// when H ≤ hue_high or H ≥ hue_wrap_low (hue_low > 0 cuts the reds instead). The defaults are a
+/// common generic skin rule (hue 0–34°, saturation 0.23–0.68, value ≥ 0.16), which keeps
+/// saturated reds and greyish floors out; the tracker narrows it to the person's skin colour on
+/// the first frame (adaptedSkinOptions).
 struct SkinOptions {
   int hue_high = 25;
   int hue_wrap_low = 176;
@@ -26,6 +28,9 @@ struct Blob {
   Eigen::Vector2d centroid_px = Eigen::Vector2d::Zero();
   double area_px = 0;
   cv::Rect box;
+  /// Mean colour of its pixels (OpenCV HSV units; hue taken in (−90, 90] so reds do not wrap).
+  double mean_hue = 0, mean_sat = 0, mean_val = 0;
+  int label = 0;  ///< its label in SkinScratch::labels
 };
 
 /// Per-image scratch so that repeated calls do not reallocate.
@@ -35,6 +40,11 @@ struct SkinScratch {
 
 /// Skin blobs of one BGR image, largest first.
 std::vector<Blob> findSkinBlobs(const cv::Mat& image_bgr, const SkinOptions& options, SkinScratch& scratch);
+
+/// Thresholds narrowed to one person's skin colour (e.g. the head blob's mean colour): hue within
+/// ±hue_tolerance, saturation within ±sat_tolerance of it, never wider than `generic`.
+SkinOptions adaptedSkinOptions(const SkinOptions& generic, double mean_hue, double mean_sat, int hue_tolerance = 5,
+                               int sat_tolerance = 45);
 
 struct StereoMatchOptions {
   double max_epipolar_px = 4.0;     ///< plus 0.25 × sqrt(area) for large blobs

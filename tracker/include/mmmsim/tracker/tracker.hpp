@@ -41,6 +41,8 @@ struct TrackerOptions {
   /// Clothing: short sleeves make the forearms part of the hand blobs. Unset = decided on the
   /// first frame from the size of the hand blobs.
   std::optional<bool> short_sleeves;
+  /// On the first frame, narrow the skin thresholds to the colour of the head blob.
+  bool adapt_skin_colour = true;
   int init_particles = 3000;
   int init_layers = 10;
 
