@@ -297,7 +297,7 @@ void registerConvert(CLI::App& app) {
     std::string chain;
     for (const std::string& s : ctx.stages) chain += (chain.empty() ? "" : "; ") + s;
     std::cout << fmt::format("{}: {} frames {} → {}{}{}: {} marked ({:.1f} %){}{}\n", opt->output, frames, from.name, to.name,
-                             chain.empty() ? "" : " via ", chain, marked, frames ? 100.0 * marked / frames : 0.0,
+                             chain.empty() ? "" : " — ", chain, marked, frames ? 100.0 * marked / frames : 0.0,
                              ctx.clamp_count ? fmt::format(", {} joint values clamped", ctx.clamp_count) : "",
                              opt->flags.empty() ? "" : fmt::format("; notes in {}", opt->flags));
     return 0;

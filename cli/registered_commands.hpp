@@ -14,6 +14,7 @@ inline void registerAll(CLI::App& app) {
   registerFit(app);
   registerRender(app);
   registerRenderModel(app);
+  registerView(app);
   registerTrack(app);
 }
 }  // namespace mmmsim::cli

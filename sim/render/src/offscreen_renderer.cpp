@@ -100,6 +100,17 @@ void OffscreenRenderer::render(mjData* data, const mjvCamera& camera, const Rend
   }
 }
 
+void OffscreenRenderer::renderFilledScene(RenderedImages& out,
+                                          const std::function<void(const mjrRect&, const mjrContext&)>& overlay) {
+  const mjrRect viewport{0, 0, settings_.width, settings_.height};
+  scene_.flags[mjRND_SEGMENT] = 0;
+  scene_.flags[mjRND_IDCOLOR] = 0;
+  mjr_render(viewport, &scene_, &context_);
+  if (overlay) overlay(viewport, context_);
+  mjr_readPixels(rgb_buffer_.data(), nullptr, viewport, &context_);
+  readColour(out);
+}
+
 void OffscreenRenderer::readColour(RenderedImages& out) {
   out.bgr.create(settings_.height, settings_.width, CV_8UC3);
   // GL rows are bottom-up and RGB; flip and swap in two passes over 0.9 MB.

@@ -15,7 +15,8 @@ namespace mmmsim::tracker {
 /// saturated reds and greyish floors out; the tracker narrows it to the person's skin colour on
 /// the first frame (adaptedSkinOptions).
 struct SkinOptions {
-  int hue_high = 25;
+  int hue_low = 0;
+  int hue_high = 17;
   int hue_wrap_low = 176;
   int sat_low = 58, sat_high = 173;
   int val_low = 40, val_high = 255;

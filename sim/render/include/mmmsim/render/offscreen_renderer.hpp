@@ -9,6 +9,7 @@
 // renderer was built from).
 #include <mujoco/mujoco.h>
 
+#include <functional>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -61,6 +62,11 @@ class OffscreenRenderer {
   void render(mjData* data, int camera_id, const RenderRequest& request, RenderedImages& out);
   /// Same for any mjvCamera (free or tracking).
   void render(mjData* data, const mjvCamera& camera, const RenderRequest& request, RenderedImages& out);
+
+  /// Renders scene() as the caller filled it (e.g. MotionView::fillScene: several models in one
+  /// scene), then calls `overlay` (mjr_overlay, mjr_rectangle, … on the offscreen buffer) and
+  /// reads the colour image.
+  void renderFilledScene(RenderedImages& out, const std::function<void(const mjrRect&, const mjrContext&)>& overlay = {});
 
   const mjModel* model() const { return model_; }
   const RenderSettings& settings() const { return settings_; }
