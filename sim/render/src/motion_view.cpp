@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <stdexcept>
 
@@ -92,6 +93,13 @@ MotionView::MotionView(const models::ModelDescription& mmm_model, Motion mmm,
     robot_ = std::make_unique<Part>(sim::Model::fromDescription(robot->first), std::move(robot->second));
   }
   setFrame(0);
+  // Heading and right side of the MMM at frame 0 from its root body's axes (y = forward, x = right).
+  const mjData* d = human_.data.get();
+  const int root = 1;
+  const Eigen::Vector2d forward(d->xmat[9 * root + 1], d->xmat[9 * root + 4]);
+  if (forward.norm() > 1e-6) heading_ = forward.normalized();
+  const Eigen::Vector2d right(heading_.y(), -heading_.x());
+  robot_shift_m_ = Eigen::Vector3d(right.x(), right.y(), 0) * options_.robot_offset_m;
 }
 
 void MotionView::setFrame(int f) {
@@ -119,7 +127,8 @@ void MotionView::fillScene(const mjvOption& option, mjvCamera& camera, mjvScene&
   if (!robot_) return;
   const int first = scene.ngeom;
   mjv_addGeoms(robot_->model.get(), robot_->data.get(), &option, &perturb, mjCAT_ALL, &scene);
-  for (int i = first; i < scene.ngeom; ++i) scene.geoms[i].pos[0] += static_cast<float>(options_.robot_offset_x_m);
+  for (int i = first; i < scene.ngeom; ++i)
+    for (int k = 0; k < 3; ++k) scene.geoms[i].pos[k] += static_cast<float>(robot_shift_m_[k]);
   highlight(first, *robot_);
 }
 
@@ -128,12 +137,11 @@ void MotionView::frameCamera(mjvCamera& camera) const {
   camera.type = mjCAMERA_FREE;
   const mjData* d = human_.data.get();
   const int root = 1;  // the MMM's root body
-  const double x = d->xpos[3 * root] + (robot_ ? 0.5 * options_.robot_offset_x_m : 0.0);
-  camera.lookat[0] = x;
-  camera.lookat[1] = d->xpos[3 * root + 1];
-  camera.lookat[2] = 0.9;
+  const Eigen::Vector3d centre = Eigen::Vector3d(d->xpos[3 * root], d->xpos[3 * root + 1], 0.9) + 0.5 * robot_shift_m_;
+  for (int i = 0; i < 3; ++i) camera.lookat[i] = centre[i];
   camera.distance = robot_ ? 4.2 : 3.2;
-  camera.azimuth = -90;  // from the front (+y side)
+  // Looking at the MMM's front: the camera looks along −heading.
+  camera.azimuth = std::atan2(-heading_.y(), -heading_.x()) * 180.0 / 3.14159265358979323846;
   camera.elevation = -10;
 }
 

@@ -20,8 +20,9 @@
 namespace mmmsim::render {
 
 struct MotionViewOptions {
-  /// Where the robot is drawn relative to its true place (world x, metres; the MMM's right).
-  double robot_offset_x_m = 1.3;
+  /// How far the robot is drawn from its true place, towards the MMM's right at the first frame
+  /// (metres): f2 puts the platform under the human's root, so both would overlap.
+  double robot_offset_m = 1.3;
   bool highlight_collisions = true;
   /// Penetration depth (m) above which a contact counts as a collision (0: any touching).
   double collision_depth_m = 0.0;
@@ -70,6 +71,8 @@ class MotionView {
   Part human_;
   std::unique_ptr<Part> robot_;
   int frame_ = -1;
+  Eigen::Vector2d heading_{0, 1};  // the MMM's facing direction at frame 0 (world xy, unit)
+  Eigen::Vector3d robot_shift_m_ = Eigen::Vector3d::Zero();
 };
 
 }  // namespace mmmsim::render
