@@ -71,3 +71,6 @@ mmmsim_test(test_render_stereo LIBS mmmsim_render opencv_calib3d opencv_imgproc 
 mmmsim_test(test_render_sequence LIBS mmmsim_render opencv_imgcodecs DISPLAY)
 mmmsim_test(test_render_scenario LIBS mmmsim_render)
 mmmsim_test(test_render_egl LIBS mmmsim_render opencv_imgproc)
+mmmsim_test(test_scenarios LIBS mmmsim_scenarios)
+mmmsim_test(test_kitxml_cli LIBS mmmsim_core nlohmann_json::nlohmann_json)
+mmmsim_test(test_bvh_cli LIBS mmmsim_core nlohmann_json::nlohmann_json)
