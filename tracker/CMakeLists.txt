@@ -1,5 +1,4 @@
 # tracker: the seed's markerless stereo tracker (particle filter over the 14-DoF hmc configuration).
-find_package(OpenMP REQUIRED COMPONENTS CXX)
 add_library(mmmsim_tracker
   src/hmc_body.cpp
   src/stereo_camera.cpp
@@ -11,11 +10,12 @@ add_library(mmmsim_tracker
   src/cues.cpp
   src/particle_filter.cpp
   src/tracker.cpp
+  src/thread_pool.cpp
   src/sequence.cpp
   src/evaluation.cpp
 )
 target_include_directories(mmmsim_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mmmsim_tracker PUBLIC mmmsim_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(mmmsim_tracker PUBLIC mmmsim_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)
 target_include_directories(mmmsim_tracker PUBLIC ${OpenCV_INCLUDE_DIRS})
 # The hmc description and the MMM limits come from the models library.
 target_sources(mmmsim_tracker PRIVATE src/hmc_from_models.cpp)

@@ -53,11 +53,16 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
   }
   if (o.distance) {
     const auto points = entityPoints(pose);
-    const double inv_var = 1.0 / (o.distance_sigma_m * o.distance_sigma_m);
+    const double var = o.distance_sigma_m * o.distance_sigma_m;
     static constexpr int kEntityPart[kEntityCount] = {kPartTorso, kPartLeftArm, kPartRightArm};
+    const Measurement& m = frame.measurement;
     for (int i = 0; i < kEntityCount; ++i) {
-      if (!frame.measurement.valid[i]) continue;
-      const double d = (points[i] - frame.measurement.p_world_m[i]).squaredNorm() * inv_var;
+      if (!m.valid[i]) continue;
+      // |f − c|² with the component along the viewing ray weighted by the larger depth variance.
+      const Eigen::Vector3d delta = points[i] - m.p_world_m[i];
+      const double along = delta.dot(m.ray_world[i]);
+      const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
+      const double d = across_sq / var + along * along / (var + m.depth_sigma_m[i] * m.depth_sigma_m[i]);
       e.distance += d;
       e.part[kEntityPart[i]] += d;
     }

@@ -1,9 +1,48 @@
 #include "mmmsim/tracker/measurement.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace mmmsim::tracker {
+
+void setDepthUncertainty(Measurement& m, const StereoRig& rig, double disparity_sigma_px) {
+  const PinholeCamera& cam = rig.camera[0];
+  for (int e = 0; e < kEntityCount; ++e) {
+    if (!m.valid[e]) continue;
+    const Eigen::Vector3d d = m.p_world_m[e] - cam.p_world_centre_m;
+    m.ray_world[e] = d.normalized();
+    const double z = (cam.R_cam_world * m.p_world_m[e] + cam.t_cam_world_m).z();
+    m.depth_sigma_m[e] = z * z / (cam.fx * rig.baseline_m) * disparity_sigma_px;
+  }
+}
+
+void mergeNecks(std::vector<StereoBlob>& blobs, const StereoRig& rig, double min_head_size_m) {
+  for (size_t a = 0; a < blobs.size(); ++a) {
+    if (blobs[a].size_m < min_head_size_m) continue;
+    for (size_t b = 0; b < blobs.size(); ++b) {
+      if (b == a || blobs[b].size_m >= 0.7 * blobs[a].size_m) continue;
+      const Eigen::Vector3d d = blobs[b].p_world_m - blobs[a].p_world_m;
+      const double below = -d.z(), aside = std::hypot(d.x(), d.y());
+      if (below < 0.05 || below > 0.25 || aside > 0.08) continue;
+      auto merge = [](Blob& into, const Blob& other) {
+        const double w = into.area_px + other.area_px;
+        into.centroid_px = (into.area_px * into.centroid_px + other.area_px * other.centroid_px) / w;
+        into.box |= other.box;
+        into.area_px = w;
+      };
+      StereoBlob& head = blobs[a];
+      merge(head.left, blobs[b].left);
+      merge(head.right, blobs[b].right);
+      head.p_world_m = rig.triangulate(head.left.centroid_px, head.right.centroid_px);
+      const double depth = (rig.camera[0].R_cam_world * head.p_world_m + rig.camera[0].t_cam_world_m).z();
+      head.size_m = 2.0 * std::sqrt(head.left.area_px / 3.141592653589793) * depth / rig.camera[0].fx;
+      blobs.erase(blobs.begin() + static_cast<long>(b));
+      if (b < a) --a;
+      b = static_cast<size_t>(-1);  // look again: the merged blob may have more parts
+    }
+  }
+}
 
 Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const StereoRig& rig, const LabelOptions& o) {
   Measurement m;

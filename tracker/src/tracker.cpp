@@ -1,7 +1,5 @@
 #include "mmmsim/tracker/tracker.hpp"
 
-#include <omp.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -74,6 +72,9 @@ Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry
   options_.layers = std::max(options_.layers, 1);
   options_.threads = std::max(options_.threads, 1);
   obs_.rig = &rig_;
+  pool_ = std::make_unique<ThreadPool>(options_.threads);
+  // OpenCV's own worker threads would compete with the pool (it processes the two images in parallel).
+  if (options_.opencv_single_thread) cv::setNumThreads(0);
   if (options_.height_m) setGeometry(*options_.height_m);
   mean_.setZero();
   previous_mean_.setZero();
@@ -115,8 +116,7 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     if (input[c]->cols != rig_.camera[c].width || input[c]->rows != rig_.camera[c].height)
       throw std::invalid_argument("tracker: image size differs from the calibration");
   }
-#pragma omp parallel for num_threads(std::min(2, options_.threads)) schedule(static, 1)
-  for (int c = 0; c < 2; ++c) {
+  pool_->parallelFor(2, [&](int c) {
     const cv::Mat* img = input[c];
     if (rig_.distorted) {
       cv::remap(*input[c], undistorted_[c], undistort_map_[c][0], undistort_map_[c][1], cv::INTER_LINEAR);
@@ -124,11 +124,17 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     }
     obs_.gradient[c].compute(*img, options_.gradient);
     blobs_[c] = findSkinBlobs(*img, options_.skin, skin_scratch_[c]);
-  }
+  });
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
+  mergeNecks(stereo_, rig_, 0.08 * (initialised_ ? geometry_.height_m : 1.75));
   out.blobs_left = static_cast<int>(blobs_[0].size());
   out.blobs_right = static_cast<int>(blobs_[1].size());
   out.stereo_blobs = static_cast<int>(stereo_.size());
+  labelMeasurement(input, out);
+  setDepthUncertainty(obs_.measurement, rig_, options_.disparity_sigma_px);
+}
+
+void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) {
   if (initialised_) {
     HmcState predicted = mean_;
     if (have_previous_mean_) predicted += options_.velocity_gain * (mean_ - previous_mean_);
@@ -144,6 +150,7 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
                                          0.5 * (head.left.mean_sat + head.right.mean_sat));
       for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], options_.skin, skin_scratch_[c]);
       stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
+      mergeNecks(stereo_, rig_, 0.08 * 1.75);
       obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
       out.blobs_left = static_cast<int>(blobs_[0].size());
       out.blobs_right = static_cast<int>(blobs_[1].size());
@@ -156,14 +163,13 @@ void Tracker::evaluate(std::vector<HmcState>& particles) {
   const int n = static_cast<int>(particles.size());
   for (auto& e : part_energy_) e.resize(particles.size());
   total_energy_.resize(particles.size());
-#pragma omp parallel for num_threads(options_.threads) schedule(static)
-  for (int i = 0; i < n; ++i) {
+  pool_->parallelFor(n, [&](int i) {
     HmcPose pose;
     forwardKinematics(geometry_, particles[static_cast<size_t>(i)], pose, R_world_ref_);
     EnergyParts parts;
     total_energy_[static_cast<size_t>(i)] = evaluateEnergy(geometry_, pose, obs_, options_.cues, &parts);
     for (int p = 0; p < kPartCount; ++p) part_energy_[p][static_cast<size_t>(i)] = parts.part[p];
-  }
+  });
 }
 
 void Tracker::weigh() {
@@ -209,15 +215,14 @@ void Tracker::diffuse(std::vector<HmcState>& particles, double factor, std::uint
   const int n = static_cast<int>(particles.size());
   const bool use_ik = ik && options_.ik_sampling && options_.ik_fraction > 0 && obs_.measurement.count() > 0;
   const int take = static_cast<int>(std::lround(std::clamp(options_.ik_fraction, 0.0, 1.0) * 1000));
-#pragma omp parallel for num_threads(options_.threads) schedule(static)
-  for (int i = 0; i < n; ++i) {
+  pool_->parallelFor(n, [&](int i) {
     CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), stream, static_cast<std::uint64_t>(i));
     HmcState& q = particles[static_cast<size_t>(i)];
     for (int d = 0; d < kHmcDof; ++d) q[d] += factor * options_.noise[d] * rng.normal();
     q = q.cwiseMax(lower_).cwiseMin(upper_);
     // The IK share (spread evenly over the index range): arms re-solved for the measured hands.
     if (use_ik && (i * take) % 1000 < take) proposeByIk(q, rng, factor);
-  }
+  });
 }
 
 void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {

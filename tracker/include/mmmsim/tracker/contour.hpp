@@ -17,8 +17,20 @@ namespace mmmsim::tracker {
 struct ContourOptions {
   double spacing_px = 6.0;      ///< distance between samples along a line
   int max_points_per_line = 24;
-  int points_per_circle = 16;   ///< full circle (a capsule cap gets half)
+  static constexpr int points_per_circle = 16;  ///< full circle (a capsule cap gets half; an ellipsoid twice)
   double min_depth_m = 0.1;     ///< primitives closer than this to a camera are skipped
+};
+
+/// cos/sin of k·2π/n for the circle samples (no trigonometry in the hot loop).
+struct UnitCircle {
+  static constexpr int kMax = 64;
+  double c[kMax], s[kMax];
+  explicit UnitCircle(int n) {
+    for (int k = 0; k < n && k < kMax; ++k) {
+      c[k] = std::cos(2 * std::numbers::pi * (k + 0.5) / n);
+      s[k] = std::sin(2 * std::numbers::pi * (k + 0.5) / n);
+    }
+  }
 };
 
 /// A primitive placed in the world.
@@ -58,26 +70,34 @@ void forEachContourPoint(const PlacedPrimitive& p, const PinholeCamera& cam, con
   double za = 0, zb = 0;
   const Eigen::Vector2d ca = cam.project(p.a_m, &za);
   if (za < o.min_depth_m) return;
-  auto circle = [&](const Eigen::Vector2d& c, double r_px, double start, double span, int n) {
-    for (int k = 0; k < n; ++k) {
-      const double t = start + span * (k + 0.5) / n;
-      sink(Eigen::Vector2d(c.x() + r_px * std::cos(t), c.y() + r_px * std::sin(t)));
+  // Full circles come from a table; half circles (capsule caps) rotate a half table by (cos, sin)
+  // of their start angle.
+  static const UnitCircle full(ContourOptions::points_per_circle);
+  static const UnitCircle twice(2 * ContourOptions::points_per_circle);
+  auto circle = [&](const Eigen::Vector2d& c, double r_px) {
+    const int n = ContourOptions::points_per_circle;
+    for (int k = 0; k < n; ++k) sink(Eigen::Vector2d(c.x() + r_px * full.c[k], c.y() + r_px * full.s[k]));
+  };
+  // Half circle starting at the direction (cs, sn), turning by +π.
+  auto half = [&](const Eigen::Vector2d& c, double r_px, double cs, double sn) {
+    const int n = ContourOptions::points_per_circle;
+    for (int k = 0; k < n / 2; ++k) {
+      // Angles (k + 0.5)·π/(n/2) = (k + 0.5)·2π/n: the first half of the full table.
+      const double x = full.c[k], y = full.s[k];
+      sink(Eigen::Vector2d(c.x() + r_px * (cs * x - sn * y), c.y() + r_px * (sn * x + cs * y)));
     }
   };
   if (p.shape == Shape::Sphere) {
     const double d = (p.a_m - cam.p_world_centre_m).norm();
     const double r_px = cam.fx * p.ra_m / std::sqrt(std::max(1e-9, d * d - p.ra_m * p.ra_m));
-    circle(ca, r_px, 0.0, 2 * std::numbers::pi, o.points_per_circle);
+    circle(ca, r_px);
     return;
   }
   if (p.shape == Shape::Ellipsoid) {
     Eigen::Vector3d u1, u2;
     ellipsoidRimBasis(p, cam.p_world_centre_m, u1, u2);
-    const int n = 2 * o.points_per_circle;
-    for (int k = 0; k < n; ++k) {
-      const double t = 2 * std::numbers::pi * (k + 0.5) / n;
-      sink(cam.project(p.a_m + std::cos(t) * u1 + std::sin(t) * u2));
-    }
+    const int n = 2 * ContourOptions::points_per_circle;
+    for (int k = 0; k < n; ++k) sink(cam.project(p.a_m + twice.c[k] * u1 + twice.s[k] * u2));
     return;
   }
   const Eigen::Vector2d cb = cam.project(p.b_m, &zb);
@@ -87,7 +107,7 @@ void forEachContourPoint(const PlacedPrimitive& p, const PinholeCamera& cam, con
   Eigen::Vector3d n = axis.cross(view);
   const double nn = n.norm();
   if (nn < 1e-12) {  // looking straight along the axis: the outline is the nearer end's circle
-    circle(za < zb ? ca : cb, cam.fx * std::max(p.ra_m, p.rb_m) / std::min(za, zb), 0.0, 2 * std::numbers::pi, o.points_per_circle);
+    circle(za < zb ? ca : cb, cam.fx * std::max(p.ra_m, p.rb_m) / std::min(za, zb));
     return;
   }
   n /= nn;
@@ -99,11 +119,12 @@ void forEachContourPoint(const PlacedPrimitive& p, const PinholeCamera& cam, con
     for (int k = 0; k < count; ++k) sink(Eigen::Vector2d(u0 + (u1 - u0) * ((k + 0.5) / count)));
   }
   if (p.shape == Shape::Capsule) {
-    const Eigen::Vector2d d = cb - ca;
-    const double dir = std::atan2(d.y(), d.x());
-    const int half = std::max(2, o.points_per_circle / 2);
-    circle(cb, cam.fx * p.rb_m / zb, dir - 0.5 * std::numbers::pi, std::numbers::pi, half);
-    if (p.cap0) circle(ca, cam.fx * p.ra_m / za, dir + 0.5 * std::numbers::pi, std::numbers::pi, half);
+    Eigen::Vector2d d = cb - ca;
+    const double len = d.norm();
+    d = len > 1e-9 ? Eigen::Vector2d(d / len) : Eigen::Vector2d(1, 0);
+    // The cap at b spans from −90° to +90° around the axis direction d, the cap at a the other half.
+    half(cb, cam.fx * p.rb_m / zb, d.y(), -d.x());
+    if (p.cap0) half(ca, cam.fx * p.ra_m / za, -d.y(), d.x());
   }
 }
 

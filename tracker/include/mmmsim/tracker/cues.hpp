@@ -24,7 +24,7 @@ struct CueOptions {
   double gradient_weight = 40.0;    ///< w_g: energy of a mean (1 − g)² of 1 over the whole model
   /// Share of w_g of the torso part; each arm gets half of the rest.
   double torso_gradient_share = 0.4;
-  double distance_sigma_m = 0.04;   ///< σ_d
+  double distance_sigma_m = 0.04;   ///< σ_d (across the viewing ray; along it the stereo depth error adds)
   /// Prior on the torso tilt (rad): adds (tilt/σ)² with tilt the angle of the torso axis from the
   /// world vertical; 0 = off.
   double upright_sigma_rad = 0.35;

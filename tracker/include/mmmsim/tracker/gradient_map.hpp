@@ -33,7 +33,7 @@ class GradientMap {
 
  private:
   cv::Mat map_;  ///< CV_8UC1
-  cv::Mat gx_, gy_, mag_, channels_[3];
+  cv::Mat gx_, gy_, mag_, best_, channels_[3];  // scratch, reused between frames
 };
 
 }  // namespace mmmsim::tracker

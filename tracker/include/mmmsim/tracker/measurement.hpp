@@ -19,6 +19,10 @@ struct Measurement {
   std::array<Eigen::Vector3d, kEntityCount> p_world_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<double, kEntityCount> size_m{};  ///< equivalent diameter of the blob (StereoBlob::size_m)
   std::array<int, kEntityCount> blob{-1, -1, -1};  ///< index of the stereo blob used, −1 = none
+  /// Unit viewing ray (world) from the left camera to the point and the extra standard deviation
+  /// along it (m) that the stereo depth adds (setDepthUncertainty; zero = isotropic).
+  std::array<Eigen::Vector3d, kEntityCount> ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
+  std::array<double, kEntityCount> depth_sigma_m{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 
@@ -29,6 +33,16 @@ struct LabelOptions {
   /// First frame: a hand blob is farther than this from the head blob only when it is not a hand.
   double max_hand_from_head_m = 1.0;
 };
+
+/// Sets ray_world and depth_sigma_m of the valid entities: a disparity error of `disparity_sigma_px`
+/// moves a point at depth Z by Z²/(f·b)·σ along the ray.
+void setDepthUncertainty(Measurement& m, const StereoRig& rig, double disparity_sigma_px);
+
+/// Joins a neck that the segmentation separated from its head (a shadow under the chin): a smaller
+/// blob 0.05–0.25 m straight below (within 0.08 m sideways) a head-sized one (≥ `min_head_size_m`)
+/// is merged into it (area-weighted centroids in both images, triangulated again), so that the head
+/// measurement is always head and neck as the model's head cue point assumes.
+void mergeNecks(std::vector<StereoBlob>& blobs, const StereoRig& rig, double min_head_size_m = 0.15);
 
 /// First frame: the highest blob (world z) is the head, the next two largest are the hands; the
 /// person is assumed to face the left camera, so a hand on the person's right (+x of a frame facing

@@ -7,11 +7,13 @@
 // Deterministic for a seed (random numbers are drawn per particle from a counter-based generator,
 // so the thread count does not change the result).
 #include <functional>
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "mmmsim/tracker/cues.hpp"
 #include "mmmsim/tracker/particle_filter.hpp"
+#include "mmmsim/tracker/thread_pool.hpp"
 
 namespace mmmsim::tracker {
 
@@ -35,12 +37,17 @@ struct TrackerOptions {
   /// Per-DoF diffusion noise σ of the first layer (m, rad); zero = the defaults.
   HmcState noise = HmcState::Zero();
   int threads = 2;
+  /// Switch OpenCV's internal threading off (a process-wide setting; the tracker parallelises itself).
+  bool opencv_single_thread = true;
   std::uint64_t seed = 1;
   /// Subject height (m); unset = estimated on the first frame from the head height above the floor.
   std::optional<double> height_m;
   /// Clothing: short sleeves make the forearms part of the hand blobs. Unset = decided on the
   /// first frame from the size of the hand blobs.
   std::optional<bool> short_sleeves;
+  /// Disparity noise of the blob centroids (px): the distance cue is that much softer along the
+  /// viewing ray (0 = isotropic, as the seed).
+  double disparity_sigma_px = 0.3;
   /// On the first frame, narrow the skin thresholds to the colour of the head blob.
   bool adapt_skin_colour = true;
   int init_particles = 3000;
@@ -87,6 +94,7 @@ class Tracker {
 
  private:
   void preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult& out);
+  void labelMeasurement(const cv::Mat* const input[2], FrameResult& out);
   void searchFirstFrame();
   void predict();
   /// Re-solves the arms of q for the measured hands (and moves the base to the measured head),
@@ -116,6 +124,7 @@ class Tracker {
   bool initialised_ = false;
   int frame_ = 0;
 
+  std::unique_ptr<ThreadPool> pool_;
   FrameObservation obs_;
   SkinScratch skin_scratch_[2];
   cv::Mat undistorted_[2];
