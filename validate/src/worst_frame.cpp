@@ -113,9 +113,9 @@ WorstFramePicture renderWorstFrame(const CheckResult& result, const CheckInput& 
         mjv_defaultCamera(&cam);
         cam.type = mjCAMERA_FREE;
         for (int i = 0; i < 3; ++i) cam.lookat[i] = centre[i];
-        cam.distance = 1.8;
+        cam.distance = 2.4;
         cam.azimuth = azimuth;
-        cam.elevation = -15;
+        cam.elevation = -12;
         renderer.render(d, cam, render::RenderRequest{}, images);
         views.push_back(images.bgr.clone());
       }

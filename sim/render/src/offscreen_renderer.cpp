@@ -17,6 +17,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings&
   model_->vis.global.offwidth = settings.width;
   model_->vis.global.offheight = settings.height;
   model_->vis.quality.offsamples = settings.offsamples;
+  if (settings.numslices > 0) model_->vis.quality.numslices = settings.numslices;
+  if (settings.numstacks > 0) model_->vis.quality.numstacks = settings.numstacks;
   const double extent = model_->stat.extent > 0 ? model_->stat.extent : 1.0;
   if (settings.znear_m > 0) model_->vis.map.znear = static_cast<float>(settings.znear_m / extent);
   if (settings.zfar_m > 0) model_->vis.map.zfar = static_cast<float>(settings.zfar_m / extent);

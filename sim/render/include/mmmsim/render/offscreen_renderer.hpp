@@ -32,6 +32,10 @@ struct RenderSettings {
   /// Visual geom groups to draw (mjvOption.geomgroup); everything else is hidden.
   std::vector<int> geom_groups = {0, 1, 2};
   int max_geoms = 2000;     ///< capacity of the mjvScene
+  /// Tessellation of spheres/capsules/ellipsoids (m->vis.quality), 0 = the model's. The built-in
+  /// primitive meshes are made at context creation, so this is fixed for the renderer's life.
+  int numslices = 0;
+  int numstacks = 0;
 };
 
 /// Which images to produce in one render() call.
