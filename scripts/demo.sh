@@ -1,17 +1,43 @@
 #!/usr/bin/env bash
-# The main job on a bundled default: set-up (Debian packages when root), build, then the
-# pre-flight check of the bundled "wave" scenario (MMM keyframes → f2 → ARMAR-III) in MuJoCo.
-# Writes out/demo/report.json and out/demo/report.html and prints the summary.
-# Usage: scripts/demo.sh [SCENARIO_OR_MOTION] (default scenarios/data/wave.json)
+# The main job, end to end: set-up (Debian packages when root) and build like scripts/test.sh,
+# then a bundled scenario's MMM motion (minimum-jerk keyframes) is written as an MMM file,
+# converted on the fly to ARMAR-III with f2 and pre-flight checked in MuJoCo.
+# Writes out/demo/motion_mmm.txt, out/demo/report.json, out/demo/report.html; prints the summary.
+#
+# Usage: scripts/demo.sh [SCENARIO.json]   (default: scenarios/data/touch_head.json, which must
+#        fail: the right hand runs into the head; try scenarios/data/wave.json for a pass)
+# Exit: 0 when the check ran and gave the scenario's expected verdict, 1 when the verdict was
+#       not the expected one, 2 on a usage/input error (then no report is written).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$here/scripts/setup.sh" "$here/build" Release
-motion="${1:-$here/scenarios/data/wave.json}"
-mkdir -p "$here/out/demo"
+
+scenario="${1:-$here/scenarios/data/touch_head.json}"
+out="$here/out/demo"
+mmmsim="$here/build/cli/mmmsim"
+mkdir -p "$out"
+rm -f "$out/report.json" "$out/report.html"
+
+echo "== 1. the scenario's MMM motion: $scenario -> $out/motion_mmm.txt"
+"$mmmsim" scenario motion "$scenario" --out "$out/motion_mmm.txt"
+"$mmmsim" info "$out/motion_mmm.txt" --layout mmm | head -1
+
+echo "== 2. pre-flight check on ARMAR-III (MMM -> ARMAR-III with f2, then MuJoCo)"
 set +e
-"$here/build/cli/mmmsim" check --robot armar3 "$motion" \
-  --report "$here/out/demo/report.json" --html "$here/out/demo/report.html"
+"$mmmsim" check --robot armar3 --from mmm "$out/motion_mmm.txt" \
+  --report "$out/report.json" --html "$out/report.html"
 rc=$?
 set -e
-echo "reports: $here/out/demo/report.json, $here/out/demo/report.html (exit code $rc: 0 pass, 1 fail, 2 input error)"
-exit $rc
+if [[ $rc -eq 2 ]]; then
+  echo "demo: the check could not run (input error); nothing written" >&2
+  exit 2
+fi
+
+expected="$(grep -o '"verdict": *"[a-z]*"' "$scenario" | head -1 | sed 's/.*"\([a-z]*\)"$/\1/')"
+expected="${expected:-?}"
+verdict=$([[ $rc -eq 0 ]] && echo pass || echo fail)
+echo "== verdict: $verdict (scenario expects: $expected)"
+echo "   JSON report: $out/report.json"
+echo "   HTML report: $out/report.html"
+[[ "$expected" == "?" || "$expected" == "$verdict" ]] || exit 1
+exit 0
