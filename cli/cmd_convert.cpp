@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "format_io.hpp"
 #include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/converters/f3_task6d.hpp"
@@ -39,7 +40,9 @@ struct ConvertOptions {
   bool clamp = false;         // armar3: clamp to the joint ranges (reported)
   std::string flags;          // JSON file for per-frame notes
   std::string profile;        // armar3: robot profile overriding ranges
-  double height_m = 1.75, mass_kg = 70.0;
+  std::string bvh_mapping;    // bvh: skeleton mapping (built-in name or JSON); empty = detect
+  std::string bvh_unit;       // bvh: length unit of the file
+  std::optional<double> height_m, mass_kg;  // MMM body; default: the input's (KIT, BVH) or 1.75 m / 70 kg
 };
 
 // What the conversion saw, frame by frame, plus lazily built models.
@@ -51,8 +54,8 @@ class ConvertContext {
   const models::ModelDescription& mmm() {
     if (!mmm_) {
       models::MmmParams p;
-      p.height_m = opt.height_m;
-      p.mass_kg = opt.mass_kg;
+      p.height_m = heightM();
+      p.mass_kg = massKg();
       p.allowed_collisions = false;  // kinematics only
       mmm_ = std::make_unique<models::ModelDescription>(models::buildMmm(p));
     }
@@ -83,6 +86,11 @@ class ConvertContext {
     notes.push_back(std::move(n));
     if (marked) marked_frames[frame] = true;
   }
+  /// The MMM body: --height/--mass, else what the input file said (KIT, BVH), else 1.75 m / 70 kg.
+  double heightM() const { return opt.height_m.value_or(source_height_m.value_or(1.75)); }
+  double massKg() const { return opt.mass_kg.value_or(source_mass_kg.value_or(70.0)); }
+
+  std::optional<double> source_height_m, source_mass_kg;  // from the input file, when it has them
   json notes = json::array();
   std::map<int, bool> marked_frames;
   int clamp_count = 0;
@@ -151,6 +159,38 @@ Motion readTask6d(const fs::path& p, ConvertContext& ctx) {
   return out;
 }
 
+// KIT MMM XML and BVH go through the shared format layer (format_io), as `info` and `check` do.
+FormatOptions formatOptions(const ConvertContext& ctx) {
+  FormatOptions io;
+  io.bvh_mapping = ctx.opt.bvh_mapping;
+  io.bvh_unit = ctx.opt.bvh_unit;
+  io.height_m = ctx.opt.height_m;
+  io.mass_kg = ctx.opt.mass_kg;
+  return io;
+}
+
+Motion readOther(const fs::path& p, ConvertContext& ctx, MotionFormat format, const char* stage) {
+  MotionRead r = readMotionAnyDetailed(p, format, formatOptions(ctx));
+  for (const std::string& w : r.warnings) std::cerr << "mmmsim: warning: " << p.string() << ": " << w << "\n";
+  ctx.source_height_m = r.height_m;
+  ctx.source_mass_kg = r.mass_kg;
+  ctx.stages.push_back(stage);
+  return std::move(r.motion);
+}
+Motion readKit(const fs::path& p, ConvertContext& ctx) { return readOther(p, ctx, MotionFormat::Kit, "kit → mmm (KIT MMM XML)"); }
+Motion readBvhAsMmm(const fs::path& p, ConvertContext& ctx) { return readOther(p, ctx, MotionFormat::Bvh, "bvh → mmm (skeleton mapping)"); }
+
+void writeOther(const Motion& mmm, const fs::path& p, ConvertContext& ctx, MotionFormat format, const char* stage) {
+  FormatOptions io = formatOptions(ctx);
+  io.height_m = ctx.heightM();
+  io.mass_kg = ctx.massKg();
+  ctx.stages.push_back(stage);
+  for (const std::string& w : writeMotionAnyDetailed(p, mmm, format, io))
+    std::cerr << "mmmsim: warning: " << p.string() << ": " << w << "\n";
+}
+void writeKit(const Motion& mmm, const fs::path& p, ConvertContext& ctx) { writeOther(mmm, p, ctx, MotionFormat::Kit, "mmm → kit (KIT MMM XML)"); }
+void writeBvh(const Motion& mmm, const fs::path& p, ConvertContext& ctx) { writeOther(mmm, p, ctx, MotionFormat::Bvh, "mmm → bvh"); }
+
 // --- writers -------------------------------------------------------------------------------------
 
 void writeMmm(const Motion& mmm, const fs::path& p, ConvertContext&) { writeMotionText(p, mmm); }
@@ -217,7 +257,10 @@ const std::vector<Format>& formatTable() {
       {"armar3", "the seed's text format, ARMAR-III layout (27 + t); written with f2, read with its inverse", readArmar3,
        writeArmar3},
       {"task6d", "hand poses 'x y z α β γ t' (mm, rad, ms); read with f3 (--side, --torso, --euler)", readTask6d, nullptr},
-      // Further formats (kit, bvh, c3d, ...): one entry each here.
+      {"kit", "KIT MMM XML (legacy, mm / rad / s); MMM joints by their KIT names", readKit, writeKit},
+      {"bvh", "BVH; read through a skeleton mapping (--bvh-mapping, --bvh-unit), written with the MMM skeleton", readBvhAsMmm,
+       writeBvh},
+      // Further formats (c3d markers: `mmmsim fit`): one entry each here.
   };
   return table;
 }
@@ -257,8 +300,10 @@ void registerConvert(CLI::App& app) {
   sub->add_flag("--clamp", opt->clamp, "armar3: clamp joints to their ranges (every clamp is reported)");
   sub->add_option("--flags", opt->flags, "write per-frame notes (marked/clamped/unreachable frames) to this JSON file");
   sub->add_option("--profile", opt->profile, "armar3: robot profile JSON overriding joint ranges");
-  sub->add_option("--height", opt->height_m, "MMM body height [m]")->capture_default_str();
-  sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg]")->capture_default_str();
+  sub->add_option("--bvh-mapping", opt->bvh_mapping, "bvh: skeleton mapping: cmu, threejs, mmm or a .json file (default: detect)");
+  sub->add_option("--bvh-unit", opt->bvh_unit, "bvh: length unit: auto, mm, cm, m, inch, cmu (default: the mapping's; written: cm)");
+  sub->add_option("--height", opt->height_m, "MMM body height [m] (default: the input's, else 1.75)")->check(CLI::Range(0.5, 2.5));
+  sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg] (default: the input's, else 70)")->check(CLI::Range(5.0, 300.0));
   addCommand(app, sub, [opt] {
     const Format& from = formatByName(opt->from, true);
     const Format& to = formatByName(opt->to, false);
@@ -273,6 +318,8 @@ void registerConvert(CLI::App& app) {
     if (from.name != "task6d" && (!opt->torso.empty() || opt->side != "right" || opt->euler != "ZYX"))
       throw UsageError("--side, --torso and --euler apply to --from task6d only");
     if (opt->clamp && to.name != "armar3") throw UsageError("--clamp applies to --to armar3 only");
+    if ((!opt->bvh_mapping.empty() || !opt->bvh_unit.empty()) && from.name != "bvh" && to.name != "bvh")
+      throw UsageError("--bvh-mapping and --bvh-unit apply to bvh files only");
 
     ConvertContext ctx(*opt);
     const Motion mmm = from.read(opt->input, ctx);
