@@ -1,6 +1,9 @@
-// Marker fitting speed on cmu_01_01.c3d (frames per second, one core) against a same-run
-// baseline: one mj_kinematics + mj_comPos + mj_jacSite per marker per frame (the cost of one
-// Jacobian evaluation, i.e. a lower bound for one solver iteration).
+// Marker fitting speed on cmu_01_01.c3d (frames per second, one core) for each per-frame solver,
+// against a same-run baseline: one mj_kinematics + mj_comPos + mj_jacSite per marker (one
+// Jacobian evaluation of one frame, i.e. a lower bound for one solver iteration).
+// BM_FitFrames/<solver>/<calibrate>: fit of C3D frames 40..279 (240 frames, 2 s), warm-started
+// frame to frame; items = frames of the final pass. The calibration counter (calibrate = 1) is
+// included in the time, so /0 is the per-frame fitting rate and /1 the whole command's.
 #include <benchmark/benchmark.h>
 
 #include <mujoco/mujoco.h>
@@ -11,6 +14,8 @@
 #include "mmmsim/sim/model.hpp"
 
 namespace {
+namespace mf = mmmsim::markerfit;
+
 const mmmsim::c3d::Capture& capture() {
   static const mmmsim::c3d::Capture c = mmmsim::c3d::readC3d(MMMSIM_SHARED_DIR "/data/external/c3d/cmu_01_01.c3d");
   return c;
@@ -21,7 +26,7 @@ void BM_BaselineJacobianPass(benchmark::State& state) {
   p.allowed_collisions = false;
   const auto model = mmmsim::sim::Model::fromDescription(mmmsim::models::buildMmm(p));
   mmmsim::sim::Data data(model);
-  const auto set = mmmsim::markerfit::loadMarkerSet("cmu");
+  const auto set = mf::loadMarkerSet("cmu");
   std::vector<int> sites;
   for (const auto& m : set.markers) sites.push_back(model.requireSite(m.site));
   std::vector<double> jac(static_cast<size_t>(3 * model.nv()));
@@ -35,21 +40,37 @@ void BM_BaselineJacobianPass(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineJacobianPass);
 
-/// Whole fit (no calibration) of the first 240 frames; items = frames.
+/// Args: solver (0 lm, 1 ceres), calibrate (0/1).
 void BM_FitFrames(benchmark::State& state) {
-  mmmsim::markerfit::FitOptions opt;
-  opt.calibrate = state.range(0) != 0;
-  opt.first_frame = capture().first_frame;
-  opt.last_frame = capture().first_frame + 239;
+  mf::FitOptions opt;
+  opt.solver = state.range(0) == 0 ? mf::Solver::Lm : mf::Solver::Ceres;
+  opt.calibrate = state.range(1) != 0;
+  opt.height_m = 2.0;  // the estimate for this file; skips the estimate's cost
+  opt.first_frame = 40;
+  opt.last_frame = 279;
   opt.calibration_frames = 20;
-  const auto set = mmmsim::markerfit::loadMarkerSet("cmu");
+  const auto set = mf::loadMarkerSet("cmu");
+  mf::FitResult r;
   for (auto _ : state) {
-    const auto r = mmmsim::markerfit::fitCapture(capture(), set, opt);
+    r = mf::fitCapture(capture(), set, opt);
     benchmark::DoNotOptimize(r.rms_mm.median);
   }
-  state.SetItemsProcessed(state.iterations() * 240);
+  long iterations = 0;
+  for (const auto& f : r.frames) iterations += f.iterations;
+  state.counters["median_rms_mm"] = r.rms_mm.median;
+  state.counters["p95_rms_mm"] = r.rms_mm.p95;
+  state.counters["iter_per_frame"] = static_cast<double>(iterations) / static_cast<double>(r.frames.size());
+  state.counters["final_pass_fps"] = static_cast<double>(r.frames.size()) / r.fit_seconds;
+  state.SetItemsProcessed(state.iterations() * static_cast<long>(r.frames.size()));
 }
-BENCHMARK(BM_FitFrames)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_FitFrames)
+    ->ArgNames({"ceres", "calibrate"})
+    ->Args({0, 0})
+    ->Args({1, 0})
+    ->Args({0, 1})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 }  // namespace
 
 BENCHMARK_MAIN();

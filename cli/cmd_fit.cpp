@@ -37,7 +37,7 @@ std::pair<long, long> parseFrames(const std::string& text) {
 
 void registerFit(CLI::App& app) {
   struct Options {
-    std::string file, markerset, out, report, frames;
+    std::string file, markerset, out, report, frames, solver = "lm";
     double height_m = 0.0;
     bool no_calibrate = false, quiet = false;
   };
@@ -49,6 +49,8 @@ void registerFit(CLI::App& app) {
   sub->add_option("--out", opt->out, "MMM motion in the seed text format")->required();
   sub->add_option("--report", opt->report, "JSON report: per-frame marker RMS/max error, worst markers, summary");
   sub->add_option("--frames", opt->frames, "C3D frame numbers A:B (inclusive) to fit");
+  sub->add_option("--solver", opt->solver, "per-frame solver: lm (bounded Levenberg-Marquardt, default) or ceres")
+      ->capture_default_str();
   sub->add_flag("--no-calibrate", opt->no_calibrate, "skip the per-capture marker-offset calibration");
   sub->add_flag("--quiet", opt->quiet, "no progress bar");
   addCommand(app, sub, [opt] {
@@ -61,6 +63,7 @@ void registerFit(CLI::App& app) {
     markerfit::FitOptions fo;
     fo.height_m = opt->height_m;
     fo.calibrate = !opt->no_calibrate;
+    fo.solver = markerfit::parseSolver(opt->solver);
     if (!opt->frames.empty()) std::tie(fo.first_frame, fo.last_frame) = parseFrames(opt->frames);
     const bool bar = !opt->quiet && capture.frameCount() >= 200;
     int last_percent = -1;

@@ -1,5 +1,5 @@
-# markerfit: fitting the MMM model to C3D marker trajectories (SPEC §5, markers → MMM) with Ceres
-# and MuJoCo Jacobians. Marker-set mapping files in markersets/ are embedded at build time.
+# markerfit: fitting the MMM model to C3D marker trajectories (SPEC §5, markers → MMM) with a bounded
+# LM (or Ceres) and MuJoCo Jacobians. Marker-set mapping files in markersets/ are embedded at build time.
 foreach(set cmu kit)
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/markersets/${set}.txt MMMSIM_MARKERSET_${set})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/markersets/${set}.txt)
@@ -9,6 +9,8 @@ configure_file(src/embedded_markersets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedd
 add_library(mmmsim_markerfit
   src/marker_set.cpp
   src/frame_solver.cpp
+  src/lm_solver.cpp
+  src/ceres_solver.cpp
   src/rigid_init.cpp
   src/capture_markers.cpp
   src/height_estimate.cpp

@@ -152,6 +152,14 @@ void calibrate(FrameSolver& solver, const c3d::Capture& capture, const MappedMar
 
 }  // namespace
 
+const char* solverName(Solver solver) { return solver == Solver::Lm ? "lm" : "ceres"; }
+
+Solver parseSolver(const std::string& name) {
+  if (name == "lm") return Solver::Lm;
+  if (name == "ceres") return Solver::Ceres;
+  throw UsageError("unknown solver '" + name + "' (lm, ceres)");
+}
+
 Stats statsOf(std::vector<double> v) {
   Stats s;
   if (v.empty()) return s;
@@ -201,7 +209,8 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
     site_ids.push_back(sid);
     weights.push_back(m.weight);
   }
-  FrameSolver solver(model, site_ids, weights, opt.prior_weight);
+  result.solver = opt.solver;
+  FrameSolver solver(model, site_ids, weights, opt.prior_weight, opt.solver);
   const RootAddresses root = rootAddresses(model);
 
   std::vector<Eigen::Vector3d> offset_m(static_cast<size_t>(n), Eigen::Vector3d::Zero());

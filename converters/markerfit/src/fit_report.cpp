@@ -17,6 +17,7 @@ std::string fitReportJson(const FitResult& r, const std::string& c3d_file, const
   j["height_m"] = r.height_m;
   j["height_estimated"] = r.height_estimated;
   j["calibrated"] = r.calibrated;
+  j["solver"] = solverName(r.solver);
   j["units"] = "mm";
   j["frames_fitted"] = r.frames.size();
   int frames_missing = 0, over_rms = 0, over_max = 0;

@@ -16,7 +16,16 @@
 
 namespace mmmsim::markerfit {
 
+/// Per-frame solver: the hand-written bounded Levenberg–Marquardt (default; README gives the
+/// measured reason) or Ceres' Levenberg–Marquardt with the same residuals, bounds and Jacobians.
+enum class Solver { Lm, Ceres };
+/// "lm" / "ceres".
+const char* solverName(Solver solver);
+/// Parses "lm" / "ceres"; throws UsageError otherwise.
+Solver parseSolver(const std::string& name);
+
 struct FitOptions {
+  Solver solver = Solver::Lm;  ///< per-frame solver
   double height_m = 0.0;  ///< body height H [m]; 0 = estimate from the markers
   long first_frame = -1;  ///< C3D frame number of the first frame to fit; -1 = the file's first
   long last_frame = -1;   ///< C3D frame number of the last frame (inclusive); -1 = the file's last
@@ -24,7 +33,7 @@ struct FitOptions {
   int calibration_frames = 60;   ///< frames (spread over the range) used by the calibration
   int calibration_rounds = 4;    ///< alternations of pose fit and offset update
   double max_offset_mm = 120.0;  ///< a calibrated site moves at most this far from the nominal
-  int max_iterations = 25;       ///< Levenberg–Marquardt iterations per frame (warm start)
+  int max_iterations = 25;       ///< solver iterations per frame (warm start)
   int first_frame_iterations = 200;  ///< iterations for the first frame (rigid initialisation)
   /// Scale of the prior residual λ·(q − q_previous frame) per DoF, in metres of marker residual per
   /// radian (rotations) and per metre (root translation): it resolves DoF the markers do not determine
@@ -74,6 +83,7 @@ struct FitResult {
   double height_m = 0.0;
   bool height_estimated = false;
   bool calibrated = false;
+  Solver solver = Solver::Lm;
   Stats rms_mm, max_mm;
   double fit_seconds = 0.0;  ///< wall time of the final pass (excluding calibration)
   double calibration_seconds = 0.0;
