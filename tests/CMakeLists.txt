@@ -79,3 +79,13 @@ mmmsim_test(test_tracker_stereo_camera LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_particle_filter LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_cues LIBS mmmsim_tracker)
 mmmsim_test(test_cli_check LIBS mmmsim_validate)
+
+# A short libFuzzer run of every parser of others' formats (ASan/UBSan, clang-14 in build-fuzz/;
+# scripts/fuzz.sh runs longer ones). Serialised: they share build-fuzz/.
+find_program(MMMSIM_CLANGXX clang++-14)
+if(MMMSIM_CLANGXX AND NOT MMMSIM_SANITIZE)
+  foreach(target fuzz_c3d fuzz_bvh fuzz_kitxml)
+    add_test(NAME FuzzSmoke.${target} COMMAND ${MMMSIM_SOURCE_DIR}/scripts/fuzz_smoke.sh ${target} 20)
+    set_tests_properties(FuzzSmoke.${target} PROPERTIES TIMEOUT 900 RESOURCE_LOCK build_fuzz LABELS fuzz)
+  endforeach()
+endif()
