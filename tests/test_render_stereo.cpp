@@ -1,5 +1,5 @@
 // Acceptance of the synthetic stereo (SPEC §7, issue 8) on the stereo scenarios of
-// scenarios/stereo/, a few frames each:
+// scenarios/stereo/ (every frame for the marker projections, a few frames for the rest):
 //  - small marker spheres rendered at the ground-truth points land within 1 px (in fact within
 //    0.3 px) of cv::projectPoints of the ground truth with the written calibration.yml;
 //  - triangulating the ground-truth pixels with calibration.yml recovers the 3D points (< 2 mm);
@@ -108,7 +108,7 @@ TEST_P(RenderStereo, MarkersLandWhereTheCalibrationProjectsTheGroundTruth) {
   MarkerStats stats;
   RenderedImages images;
   const int n = motion.frameCount();
-  for (int f : {0, n / 3, (2 * n) / 3, n - 1}) {
+  for (int f = 0; f < n; ++f) {  // every frame: the acceptance asks for every visible point
     scene.setPose(data.get(), motion.frames.row(f).data());
     const FrameGroundTruth gt = computeGroundTruth(scene, calibration, data.get());
     std::array<std::array<std::optional<cv::Point2d>, kGtPointCount>, 2> measured;
@@ -164,7 +164,7 @@ TEST_P(RenderStereo, MarkersLandWhereTheCalibrationProjectsTheGroundTruth) {
       stats.worst_triangulated_at_m = std::max(stats.worst_triangulated_at_m, g.z());
     }
   }
-  EXPECT_GE(stats.measured, 4 * 2 * 4) << "too few clear markers to judge";
+  EXPECT_GE(stats.measured, n * 2 * 4) << "too few clear markers to judge";
   // A half-pixel convention error would show as ≥ 0.5 px.
   EXPECT_LT(stats.worst_px, 0.3) << scenario.name;
   RecordProperty("worst_marker_error_px", std::to_string(stats.worst_px));

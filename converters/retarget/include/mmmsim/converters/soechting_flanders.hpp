@@ -39,8 +39,8 @@ inline constexpr SoechtingFlandersTable kSoechtingFlanders1989{
 struct ArmPosturePrediction {
   double distance_cm = 0, azimuth_deg = 0, elevation_deg = 0;  ///< the target (R, χ, ψ)
   double theta_deg = 0, eta_deg = 0, beta_deg = 0, alpha_deg = 0;
-  Eigen::Vector3d upperarm_dir;  ///< unit, shoulder → elbow, in the shoulder frame
-  Eigen::Vector3d forearm_dir;   ///< unit, elbow → wrist, in the shoulder frame
+  Eigen::Vector3d upperarm_dir = Eigen::Vector3d::Zero();  ///< unit, shoulder → elbow, in the shoulder frame
+  Eigen::Vector3d forearm_dir = Eigen::Vector3d::Zero();   ///< unit, elbow → wrist, in the shoulder frame
 };
 
 /// side: 0 left, 1 right. `p_shoulder_target_mm` is the target in the shoulder frame [mm].
