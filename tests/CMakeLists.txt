@@ -79,6 +79,7 @@ mmmsim_test(test_tracker_stereo_camera LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_particle_filter LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_cues LIBS mmmsim_tracker)
 mmmsim_test(test_cli_check LIBS mmmsim_validate)
+mmmsim_test(test_cli_view LIBS opencv_core opencv_imgcodecs opencv_videoio DISPLAY)
 
 # A short libFuzzer run of every parser of others' formats (ASan/UBSan, clang-14 in build-fuzz/;
 # scripts/fuzz.sh runs longer ones). Serialised: they share build-fuzz/.

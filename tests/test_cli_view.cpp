@@ -1,0 +1,90 @@
+// mmmsim view --video (headless recording of the MMM | ARMAR-III side-by-side replay) and
+// mmmsim render-model (zero-pose pictures), end to end through the CLI.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/core.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "cli_runner.hpp"
+
+using mmmsim::test::CliResult;
+using mmmsim::test::runCli;
+namespace fs = std::filesystem;
+
+namespace {
+
+class CliView : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("mmmsim_view_" + std::to_string(::getpid()) + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string file(const std::string& name) const { return (dir_ / name).string(); }
+  fs::path dir_;
+};
+
+/// Standard deviation of the grey image: 0 for a blank picture.
+double contrast(const cv::Mat& bgr) {
+  cv::Mat grey;
+  bgr.convertTo(grey, CV_64F);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(grey.reshape(1), mean, stddev);
+  return stddev[0];
+}
+
+}  // namespace
+
+TEST_F(CliView, VideoRecordsEveryFrameHeadless) {
+  // The wave scenario's MMM motion, 1 s of it at 100 Hz (video at 25 fps: 26 frames).
+  ASSERT_EQ(runCli("scenario motion " + std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/wave.json --out " + file("wave.txt")).exit_code, 0);
+  {
+    std::ifstream in(file("wave.txt"));
+    std::ofstream out(file("short.txt"));
+    std::string line;
+    for (int i = 0; i < 101 && std::getline(in, line); ++i) out << line << "\n";
+  }
+  const CliResult r = runCli("view " + file("short.txt") + " --robot armar3 --video " + file("v.avi") +
+                             " --fps 25 --width 320 --pixels-high 240");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  cv::VideoCapture video(file("v.avi"));
+  ASSERT_TRUE(video.isOpened());
+  int frames = 0;
+  cv::Mat image, first;
+  while (video.read(image)) {
+    if (frames == 0) first = image.clone();
+    ++frames;
+  }
+  EXPECT_EQ(frames, 26);
+  ASSERT_FALSE(first.empty());
+  EXPECT_EQ(first.cols, 320);
+  EXPECT_EQ(first.rows, 240);
+  EXPECT_GT(contrast(first), 5.0) << "a blank video";
+}
+
+TEST_F(CliView, BadInputExitsTwoAndWritesNothing) {
+  { std::ofstream(file("bad.txt")) << "1 2 3\n"; }
+  const CliResult r = runCli("view " + file("bad.txt") + " --video " + file("v.avi"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("bad.txt"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(file("v.avi")));
+}
+
+TEST_F(CliView, RenderModelWritesAPictureOfEachModel) {
+  for (const std::string model : {"mmm", "armar3", "hmc"}) {
+    const CliResult r = runCli("render-model " + model + " --out " + file(model + ".png") + " --width 160 --pixels-high 200");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const cv::Mat image = cv::imread(file(model + ".png"));
+    ASSERT_FALSE(image.empty()) << model;
+    EXPECT_EQ(image.cols, 160);
+    EXPECT_EQ(image.rows, 200);
+    EXPECT_GT(contrast(image), 5.0) << model;
+  }
+  EXPECT_EQ(runCli("render-model robotx --out " + file("x.png")).exit_code, 2);
+  EXPECT_FALSE(fs::exists(file("x.png")));
+}
