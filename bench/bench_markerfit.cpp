@@ -40,6 +40,19 @@ void BM_BaselineJacobianPass(benchmark::State& state) {
 }
 BENCHMARK(BM_BaselineJacobianPass);
 
+/// The per-capture setup fitCapture does before any frame: the MMM description at H = 2 m and
+/// its compilation into a MuJoCo model.
+void BM_ModelSetup(benchmark::State& state) {
+  mmmsim::models::MmmParams p;
+  p.height_m = 2.0;
+  p.allowed_collisions = false;
+  for (auto _ : state) {
+    const auto model = mmmsim::sim::Model::fromDescription(mmmsim::models::buildMmm(p));
+    benchmark::DoNotOptimize(model.get());
+  }
+}
+BENCHMARK(BM_ModelSetup)->Unit(benchmark::kMillisecond);
+
 /// Args: solver (0 lm, 1 ceres), calibrate (0/1).
 void BM_FitFrames(benchmark::State& state) {
   mf::FitOptions opt;
@@ -53,13 +66,17 @@ void BM_FitFrames(benchmark::State& state) {
   mf::FitResult r;
   for (auto _ : state) {
     r = mf::fitCapture(capture(), set, opt);
-    benchmark::DoNotOptimize(r.rms_mm.median);
+    // (Not DoNotOptimize(r.rms_mm.median): with this GCC and Google Benchmark its "+m,r" operand
+    // can hand back a clobbered double.)
+    benchmark::DoNotOptimize(r.frames.data());
   }
   long iterations = 0;
   for (const auto& f : r.frames) iterations += f.iterations;
   state.counters["median_rms_mm"] = r.rms_mm.median;
   state.counters["p95_rms_mm"] = r.rms_mm.p95;
   state.counters["iter_per_frame"] = static_cast<double>(iterations) / static_cast<double>(r.frames.size());
+  state.counters["setup_s"] = r.setup_seconds;
+  state.counters["calibration_s"] = r.calibration_seconds;
   state.counters["final_pass_fps"] = static_cast<double>(r.frames.size()) / r.fit_seconds;
   state.SetItemsProcessed(state.iterations() * static_cast<long>(r.frames.size()));
 }

@@ -191,6 +191,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
     throw InputError(capture.source, 0, 0,
                      fmt::format("only {} of the {} markers of marker set '{}' are in the file", n, set.markers.size(), set.name));
 
+  const auto t_setup = Clock::now();
   result.height_m = opt.height_m;
   if (result.height_m <= 0) {
     result.height_m = estimateHeight(capture, set);
@@ -215,6 +216,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
 
   std::vector<Eigen::Vector3d> offset_m(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   const auto t_cal = Clock::now();
+  result.setup_seconds = seconds(t_setup, t_cal);
   if (opt.calibrate) {
     calibrate(solver, capture, mapped, root, *i0, *i1, opt, offset_m);
     result.calibrated = true;
@@ -229,10 +231,12 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
   Eigen::Matrix3Xd targets(3, n);
   std::vector<char> visible(static_cast<size_t>(n), 0);
   Eigen::VectorXd q = Eigen::VectorXd::Zero(solver.nq()), q_try(solver.nq()), err_m(n), err_try(n);
+  Eigen::VectorXd q_prev(solver.nq()), q_velocity = Eigen::VectorXd::Zero(solver.nq());  // per frame
   Eigen::VectorXd layout_vec(mmmLayout()->dof());
   std::vector<double> err_sum(static_cast<size_t>(n), 0.0);
   std::vector<int> err_count(static_cast<size_t>(n), 0);
   bool started = false;
+  double previous_rms_mm = 0.0;
   const auto t_fit = Clock::now();
   for (long f = *i0; f <= *i1; ++f) {
     const long row = f - *i0;
@@ -247,23 +251,29 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
         started = true;
       }
     } else {
-      const Eigen::VectorXd q_prev = q;
+      // Start from the constant-velocity prediction; the prior still pulls towards the previous frame.
+      q_prev = q;
+      if (opt.extrapolate) q += q_velocity;
       sr = solver.solve(targets, visible, q_prev, q, opt.max_iterations);
       markerErrors(solver, q, targets, visible, err_m);
-      // Lost track (e.g. a long gap): re-initialise the root rigidly and keep the better fit.
-      if (rmsOf(err_m, visible) > 0.05) {
+      // Lost track (e.g. after a long gap: RMS over 50 mm and 1.5 times the previous frame's):
+      // re-initialise the root rigidly and keep the better fit.
+      const double rms_m = rmsOf(err_m, visible);
+      if (rms_m > 0.05 && rms_m > 1.5e-3 * previous_rms_mm) {
         q_try = q_prev;
         if (rigidInit(solver, mapped, root, targets, visible, q_try)) {
           const FrameSolver::Result s2 = solver.solve(targets, visible, q_try, q_try, opt.first_frame_iterations);
           markerErrors(solver, q_try, targets, visible, err_try);
-          if (rmsOf(err_try, visible) < rmsOf(err_m, visible)) q = q_try, sr = s2;
+          if (rmsOf(err_try, visible) < rms_m) q = q_try, sr = s2;
         }
       }
+      q_velocity = q - q_prev;
     }
     ff.iterations = sr.iterations;
     ff.converged = sr.converged;
     markerErrors(solver, q, targets, visible, err_m);
     ff.rms_mm = rmsOf(err_m, visible) * 1e3;
+    if (ff.visible) previous_rms_mm = ff.rms_mm;
     ff.max_mm = ff.visible ? err_m.maxCoeff() * 1e3 : 0.0;
     std::array<int, 3> worst{-1, -1, -1};
     for (int k = 0; k < n; ++k) {

@@ -15,7 +15,14 @@ FrameSolver::FrameSolver(const sim::Model& model, std::vector<int> site_ids, con
   problem_.site_ids = std::move(site_ids);
   problem_.model = mj_copyModel(nullptr, model.get());
   if (!problem_.model) throw std::runtime_error("markerfit: mj_copyModel failed");
+  // Only kinematics, mj_comPos and Jacobians run on this copy: no contacts or constraint rows,
+  // and a small stack (the compiled MMM asks for ~170 MB, which mj_makeData would allocate and
+  // clear in ~0.2 s).
+  problem_.model->nconmax = 0;
+  problem_.model->njmax = 0;
+  problem_.model->nstack = 1 << 16;
   problem_.data = mj_makeData(problem_.model);
+  if (!problem_.data) throw std::runtime_error("markerfit: mj_makeData failed");
   const mjModel* m = problem_.model;
   nq_ = m->nq;
   if (m->nv != nq_) throw std::invalid_argument("markerfit: the model must have only hinge and slide joints (nq == nv)");

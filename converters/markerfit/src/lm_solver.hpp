@@ -19,9 +19,9 @@ namespace mmmsim::markerfit::detail {
 
 struct LmSettings {
   double step_tolerance = 1e-5;      ///< stop when an accepted step's largest |Δq| is below this [rad or m]
-  double cost_tolerance = 1e-6;      ///< … or it lowers the cost by less than this fraction of the cost
+  double cost_tolerance = 1e-4;      ///< … or it lowers the cost by less than this fraction of the cost
   double gradient_tolerance = 1e-12; ///< … or the largest free gradient entry is below this [m²/rad]
-  double initial_damping = 1e-4;     ///< μ at the start of every frame (relative to diag H)
+  double initial_damping = 1e-3;     ///< μ at the start of every frame (relative to diag H)
 };
 
 class LmSolver {

@@ -34,6 +34,9 @@ struct FitOptions {
   int calibration_rounds = 4;    ///< alternations of pose fit and offset update
   double max_offset_mm = 120.0;  ///< a calibrated site moves at most this far from the nominal
   int max_iterations = 25;       ///< solver iterations per frame (warm start)
+  /// Start each frame of the final pass from the previous frame plus the previous frame-to-frame
+  /// change (constant velocity) instead of the previous frame itself.
+  bool extrapolate = true;
   int first_frame_iterations = 200;  ///< iterations for the first frame (rigid initialisation)
   /// Scale of the prior residual λ·(q − q_previous frame) per DoF, in metres of marker residual per
   /// radian (rotations) and per metre (root translation): it resolves DoF the markers do not determine
@@ -86,7 +89,8 @@ struct FitResult {
   Solver solver = Solver::Lm;
   Stats rms_mm, max_mm;
   double fit_seconds = 0.0;  ///< wall time of the final pass (excluding calibration)
-  double calibration_seconds = 0.0;
+  double calibration_seconds = 0.0;  ///< wall time of the calibration
+  double setup_seconds = 0.0;  ///< wall time of the height estimate, model build and solver set-up
 };
 
 /// Fits the capture. Throws InputError when the capture has no frames or fewer than 6 of the
