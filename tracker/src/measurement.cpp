@@ -32,11 +32,18 @@ void mergeNecks(std::vector<StereoBlob>& blobs, const StereoRig& rig, double min
         into.area_px = w;
       };
       StereoBlob& head = blobs[a];
-      merge(head.left, blobs[b].left);
-      merge(head.right, blobs[b].right);
-      head.p_world_m = rig.triangulate(head.left.centroid_px, head.right.centroid_px);
+      const StereoBlob& neck = blobs[b];
+      // Disparity: area-weighted, so that a refined one survives the merge.
+      const double wa = head.left.area_px, wb = neck.left.area_px;
+      head.disparity_px = (wa * head.disparity_px + wb * neck.disparity_px) / (wa + wb);
+      head.refined = head.refined && neck.refined;
+      merge(head.left, neck.left);
+      merge(head.right, neck.right);
+      const Eigen::Vector2d right_px(head.left.centroid_px.x() - head.disparity_px, head.right.centroid_px.y());
+      head.p_world_m = rig.triangulate(head.left.centroid_px, right_px);
       const double depth = (rig.camera[0].R_cam_world * head.p_world_m + rig.camera[0].t_cam_world_m).z();
       head.size_m = 2.0 * std::sqrt(head.left.area_px / 3.141592653589793) * depth / rig.camera[0].fx;
+      head.length_m = std::max(head.length_m, neck.length_m);
       blobs.erase(blobs.begin() + static_cast<long>(b));
       if (b < a) --a;
       b = static_cast<size_t>(-1);  // look again: the merged blob may have more parts
@@ -56,6 +63,7 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
   m.valid[kHead] = true;
   m.p_world_m[kHead] = blobs[head].p_world_m;
   m.size_m[kHead] = blobs[head].size_m;
+  m.length_m[kHead] = blobs[head].length_m;
   m.blob[kHead] = head;
   // The person's right axis when facing the left camera: forward = horizontal direction to the camera.
   Eigen::Vector3d forward = rig.camera[0].p_world_centre_m - blobs[head].p_world_m;
@@ -76,6 +84,8 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
     m.p_world_m[kRightHand] = blobs[hands[1]].p_world_m;
     m.size_m[kLeftHand] = blobs[hands[0]].size_m;
     m.size_m[kRightHand] = blobs[hands[1]].size_m;
+    m.length_m[kLeftHand] = blobs[hands[0]].length_m;
+    m.length_m[kRightHand] = blobs[hands[1]].length_m;
     m.blob[kLeftHand] = hands[0];
     m.blob[kRightHand] = hands[1];
   } else if (hands.size() == 1) {
@@ -83,6 +93,7 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
     m.valid[e] = true;
     m.p_world_m[e] = blobs[hands[0]].p_world_m;
     m.size_m[e] = blobs[hands[0]].size_m;
+    m.length_m[e] = blobs[hands[0]].length_m;
     m.blob[e] = hands[0];
   }
   return m;
@@ -122,6 +133,7 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
     m.valid[e] = true;
     m.p_world_m[e] = blobs[best_assign[e]].p_world_m;
     m.size_m[e] = blobs[best_assign[e]].size_m;
+    m.length_m[e] = blobs[best_assign[e]].length_m;
     m.blob[e] = best_assign[e];
   }
   return m;

@@ -45,9 +45,10 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
     return a.centroid_px.x() < b.centroid_px.x();
   });
   if (static_cast<int>(blobs.size()) > o.max_blobs) blobs.resize(o.max_blobs);
-  // Mean colour of each kept blob (one pass over their boxes).
+  // Colour statistics and second moments of each kept blob (one pass over their boxes).
   for (Blob& b : blobs) {
-    double sh = 0, ss = 0, sv = 0;
+    double sh = 0, ss = 0, sv = 0, shh = 0, sss = 0;
+    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
     int n = 0;
     for (int y = b.box.y; y < b.box.y + b.box.height; ++y) {
       const cv::Vec3b* hsv = s.hsv.ptr<cv::Vec3b>(y);
@@ -55,9 +56,18 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
       for (int x = b.box.x; x < b.box.x + b.box.width; ++x) {
         if (lab[x] != b.label) continue;
         const int h = hsv[x][0];
-        sh += h > 90 ? h - 180 : h;
+        const double hh = h > 90 ? h - 180 : h;
+        sh += hh;
+        shh += hh * hh;
         ss += hsv[x][1];
+        sss += static_cast<double>(hsv[x][1]) * hsv[x][1];
         sv += hsv[x][2];
+        const double dx = x - b.box.x, dy = y - b.box.y;
+        sx += dx;
+        sy += dy;
+        sxx += dx * dx;
+        syy += dy * dy;
+        sxy += dx * dy;
         ++n;
       }
     }
@@ -65,13 +75,22 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
       b.mean_hue = sh / n;
       b.mean_sat = ss / n;
       b.mean_val = sv / n;
+      b.sd_hue = std::sqrt(std::max(0.0, shh / n - b.mean_hue * b.mean_hue));
+      b.sd_sat = std::sqrt(std::max(0.0, sss / n - b.mean_sat * b.mean_sat));
+      const double mx = sx / n, my = sy / n;
+      const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
+      const double lambda_max = 0.5 * (cxx + cyy) + std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+      b.length_px = std::sqrt(12.0 * std::max(0.0, lambda_max));
     }
   }
   return blobs;
 }
 
-SkinOptions adaptedSkinOptions(const SkinOptions& g, double mean_hue, double mean_sat, int hue_tol, int sat_tol) {
+SkinOptions adaptedSkinOptions(const SkinOptions& g, const Blob& reference, int min_hue_tol, int min_sat_tol, double spread) {
   SkinOptions o = g;
+  const double mean_hue = reference.mean_hue, mean_sat = reference.mean_sat;
+  const int hue_tol = std::max(min_hue_tol, static_cast<int>(std::ceil(spread * reference.sd_hue)));
+  const int sat_tol = std::max(min_sat_tol, static_cast<int>(std::ceil(spread * reference.sd_sat)));
   const int lo = static_cast<int>(std::floor(mean_hue)) - hue_tol, hi = static_cast<int>(std::ceil(mean_hue)) + hue_tol;
   o.hue_high = std::min(g.hue_high, hi);
   if (lo > 0) {
@@ -150,7 +169,7 @@ std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector
     return pen;
   };
   auto search = [&](auto&& self, int i, int count, double sum) -> void {
-    if (i == nl) {
+    if (i >= nl || i >= kMax) {
       const double total = sum + crossingPenalty(assign);
       if (count > best_count || (count == best_count && total < best_cost)) {
         best_count = count;
@@ -180,13 +199,96 @@ std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector
     sb.right = right_in[static_cast<size_t>(best[i])];
     sb.p_world_m = rig.triangulate(sb.left.centroid_px, sb.right.centroid_px);
     sb.epipolar_px = epi[i][best[i]];
+    sb.disparity_px = sb.left.centroid_px.x() - sb.right.centroid_px.x();
     const double depth = (rig.camera[0].R_cam_world * sb.p_world_m + rig.camera[0].t_cam_world_m).z();
     sb.size_m = 2.0 * std::sqrt(sb.left.area_px / std::numbers::pi) * depth / rig.camera[0].fx;
+    sb.length_m = sb.left.length_px * depth / rig.camera[0].fx;
     out.push_back(sb);
   }
   // Largest first, as the blobs.
   std::sort(out.begin(), out.end(), [](const StereoBlob& a, const StereoBlob& b) { return a.left.area_px > b.left.area_px; });
   return out;
+}
+
+}  // namespace mmmsim::tracker
+
+namespace mmmsim::tracker {
+
+bool isRectified(const StereoRig& rig) {
+  const PinholeCamera &a = rig.camera[0], &b = rig.camera[1];
+  if (std::abs(a.fx - b.fx) > 1e-6 * a.fx || std::abs(a.fy - b.fy) > 1e-6 * a.fy || std::abs(a.cx - b.cx) > 1e-6 ||
+      std::abs(a.cy - b.cy) > 1e-6)
+    return false;
+  if ((a.R_cam_world - b.R_cam_world).norm() > 1e-9) return false;
+  // The right centre on the left camera's x axis.
+  const Eigen::Vector3d d_cam = a.R_cam_world * (b.p_world_centre_m - a.p_world_centre_m);
+  return d_cam.x() > 0 && std::abs(d_cam.y()) < 1e-6 * d_cam.x() && std::abs(d_cam.z()) < 1e-6 * d_cam.x();
+}
+
+void refineDisparities(const StereoRig& rig, const cv::Mat& left_gray, const cv::Mat& right_gray, const cv::Mat& labels_left,
+                       std::vector<StereoBlob>& blobs, const DisparityOptions& o) {
+  if (!o.enabled || !isRectified(rig)) return;
+  CV_Assert(left_gray.type() == CV_8UC1 && right_gray.type() == CV_8UC1 && labels_left.type() == CV_32S);
+  constexpr int kMaxShifts = 2 * 8 + 1;
+  const int search = std::clamp(o.search_px, 1, 8);
+  const int m = std::max(0, o.margin_px);
+  for (StereoBlob& sb : blobs) {
+    const Blob& b = sb.left;
+    const int d0 = static_cast<int>(std::lround(sb.disparity_px));
+    const int dy = static_cast<int>(std::lround(sb.right.centroid_px.y() - b.centroid_px.y()));
+    const cv::Rect box = (cv::Rect(b.box.x - m, b.box.y - m, b.box.width + 2 * m, b.box.height + 2 * m)) &
+                         cv::Rect(0, 0, left_gray.cols, left_gray.rows);
+    const int row_step = std::max(1, static_cast<int>(b.area_px) / std::max(1, o.max_pixels) + 1);
+    double ssd[kMaxShifts] = {};
+    int count[kMaxShifts] = {};
+    for (int y = box.y; y < box.y + box.height; y += row_step) {
+      const int yr = y + dy;
+      if (yr < 0 || yr >= right_gray.rows) continue;
+      const std::uint8_t* L = left_gray.ptr<std::uint8_t>(y);
+      const std::uint8_t* R = right_gray.ptr<std::uint8_t>(yr);
+      for (int x = box.x; x < box.x + box.width; ++x) {
+        // Inside the blob dilated by m: some pixel of the label within ±m on this row or the rows around.
+        bool inside = false;
+        for (int yy = std::max(0, y - m); yy <= std::min(labels_left.rows - 1, y + m) && !inside; ++yy) {
+          const int* lab = labels_left.ptr<int>(yy);
+          for (int xx = std::max(0, x - m); xx <= std::min(labels_left.cols - 1, x + m); ++xx)
+            if (lab[xx] == b.label) {
+              inside = true;
+              break;
+            }
+        }
+        if (!inside) continue;
+        for (int k = 0; k <= 2 * search; ++k) {
+          const int xr = x - (d0 - search + k);
+          if (xr < 0 || xr >= right_gray.cols) continue;
+          const double diff = static_cast<double>(L[x]) - R[xr];
+          ssd[k] += diff * diff;
+          ++count[k];
+        }
+      }
+    }
+    int best = -1;
+    double best_v = std::numeric_limits<double>::infinity();
+    double v[kMaxShifts];
+    for (int k = 0; k <= 2 * search; ++k) {
+      v[k] = count[k] > 0 ? ssd[k] / count[k] : std::numeric_limits<double>::infinity();
+      if (v[k] < best_v) {
+        best_v = v[k];
+        best = k;
+      }
+    }
+    // An interior minimum only (a minimum at the border of the search is no alignment).
+    if (best <= 0 || best >= 2 * search || !std::isfinite(v[best - 1]) || !std::isfinite(v[best + 1])) continue;
+    const double denom = v[best - 1] - 2 * v[best] + v[best + 1];
+    const double frac = denom > 1e-12 ? 0.5 * (v[best - 1] - v[best + 1]) / denom : 0.0;
+    const double d = d0 - search + best + std::clamp(frac, -0.5, 0.5);
+    sb.disparity_px = d;
+    sb.refined = true;
+    sb.p_world_m = rig.triangulate(b.centroid_px, Eigen::Vector2d(b.centroid_px.x() - d, b.centroid_px.y()));
+    const double depth = (rig.camera[0].R_cam_world * sb.p_world_m + rig.camera[0].t_cam_world_m).z();
+    sb.size_m = 2.0 * std::sqrt(b.area_px / std::numbers::pi) * depth / rig.camera[0].fx;
+    sb.length_m = b.length_px * depth / rig.camera[0].fx;
+  }
 }
 
 }  // namespace mmmsim::tracker

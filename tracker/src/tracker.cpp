@@ -124,8 +124,10 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     }
     obs_.gradient[c].compute(*img, options_.gradient);
     blobs_[c] = findSkinBlobs(*img, options_.skin, skin_scratch_[c]);
+    if (options_.disparity.enabled) cv::cvtColor(*img, gray_[c], cv::COLOR_BGR2GRAY);
   });
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
+  refineDisparities(rig_, gray_[0], gray_[1], skin_scratch_[0].labels, stereo_, options_.disparity);
   mergeNecks(stereo_, rig_, 0.08 * (initialised_ ? geometry_.height_m : 1.75));
   out.blobs_left = static_cast<int>(blobs_[0].size());
   out.blobs_right = static_cast<int>(blobs_[1].size());
@@ -146,10 +148,15 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
     // Narrow the skin colour to this person's (the head blob's) and look again.
     if (options_.adapt_skin_colour && obs_.measurement.valid[kHead]) {
       const StereoBlob& head = stereo_[static_cast<size_t>(obs_.measurement.blob[kHead])];
-      options_.skin = adaptedSkinOptions(options_.skin, 0.5 * (head.left.mean_hue + head.right.mean_hue),
-                                         0.5 * (head.left.mean_sat + head.right.mean_sat));
+      Blob reference = head.left;
+      reference.mean_hue = 0.5 * (head.left.mean_hue + head.right.mean_hue);
+      reference.mean_sat = 0.5 * (head.left.mean_sat + head.right.mean_sat);
+      reference.sd_hue = std::max(head.left.sd_hue, head.right.sd_hue);
+      reference.sd_sat = std::max(head.left.sd_sat, head.right.sd_sat);
+      options_.skin = adaptedSkinOptions(options_.skin, reference);
       for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], options_.skin, skin_scratch_[c]);
       stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
+      refineDisparities(rig_, gray_[0], gray_[1], skin_scratch_[0].labels, stereo_, options_.disparity);
       mergeNecks(stereo_, rig_, 0.08 * 1.75);
       obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
       out.blobs_left = static_cast<int>(blobs_[0].size());
@@ -278,18 +285,25 @@ void Tracker::searchFirstFrame() {
   if (options_.short_sleeves) {
     geometry_.updateSkinCentroids(*options_.short_sleeves);
   } else {
-    double area_long = 0, area_short = 0;
-    for (const Primitive& p : geometry_.primitives) {
-      if (p.segment != Segment::LeftForearm) continue;
-      if (p.skin == Skin::Hand) area_long += p.sideArea();
-      if (p.skin == Skin::Hand || p.skin == Skin::Forearm) area_short += p.sideArea();
-    }
-    const double threshold = 2.0 * std::sqrt(std::sqrt(area_long * area_short) / std::numbers::pi);
+    // Length of the skin region along the forearm axis: hand alone (long sleeves) or hand and
+    // forearm (short sleeves); the threshold is their geometric mean.
+    auto extent = [&](bool with_forearm) {
+      double lo = 1e9, hi = -1e9;
+      for (const Primitive& p : geometry_.primitives) {
+        if (p.segment != Segment::LeftForearm) continue;
+        if (!(p.skin == Skin::Hand || (with_forearm && p.skin == Skin::Forearm))) continue;
+        const double r = std::max(p.r0_m, p.r1_m);
+        lo = std::min({lo, p.p0_seg_m.z() - r, p.p1_seg_m.z() - r});
+        hi = std::max({hi, p.p0_seg_m.z() + r, p.p1_seg_m.z() + r});
+      }
+      return std::max(0.0, hi - lo);
+    };
+    const double threshold = std::sqrt(extent(false) * extent(true));
     double sum = 0;
     int n = 0;
     for (int e : {kLeftHand, kRightHand})
       if (m.valid[e]) {
-        sum += m.size_m[e];
+        sum += m.length_m[e];
         ++n;
       }
     geometry_.updateSkinCentroids(n > 0 && sum / n > threshold);

@@ -18,6 +18,7 @@ struct Measurement {
   std::array<bool, kEntityCount> valid{};
   std::array<Eigen::Vector3d, kEntityCount> p_world_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<double, kEntityCount> size_m{};  ///< equivalent diameter of the blob (StereoBlob::size_m)
+  std::array<double, kEntityCount> length_m{};  ///< major-axis length of the blob (StereoBlob::length_m)
   std::array<int, kEntityCount> blob{-1, -1, -1};  ///< index of the stereo blob used, −1 = none
   /// Unit viewing ray (world) from the left camera to the point and the extra standard deviation
   /// along it (m) that the stereo depth adds (setDepthUncertainty; zero = isotropic).

@@ -31,6 +31,11 @@ struct Blob {
   cv::Rect box;
   /// Mean colour of its pixels (OpenCV HSV units; hue taken in (−90, 90] so reds do not wrap).
   double mean_hue = 0, mean_sat = 0, mean_val = 0;
+  /// Standard deviations of hue and saturation over its pixels (same units).
+  double sd_hue = 0, sd_sat = 0;
+  /// Length of its major axis (px): sqrt(12·λ_max) of the pixel covariance, the length of a bar
+  /// with the same second moment (a hand ≈ 0.11 H, hand and bare forearm ≈ 0.27 H).
+  double length_px = 0;
   int label = 0;  ///< its label in SkinScratch::labels
 };
 
@@ -42,10 +47,13 @@ struct SkinScratch {
 /// Skin blobs of one BGR image, largest first.
 std::vector<Blob> findSkinBlobs(const cv::Mat& image_bgr, const SkinOptions& options, SkinScratch& scratch);
 
-/// Thresholds narrowed to one person's skin colour (e.g. the head blob's mean colour): hue within
-/// ±hue_tolerance, saturation within ±sat_tolerance of it, never wider than `generic`.
-SkinOptions adaptedSkinOptions(const SkinOptions& generic, double mean_hue, double mean_sat, int hue_tolerance = 5,
-                               int sat_tolerance = 45);
+/// Thresholds narrowed to one person's skin colour (e.g. the head blob's): hue within
+/// ±max(min_hue_tolerance, spread·sd_hue) of its mean, saturation within ±max(min_sat_tolerance,
+/// spread·sd_sat), never wider than `generic`. The spread term keeps the band as wide as the
+/// person's own colour scatter (dark or dimly lit skin has a noisy hue; a fixed ±5 band cut such
+/// heads and hands into fragments with depth errors of 0.2 m).
+SkinOptions adaptedSkinOptions(const SkinOptions& generic, const Blob& reference, int min_hue_tolerance = 5,
+                               int min_sat_tolerance = 45, double spread = 3.0);
 
 struct StereoMatchOptions {
   double max_epipolar_px = 4.0;     ///< plus 0.25 × sqrt(area) for large blobs
@@ -59,6 +67,10 @@ struct StereoBlob {
   Blob left, right;
   double epipolar_px = 0;
   double size_m = 0;  ///< equivalent diameter at its depth (2·sqrt(area/π)·depth/f)
+  double length_m = 0;  ///< major-axis length at its depth (Blob::length_px·depth/f)
+  /// Disparity used for p_world_m (px, left u − right u); refined by refineDisparities.
+  double disparity_px = 0;
+  bool refined = false;  ///< disparity_px comes from the image correlation
 };
 
 /// Matches the (up to 5 largest) blobs one-to-one and triangulates them: of all matchings of pairs
@@ -66,6 +78,28 @@ struct StereoBlob {
 /// cost (epipolar distance, area and box-shape differences, left-right order changes).
 std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector<Blob>& left, const std::vector<Blob>& right,
                                          const StereoMatchOptions& options);
+
+struct DisparityOptions {
+  /// Off by default: on the rendered sequences it halved the head's depth scatter at 2.6 m but
+  /// made small hand blobs worse (their dilated outline mixes in the shirt behind them).
+  bool enabled = false;
+  int search_px = 3;    ///< ± around the centroid disparity
+  int margin_px = 2;    ///< the blob mask is dilated by this much (its outline carries the signal)
+  int max_pixels = 6000;  ///< larger blobs are subsampled (every k-th row)
+};
+
+/// Only for a rectified rig (same intrinsics, R = I, T along x): replaces each blob's centroid
+/// disparity by the one that best aligns its pixels (grey levels under the dilated left mask,
+/// sum of squared differences over integer shifts, parabola through the minimum for the
+/// sub-pixel part), and re-triangulates from the left centroid. The centroids of two masks carry
+/// their segmentation noise (±0.3 px, i.e. ±40 mm at 2.6 m with an 0.09 m baseline); the
+/// alignment of the whole region is several times less noisy. `labels_left` are the left
+/// image's component labels (SkinScratch::labels) that Blob::label refers to.
+void refineDisparities(const StereoRig& rig, const cv::Mat& left_gray, const cv::Mat& right_gray, const cv::Mat& labels_left,
+                       std::vector<StereoBlob>& blobs, const DisparityOptions& options);
+
+/// True when the rig is rectified as refineDisparities needs.
+bool isRectified(const StereoRig& rig);
 
 /// Distance (px) of the right pixel from the epipolar line of the left pixel.
 double epipolarDistancePx(const StereoRig& rig, const Eigen::Vector2d& pixel_left, const Eigen::Vector2d& pixel_right);

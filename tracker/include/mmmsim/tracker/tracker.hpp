@@ -43,7 +43,8 @@ struct TrackerOptions {
   /// Subject height (m); unset = estimated on the first frame from the head height above the floor.
   std::optional<double> height_m;
   /// Clothing: short sleeves make the forearms part of the hand blobs. Unset = decided on the
-  /// first frame from the size of the hand blobs.
+  /// first frame from the length of the hand blobs (hand alone ≈ 0.11 H, with the bare forearm
+  /// ≈ 0.27 H).
   std::optional<bool> short_sleeves;
   /// Disparity noise of the blob centroids (px): the distance cue is that much softer along the
   /// viewing ray (0 = isotropic, as the seed).
@@ -57,6 +58,7 @@ struct TrackerOptions {
   GradientOptions gradient;
   SkinOptions skin;
   StereoMatchOptions stereo;
+  DisparityOptions disparity;
   LabelOptions labels;
 };
 
@@ -128,6 +130,7 @@ class Tracker {
   FrameObservation obs_;
   SkinScratch skin_scratch_[2];
   cv::Mat undistorted_[2];
+  cv::Mat gray_[2];
   cv::Mat undistort_map_[2][2];
   std::vector<Blob> blobs_[2];
   std::vector<StereoBlob> stereo_;
