@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "fast_rotation.hpp"
 #include "mmmsim/core/rotation.hpp"
 
 namespace mmmsim::converters {
@@ -33,6 +32,11 @@ Angle fromSinCos(double s, double c) {
 }
 
 Eigen::Vector3d perpendicularPart(const Eigen::Vector3d& axis, const Eigen::Vector3d& v) { return v - axis.dot(v) * axis; }
+
+// Rodrigues on a vector: the rotation about the unit axis k with cosine c and sine s, applied to v.
+Eigen::Vector3d rotateVector(const Eigen::Vector3d& k, double c, double s, const Eigen::Vector3d& v) {
+  return c * v + s * k.cross(v) + ((1.0 - c) * k.dot(v)) * k;
+}
 
 }  // namespace
 
@@ -80,6 +84,10 @@ ThreeAxisChain::ThreeAxisChain(const Eigen::Matrix3d& before, const Eigen::Vecto
   two_phi_u_ = 2.0 * std::atan2(k_[0], k_[2]);
   mirror_c2_ = std::cos(two_phi_u_);
   mirror_s2_ = std::sin(two_phi_u_);
+  // Any unit vector ⊥ v3; take the cross product with the world axis least aligned with v3.
+  Eigen::Index least = 0;
+  v_[2].cwiseAbs().minCoeff(&least);
+  x3_ = v_[2].cross(Eigen::Vector3d::Unit(least)).normalized();
 }
 
 ThreeAxisChain::ThreeAxisChain()
@@ -141,11 +149,15 @@ ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const 
   const Eigen::Vector3d q_perp1 = perpendicularPart(v1, q);
   const double e1 = v1.dot(w_.cross(q_perp1)), e2 = v1.dot(n_.cross(q_perp1));
   const double e3 = w_.dot(q_perp1), e4 = n_.dot(q_perp1);
+  // q3 (about v3): Rot(v3, q3) = (Rot(v1, q1)·Rot(v2, q2))ᵀ·M, so it turns x3 (⊥ v3) onto
+  // y = Rot(v2, −q2)·Rot(v1, −q1)·M·x3 — two vector rotations instead of two matrix products.
+  const Eigen::Vector3d Mx3 = M * x3_;
   for (int branch = 0; branch < 2; ++branch) {
     const double gb = branch == 0 ? g : -g;
     const Angle q1 = out.singular ? Angle{0.0, 1.0, 0.0} : fromSinCos(b * e1 + gb * e2, b * e3 + gb * e4);
-    const Eigen::Matrix3d R12 = detail::rodrigues(v1, q1.c, q1.s) * detail::rodrigues(v2, q2[branch].c, q2[branch].s);
-    const double q3 = angleAboutAxis(v3, R12.transpose() * M);
+    const Eigen::Vector3d y = rotateVector(v2, q2[branch].c, -q2[branch].s, rotateVector(v1, q1.c, -q1.s, Mx3));
+    double q3 = std::atan2(v3.dot(x3_.cross(y)), x3_.dot(y));
+    if (q3 == -M_PI) q3 = M_PI;
     out.q[branch] = Eigen::Vector3d(q1.q, q2[branch].q, q3);  // atan2 is already in [−π, π]
     for (int k = 0; k < 2; ++k)
       if (out.q[branch][k] == -M_PI) out.q[branch][k] = M_PI;

@@ -69,6 +69,7 @@ class ThreeAxisChain {
   Eigen::Vector3d w_;         // v2 − (v1·v2)·v1
   std::array<double, 4> k_{};  // q2 subproblem in the plane ⊥ v2 (see solve)
   double two_phi_u_ = 0, mirror_c2_ = 1, mirror_s2_ = 0;
+  Eigen::Vector3d x3_;  // a unit vector ⊥ v3: q3 is the angle that turns it onto its target
 };
 
 /// Rotation by `angle_rad` about the unit axis `axis` (Rodrigues).
