@@ -139,4 +139,65 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
   return m;
 }
 
+Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::array<Eigen::Vector3d, kEntityCount>& predicted,
+                           const LabelOptions& o, const ArmReach& reach) {
+  Measurement m = labelWithPrior(blobs, predicted, o);
+  const int n = static_cast<int>(blobs.size());
+  std::vector<bool> used(static_cast<size_t>(n), false);
+  for (int e = 0; e < kEntityCount; ++e)
+    if (m.blob[e] >= 0) used[static_cast<size_t>(m.blob[e])] = true;
+  auto assign = [&](int e, int b) {
+    m.valid[e] = true;
+    m.p_world_m[e] = blobs[b].p_world_m;
+    m.size_m[e] = blobs[b].size_m;
+    m.length_m[e] = blobs[b].length_m;
+    m.blob[e] = b;
+    used[static_cast<size_t>(b)] = true;
+  };
+  auto candidate = [&](int side, int b) {
+    if (used[static_cast<size_t>(b)] || blobs[b].size_m > o.max_hand_size_m) return false;
+    if (m.valid[kHead] && (blobs[b].p_world_m - m.p_world_m[kHead]).norm() < 0.5 * o.gate_m) return false;
+    return (blobs[b].p_world_m - reach.p_world_shoulder_m[side]).norm() <= reach.reach_m + 0.5 * o.gate_m;
+  };
+  std::array<std::vector<int>, 2> cand;
+  for (int side = 0; side < 2; ++side)
+    if (!m.valid[side == 0 ? kLeftHand : kRightHand])
+      for (int b = 0; b < n; ++b)
+        if (candidate(side, b)) cand[side].push_back(b);
+  const bool both_missing = !m.valid[kLeftHand] && !m.valid[kRightHand];
+  if (both_missing && cand[0].size() >= 1 && cand[1].size() >= 1) {
+    // The two remaining blobs most to the left and right (if distinct), by their side.
+    std::vector<int> all = cand[0];
+    for (int b : cand[1])
+      if (std::find(all.begin(), all.end(), b) == all.end()) all.push_back(b);
+    if (all.size() >= 2) {
+      const Eigen::Vector3d mid = 0.5 * (reach.p_world_shoulder_m[0] + reach.p_world_shoulder_m[1]);
+      auto side_of = [&](int b) { return (blobs[b].p_world_m - mid).dot(reach.right_world); };
+      const int left = *std::min_element(all.begin(), all.end(), [&](int a, int b) { return side_of(a) < side_of(b); });
+      const int right = *std::max_element(all.begin(), all.end(), [&](int a, int b) { return side_of(a) < side_of(b); });
+      if (left != right && candidate(0, left) && candidate(1, right)) {
+        assign(kLeftHand, left);
+        assign(kRightHand, right);
+      }
+      return m;
+    }
+  }
+  for (int side = 0; side < 2; ++side) {
+    const int e = side == 0 ? kLeftHand : kRightHand;
+    if (m.valid[e]) continue;
+    int best = -1;
+    double best_d = std::numeric_limits<double>::infinity();
+    for (int b : cand[side]) {
+      if (!candidate(side, b)) continue;
+      const double d = (blobs[b].p_world_m - predicted[e]).norm();
+      if (d < best_d) {
+        best_d = d;
+        best = b;
+      }
+    }
+    if (best >= 0) assign(e, best);
+  }
+  return m;
+}
+
 }  // namespace mmmsim::tracker

@@ -142,7 +142,11 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
     if (have_previous_mean_) predicted += options_.velocity_gain * (mean_ - previous_mean_);
     HmcPose pose;
     forwardKinematics(geometry_, predicted, pose, R_world_ref_);
-    obs_.measurement = labelWithPrior(stereo_, entityPoints(pose), options_.labels);
+    ArmReach reach;
+    reach.p_world_shoulder_m = pose.p_world_shoulder_m;
+    reach.right_world = pose.R(Segment::Torso).col(0);
+    reach.reach_m = geometry_.upper_arm_m + geometry_.handCueFromElbow();
+    obs_.measurement = labelWithPrior(stereo_, entityPoints(pose), options_.labels, reach);
   } else {
     obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
     // Narrow the skin colour to this person's (the head blob's) and look again.
@@ -212,9 +216,31 @@ void Tracker::resample(int count, std::uint64_t stream) {
 
 HmcState Tracker::estimate() const {
   HmcState m = HmcState::Zero();
-  for (int p = 0; p < kPartCount; ++p)
-    for (size_t i = 0; i < particles_.size(); ++i)
-      m.segment(kPartFirst[p], kPartSize[p]) += part_weight_[p][i] * particles_[i].segment(kPartFirst[p], kPartSize[p]);
+  const double k = options_.mode_radius_sigmas;
+  for (int p = 0; p < kPartCount; ++p) {
+    const std::vector<double>& w = part_weight_[p];
+    if (k <= 0) {
+      for (size_t i = 0; i < particles_.size(); ++i) m.segment(kPartFirst[p], kPartSize[p]) += w[i] * particles_[i].segment(kPartFirst[p], kPartSize[p]);
+      continue;
+    }
+    // The weighted mean of the mode around the heaviest particle: particles whose DoF of this part
+    // all lie within k diffusion σ of it. Several IK branches or a split swarm would otherwise be
+    // averaged into a pose that none of them has (an arm between two Euler branches).
+    const size_t best = static_cast<size_t>(std::max_element(w.begin(), w.end()) - w.begin());
+    const auto centre = particles_[best].segment(kPartFirst[p], kPartSize[p]);
+    Eigen::Matrix<double, 6, 1> sum = Eigen::Matrix<double, 6, 1>::Zero();
+    double total = 0;
+    for (size_t i = 0; i < particles_.size(); ++i) {
+      const auto q = particles_[i].segment(kPartFirst[p], kPartSize[p]);
+      bool inside = true;
+      for (int d = 0; d < kPartSize[p] && inside; ++d)
+        inside = std::abs(q[d] - centre[d]) <= k * options_.noise[kPartFirst[p] + d];
+      if (!inside) continue;
+      sum.head(kPartSize[p]) += w[i] * q;
+      total += w[i];
+    }
+    m.segment(kPartFirst[p], kPartSize[p]) = sum.head(kPartSize[p]) / total;
+  }
   return m;
 }
 

@@ -55,4 +55,19 @@ Measurement labelWithoutPrior(const std::vector<StereoBlob>& blobs, const Stereo
 Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::array<Eigen::Vector3d, kEntityCount>& predicted_world_m,
                            const LabelOptions& options);
 
+/// Where the arms can reach, for re-acquiring a hand that the gate lost.
+struct ArmReach {
+  std::array<Eigen::Vector3d, 2> p_world_shoulder_m;  ///< predicted shoulders, [0] left
+  Eigen::Vector3d right_world = Eigen::Vector3d::UnitX();  ///< the torso's right axis
+  double reach_m = 0;  ///< shoulder → hand cue point, arm straight
+};
+
+/// labelWithPrior, then re-acquisition: a hand left without a blob takes a remaining hand-sized
+/// blob (not the head's) within reach of its shoulder (reach_m + gate/2), the one nearest to its
+/// prediction; when both hands are missing and two such blobs remain, they are assigned by their
+/// side along right_world. Without it a hand that once lagged by more than the gate behind its
+/// blob (a fast arm) stays lost for good, because the IK proposals need the measurement.
+Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::array<Eigen::Vector3d, kEntityCount>& predicted_world_m,
+                           const LabelOptions& options, const ArmReach& reach);
+
 }  // namespace mmmsim::tracker

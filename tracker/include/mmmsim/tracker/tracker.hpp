@@ -33,6 +33,9 @@ struct TrackerOptions {
   /// measurement (m): IK rescues lost parts and leaves well-placed ones to the cues.
   double ik_gate_m = 0.06;
   bool ik_in_layers = false;       ///< also propose by IK after the resampling of every layer
+  /// The estimate is the weighted mean of the particles within this many diffusion σ (per DoF) of
+  /// the heaviest one, per part; ≤ 0 = of all particles (the seed's weighted mean).
+  double mode_radius_sigmas = 8.0;
   double velocity_gain = 0.8;      ///< prediction: q + gain·(last mean − the mean before)
   /// Per-DoF diffusion noise σ of the first layer (m, rad); zero = the defaults.
   HmcState noise = HmcState::Zero();
@@ -108,7 +111,7 @@ class Tracker {
   void weigh();
   /// Draws `count` particles: each part's DoF from its own weights (partitioned sampling).
   void resample(int count, std::uint64_t stream);
-  /// Weighted mean, per part with the part's weights.
+  /// Weighted mean of the dominant mode, per part with the part's weights (mode_radius_sigmas).
   HmcState estimate() const;
   void anneal(int layers, std::uint64_t stream);
   /// Adds noise σ·factor; with `ik`, the IK share of the particles is then re-solved by proposeByIk.
