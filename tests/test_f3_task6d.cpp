@@ -37,11 +37,6 @@ std::vector<models::Pose> poses(const Eigen::Matrix<double, 52, 1>& q) {
 }
 const models::Pose& body(const std::vector<models::Pose>& p, const std::string& name) { return p[static_cast<size_t>(mmm().bodyIndex(name))]; }
 
-Eigen::Matrix3d randomRotation(std::mt19937_64& rng) {
-  std::normal_distribution<double> n(0.0, 1.0);
-  return Eigen::Quaterniond(n(rng), n(rng), n(rng), n(rng)).normalized().toRotationMatrix();
-}
-
 }  // namespace
 
 TEST(SoechtingFlanders, TableAndDirections) {
