@@ -1,8 +1,11 @@
 // mmmsim fit FILE.c3d --markerset NAME|PATH [--height H] --out motion.txt [--report fit.json]
-// [--frames A:B] [--no-calibrate] [--quiet]: fits the MMM model to the markers of a C3D file.
+// [--frames A:B] [--solver lm|ceres] [--no-calibrate] [--quiet]: fits the MMM model to the markers
+// of a C3D file; the motion (seed text format, MMM layout) and the report are written atomically
+// after the whole fit succeeded.
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -45,17 +48,17 @@ void registerFit(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("fit", "Fit the MMM model to the markers of a C3D file (markers -> MMM motion)");
   sub->add_option("FILE", opt->file, "C3D file")->required();
   sub->add_option("--markerset", opt->markerset, "built-in marker set (cmu, kit) or a mapping file")->required();
-  sub->add_option("--height", opt->height_m, "body height in metres (default: estimated from the markers)");
+  sub->add_option("--height", opt->height_m, "body height in metres, 0.5..2.5 (default or 0: estimated from the markers)");
   sub->add_option("--out", opt->out, "MMM motion in the seed text format")->required();
   sub->add_option("--report", opt->report, "JSON report: per-frame marker RMS/max error, worst markers, summary");
   sub->add_option("--frames", opt->frames, "C3D frame numbers A:B (inclusive) to fit");
   sub->add_option("--solver", opt->solver, "per-frame solver: lm (bounded Levenberg-Marquardt, default) or ceres")
       ->capture_default_str();
   sub->add_flag("--no-calibrate", opt->no_calibrate, "skip the per-capture marker-offset calibration");
-  sub->add_flag("--quiet", opt->quiet, "no progress bar");
+  sub->add_flag("--quiet", opt->quiet, "no progress on stderr (shown for >= 200 frames: a bar on a terminal, a line per 10 % otherwise)");
   addCommand(app, sub, [opt] {
-    if (opt->height_m < 0 || (opt->height_m > 0 && (opt->height_m < 0.5 || opt->height_m > 2.5)))
-      throw UsageError(fmt::format("--height {} m is outside 0.5..2.5 m", opt->height_m));
+    if (!std::isfinite(opt->height_m) || opt->height_m < 0 || (opt->height_m > 0 && (opt->height_m < 0.5 || opt->height_m > 2.5)))
+      throw UsageError(fmt::format("--height {} m is outside 0.5..2.5 m (0: estimate from the markers)", opt->height_m));
     ensureNotAnInput(opt->out, {opt->file});
     if (!opt->report.empty()) ensureNotAnInput(opt->report, {opt->file, opt->out});
     const markerfit::MarkerSet set = markerfit::loadMarkerSet(opt->markerset);
@@ -65,17 +68,21 @@ void registerFit(CLI::App& app) {
     fo.calibrate = !opt->no_calibrate;
     fo.solver = markerfit::parseSolver(opt->solver);
     if (!opt->frames.empty()) std::tie(fo.first_frame, fo.last_frame) = parseFrames(opt->frames);
-    const bool bar = !opt->quiet && capture.frameCount() >= 200;
-    int last_percent = -1;
-    if (bar)
-      fo.progress = [&last_percent](long done, long total) {
+    // Progress on stderr for fits of >= 200 frames unless --quiet: a bar redrawn in place on a
+    // terminal, one line per 10 % otherwise (logs, pipes).
+    const bool tty = ::isatty(STDERR_FILENO) != 0;
+    int last_step = -1;
+    if (!opt->quiet)
+      fo.progress = [&last_step, tty](long done, long total) {
+        if (total < 200) return;
         const int percent = static_cast<int>(100 * done / total);
-        if (percent == last_percent) return;
-        last_percent = percent;
+        const int step = tty ? percent : percent / 10;
+        if (step == last_step) return;
+        last_step = step;
         const int width = 40, filled = percent * width / 100;
-        std::fprintf(stderr, "\rfit [%s%s] %3d%% %ld/%ld frames", std::string(static_cast<size_t>(filled), '#').c_str(),
-                     std::string(static_cast<size_t>(width - filled), '.').c_str(), percent, done, total);
-        if (done == total) std::fprintf(stderr, "\n");
+        std::fprintf(stderr, "%sfit [%s%s] %3d%% %ld/%ld frames%s", tty ? "\r" : "",
+                     std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(width - filled), '.').c_str(),
+                     percent, done, total, tty && done < total ? "" : "\n");
         std::fflush(stderr);
       };
     const markerfit::FitResult r = markerfit::fitCapture(capture, set, fo);

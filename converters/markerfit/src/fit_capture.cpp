@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -27,11 +28,13 @@ double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::d
 /// Root joint qpos addresses: translation x, y, z and the X'Z'Y' hinges.
 struct RootAddresses {
   int tx, ty, tz, rx, rz, ry;
+  int body;  ///< the body the root joints move (pelvis)
 };
 
 RootAddresses rootAddresses(const sim::Model& model) {
   auto adr = [&](const char* name) { return model->jnt_qposadr[model.requireJoint(name)]; };
-  return {adr("RTtx_joint"), adr("RTty_joint"), adr("RTtz_joint"), adr("RTx_joint"), adr("RTz_joint"), adr("RTy_joint")};
+  return {adr("RTtx_joint"), adr("RTty_joint"), adr("RTtz_joint"), adr("RTx_joint"), adr("RTz_joint"), adr("RTy_joint"),
+          model->jnt_bodyid[model.requireJoint("RTx_joint")]};
 }
 
 /// Per-marker distances [m] at q (visible markers only; others 0).
@@ -54,13 +57,16 @@ double rmsOf(const Eigen::VectorXd& err_m, const std::vector<char>& visible) {
 /// Sets the root of q (keeping the other joints) by a Kabsch fit of the init markers (all
 /// visible markers when fewer than 3 init markers are seen). Returns false when < 3 are seen.
 bool rigidInit(FrameSolver& solver, const MappedMarkers& mapped, const RootAddresses& root, const Eigen::Matrix3Xd& targets,
-               const std::vector<char>& visible, Eigen::VectorXd& q) {
+               const std::vector<char>& visible, Eigen::VectorXd& q, bool root_body_only = false) {
   Eigen::VectorXd q_local = q;
   for (int a : {root.tx, root.ty, root.tz, root.rx, root.rz, root.ry}) q_local[a] = 0.0;
   solver.kinematics(q_local);
   std::vector<int> use;
   for (int k = 0; k < solver.markerCount(); ++k)
-    if (visible[static_cast<size_t>(k)] && mapped.markers[static_cast<size_t>(k)].init) use.push_back(k);
+    if (visible[static_cast<size_t>(k)] && mapped.markers[static_cast<size_t>(k)].init &&
+        (!root_body_only || solver.siteBodyId(k) == root.body))
+      use.push_back(k);
+  if (root_body_only && use.size() < 3) return false;
   if (use.size() < 3) {
     use.clear();
     for (int k = 0; k < solver.markerCount(); ++k)
@@ -84,10 +90,61 @@ bool rigidInit(FrameSolver& solver, const MappedMarkers& mapped, const RootAddre
   return true;
 }
 
+/// A frame without a usable previous pose (the first one): several starts, the one with the
+/// lowest marker RMS after `iterations` kept. Starts: the rigid fit of all init markers and of
+/// the pelvis ones only, each with the other joints of every pose in `joint_starts`, and
+/// `known_pose` (e.g. from the calibration) as it is. False when no start could be made.
+bool fitWithoutHistory(FrameSolver& solver, const MappedMarkers& mapped, const RootAddresses& root, const Eigen::Matrix3Xd& targets,
+                       const std::vector<char>& visible, const std::vector<Eigen::VectorXd>& joint_starts,
+                       const Eigen::VectorXd* known_pose, int iterations, Eigen::VectorXd& q, FrameSolver::Result& result) {
+  Eigen::VectorXd q_try, err;
+  double best = std::numeric_limits<double>::infinity();
+  auto attempt = [&](Eigen::VectorXd start) {
+    const FrameSolver::Result r = solver.solve(targets, visible, start, start, iterations);
+    markerErrors(solver, start, targets, visible, err);
+    const double rms = rmsOf(err, visible);
+    if (rms < best) best = rms, q = start, result = r;
+  };
+  for (const Eigen::VectorXd& joints : joint_starts) {
+    for (bool pelvis_only : {false, true}) {
+      q_try = joints;
+      if (rigidInit(solver, mapped, root, targets, visible, q_try, pelvis_only)) attempt(q_try);
+    }
+  }
+  if (known_pose) attempt(*known_pose);
+  return std::isfinite(best);
+}
+
+/// The markers a fit needs: at least 3 of the set's init (pelvis/torso) markers for the rigid
+/// start and at least half of the set (and 6) overall, else the file does not carry this set.
+void checkRequiredLabels(const c3d::Capture& capture, const MarkerSet& set, const MappedMarkers& mapped) {
+  int init_total = 0, init_found = 0;
+  for (const MarkerMapping& m : set.markers) init_total += m.init;
+  for (const MarkerMapping& m : mapped.markers) init_found += m.init;
+  std::string missing_init, missing;
+  for (const std::string& label : mapped.unmapped) {
+    missing += (missing.empty() ? "" : ", ") + label;
+    for (const MarkerMapping& m : set.markers)
+      if (m.label == label && m.init) missing_init += (missing_init.empty() ? "" : ", ") + label;
+  }
+  const size_t found = mapped.markers.size();
+  if (init_found < std::min(3, init_total))
+    throw InputError(capture.source, 0, 0,
+                     fmt::format("POINT:LABELS: marker set '{}' needs at least 3 of its pelvis/torso markers; missing: {}", set.name,
+                                 missing_init));
+  if (found < 6 || 2 * found < set.markers.size())
+    throw InputError(capture.source, 0, 0,
+                     fmt::format("POINT:LABELS: only {} of the {} markers of marker set '{}' are in the file; missing: {}", found,
+                                 set.markers.size(), set.name, missing));
+}
+
 /// Per-capture calibration: alternately fit the poses of the calibration frames and move each
 /// marker site (in its body frame) by the component-wise median of its residual.
-void calibrate(FrameSolver& solver, const c3d::Capture& capture, const MappedMarkers& mapped, const RootAddresses& root,
-               long i0, long i1, const FitOptions& opt, std::vector<Eigen::Vector3d>& offset_m) {
+/// Returns the pose of the first coarse frame (frame index, qpos) after the last refit, or
+/// index -1 when the calibration found no frame to work with.
+std::pair<long, Eigen::VectorXd> calibrate(FrameSolver& solver, const c3d::Capture& capture, const MappedMarkers& mapped,
+                                           const RootAddresses& root, long i0, long i1, const FitOptions& opt,
+                                           std::vector<Eigen::Vector3d>& offset_m) {
   const int n = solver.markerCount();
   const long frames = i1 - i0 + 1;
   const int K = std::max(1, opt.calibration_frames);
@@ -105,15 +162,17 @@ void calibrate(FrameSolver& solver, const c3d::Capture& capture, const MappedMar
   for (long f = i0; f <= i1; f += step) {
     const int seen = detail::framePositions(capture, mapped, f, targets, visible);
     if (!started) {
-      if (!rigidInit(solver, mapped, root, targets, visible, q)) continue;
-      solver.solve(targets, visible, q, q, opt.first_frame_iterations);
+      FrameSolver::Result r;
+      if (!fitWithoutHistory(solver, mapped, root, targets, visible, {Eigen::VectorXd::Zero(solver.nq())}, nullptr,
+                             opt.first_frame_iterations, q, r))
+        continue;
       started = true;
     } else {
       solver.solve(targets, visible, q, q, 2 * opt.max_iterations);
     }
     if (seen >= std::max(6, (n * 4) / 5)) coarse.push_back({f, q});
   }
-  if (coarse.empty()) return;
+  if (coarse.empty()) return {-1, q};
   std::vector<Cal> cal;
   const size_t stride = std::max<size_t>(1, coarse.size() / static_cast<size_t>(K));
   for (size_t i = 0; i < coarse.size(); i += stride) cal.push_back(coarse[i]);
@@ -148,6 +207,7 @@ void calibrate(FrameSolver& solver, const c3d::Capture& capture, const MappedMar
       solver.solve(targets, visible, c.q, c.q, 2 * opt.max_iterations);
     }
   }
+  return {cal.front().index, cal.front().q};
 }
 
 }  // namespace
@@ -187,9 +247,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
   const MappedMarkers mapped = detail::mapMarkers(capture, set);
   result.unmapped_labels = mapped.unmapped;
   const int n = static_cast<int>(mapped.markers.size());
-  if (n < 6)
-    throw InputError(capture.source, 0, 0,
-                     fmt::format("only {} of the {} markers of marker set '{}' are in the file", n, set.markers.size(), set.name));
+  checkRequiredLabels(capture, set, mapped);
 
   const auto t_setup = Clock::now();
   result.height_m = opt.height_m;
@@ -206,7 +264,8 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
   std::vector<double> weights;
   for (const MarkerMapping& m : mapped.markers) {
     const int sid = model.siteId(m.site);
-    if (sid < 0) throw std::invalid_argument("marker set '" + set.name + "': the MMM model has no site '" + m.site + "'");
+    if (sid < 0)
+      throw InputError(set.name, 0, 0, fmt::format("marker {}: the MMM model has no site '{}' (sites: cmu_<label>, kit_<label>, score_<joint>)", m.label, m.site));
     site_ids.push_back(sid);
     weights.push_back(m.weight);
   }
@@ -217,8 +276,9 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
   std::vector<Eigen::Vector3d> offset_m(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   const auto t_cal = Clock::now();
   result.setup_seconds = seconds(t_setup, t_cal);
+  std::pair<long, Eigen::VectorXd> calibrated_pose{-1, Eigen::VectorXd()};
   if (opt.calibrate) {
-    calibrate(solver, capture, mapped, root, *i0, *i1, opt, offset_m);
+    calibrated_pose = calibrate(solver, capture, mapped, root, *i0, *i1, opt, offset_m);
     result.calibrated = true;
   }
   result.calibration_seconds = seconds(t_cal, Clock::now());
@@ -237,6 +297,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
   std::vector<int> err_count(static_cast<size_t>(n), 0);
   bool started = false;
   double previous_rms_mm = 0.0;
+  long last_reinit_row = -1000;
   const auto t_fit = Clock::now();
   for (long f = *i0; f <= *i1; ++f) {
     const long row = f - *i0;
@@ -246,23 +307,24 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
     ff.visible = detail::framePositions(capture, mapped, f, targets, visible);
     FrameSolver::Result sr;
     if (!started) {
-      if (rigidInit(solver, mapped, root, targets, visible, q)) {
-        sr = solver.solve(targets, visible, q, q, opt.first_frame_iterations);
-        started = true;
-      }
+      // The calibration's pose of this frame, when it fitted it, is one of the starts.
+      const Eigen::VectorXd* known = calibrated_pose.first == f ? &calibrated_pose.second : nullptr;
+      started = fitWithoutHistory(solver, mapped, root, targets, visible, {Eigen::VectorXd::Zero(solver.nq())}, known,
+                                  opt.first_frame_iterations, q, sr);
     } else {
       // Start from the constant-velocity prediction; the prior still pulls towards the previous frame.
       q_prev = q;
       if (opt.extrapolate) q += q_velocity;
       sr = solver.solve(targets, visible, q_prev, q, opt.max_iterations);
       markerErrors(solver, q, targets, visible, err_m);
-      // Lost track (e.g. after a long gap: RMS over 50 mm and 1.5 times the previous frame's):
-      // re-initialise the root rigidly and keep the better fit.
+      // Lost track (RMS over 50 mm, and a jump to 1.5 times the previous frame's RMS, e.g. after a
+      // long gap, or 30 frames since the last attempt): re-initialise the root rigidly and keep
+      // the better fit.
       const double rms_m = rmsOf(err_m, visible);
-      if (rms_m > 0.05 && rms_m > 1.5e-3 * previous_rms_mm) {
-        q_try = q_prev;
-        if (rigidInit(solver, mapped, root, targets, visible, q_try)) {
-          const FrameSolver::Result s2 = solver.solve(targets, visible, q_try, q_try, opt.first_frame_iterations);
+      if (rms_m > 0.05 && (rms_m > 1.5e-3 * previous_rms_mm || row - last_reinit_row >= 30)) {
+        last_reinit_row = row;
+        FrameSolver::Result s2;
+        if (fitWithoutHistory(solver, mapped, root, targets, visible, {q_prev}, nullptr, opt.first_frame_iterations, q_try, s2)) {
           markerErrors(solver, q_try, targets, visible, err_try);
           if (rmsOf(err_try, visible) < rms_m) q = q_try, sr = s2;
         }

@@ -72,6 +72,8 @@ Eigen::Matrix3d FrameSolver::siteBodyRotation(int marker) const {
   return Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(problem_.data->xmat + 9 * body);
 }
 
+int FrameSolver::siteBodyId(int marker) const { return problem_.model->site_bodyid[problem_.site_ids[static_cast<size_t>(marker)]]; }
+
 void FrameSolver::moveSite(int marker, const Eigen::Vector3d& delta_body_m) {
   double* p = problem_.model->site_pos + 3 * problem_.site_ids[static_cast<size_t>(marker)];
   for (int a = 0; a < 3; ++a) p[a] += delta_body_m[a];

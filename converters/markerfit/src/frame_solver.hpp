@@ -41,6 +41,8 @@ class FrameSolver {
   Eigen::Vector3d sitePosition(int marker) const;
   /// World rotation of the body that carries the marker's site.
   Eigen::Matrix3d siteBodyRotation(int marker) const;
+  /// Id of the body that carries marker i's site.
+  int siteBodyId(int marker) const;
   /// Moves marker i's site by delta in its body's frame [m].
   void moveSite(int marker, const Eigen::Vector3d& delta_body_m);
   Eigen::Vector3d siteLocalPosition(int marker) const;

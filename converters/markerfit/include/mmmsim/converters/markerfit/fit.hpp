@@ -93,9 +93,10 @@ struct FitResult {
   double setup_seconds = 0.0;  ///< wall time of the height estimate, model build and solver set-up
 };
 
-/// Fits the capture. Throws InputError when the capture has no frames or fewer than 6 of the
-/// set's markers, UsageError for a frame range outside the file, std::invalid_argument when a
-/// marker-set site does not exist in the MMM model (message names it).
+/// Fits the capture. Throws InputError when the capture has no frames, lacks the set's required
+/// labels (fewer than 3 of its init markers, or fewer than half of its markers or 6; the message
+/// lists the missing labels), or a marker-set site does not exist in the MMM model (message names
+/// the set and marker); UsageError for a frame range outside the file.
 FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const FitOptions& options = {});
 
 /// Body height [m] from the markers: for every pair of mapped markers carried by the same rigid
