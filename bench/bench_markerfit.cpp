@@ -1,9 +1,12 @@
 // Marker fitting speed on cmu_01_01.c3d (frames per second, one core) for each per-frame solver,
 // against a same-run baseline: one mj_kinematics + mj_comPos + mj_jacSite per marker (one
 // Jacobian evaluation of one frame, i.e. a lower bound for one solver iteration).
-// BM_FitFrames/<solver>/<calibrate>: fit of C3D frames 40..279 (240 frames, 2 s), warm-started
-// frame to frame; items = frames of the final pass. The calibration counter (calibrate = 1) is
-// included in the time, so /0 is the per-frame fitting rate and /1 the whole command's.
+// BM_FitFrames/<solver>/<calibrate>: fitCapture on C3D frames 40..1239 (1200 frames, 10 s),
+// warm-started frame to frame; items = frames, over the whole call (model set-up, calibration
+// when on, final pass). Counters: final_pass_fps = frames / CPU time of the final pass (the
+// per-frame fitting rate, per core), calibration_cpu_s, setup_s (wall), iter_per_frame and
+// the accuracy (median / p95 of the per-frame marker RMS). calibrate = 0 fits the nominal
+// marker sites (RMS ≈ 60 mm), so its rate is that of a harder problem than the real use.
 #include <benchmark/benchmark.h>
 
 #include <mujoco/mujoco.h>
@@ -60,8 +63,7 @@ void BM_FitFrames(benchmark::State& state) {
   opt.calibrate = state.range(1) != 0;
   opt.height_m = 2.0;  // the estimate for this file; skips the estimate's cost
   opt.first_frame = 40;
-  opt.last_frame = 279;
-  opt.calibration_frames = 20;
+  opt.last_frame = 1239;
   const auto set = mf::loadMarkerSet("cmu");
   mf::FitResult r;
   for (auto _ : state) {
@@ -76,8 +78,8 @@ void BM_FitFrames(benchmark::State& state) {
   state.counters["p95_rms_mm"] = r.rms_mm.p95;
   state.counters["iter_per_frame"] = static_cast<double>(iterations) / static_cast<double>(r.frames.size());
   state.counters["setup_s"] = r.setup_seconds;
-  state.counters["calibration_s"] = r.calibration_seconds;
-  state.counters["final_pass_fps"] = static_cast<double>(r.frames.size()) / r.fit_seconds;
+  state.counters["calibration_cpu_s"] = r.calibration_cpu_seconds;
+  state.counters["final_pass_fps"] = static_cast<double>(r.frames.size()) / r.fit_cpu_seconds;
   state.SetItemsProcessed(state.iterations() * static_cast<long>(r.frames.size()));
 }
 BENCHMARK(BM_FitFrames)

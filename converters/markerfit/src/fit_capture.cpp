@@ -1,6 +1,7 @@
 // fitCapture: height, model, per-capture marker calibration, then the sequential per-frame fit.
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
@@ -24,6 +25,13 @@ using detail::MappedMarkers;
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+/// CPU time of the calling thread [s] (robust against other processes on a shared machine).
+double threadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 /// Root joint qpos addresses: translation x, y, z and the X'Z'Y' hinges.
 struct RootAddresses {
@@ -275,6 +283,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
 
   std::vector<Eigen::Vector3d> offset_m(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   const auto t_cal = Clock::now();
+  const double cpu_cal = threadCpuSeconds();
   result.setup_seconds = seconds(t_setup, t_cal);
   std::pair<long, Eigen::VectorXd> calibrated_pose{-1, Eigen::VectorXd()};
   if (opt.calibrate) {
@@ -282,6 +291,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
     result.calibrated = true;
   }
   result.calibration_seconds = seconds(t_cal, Clock::now());
+  result.calibration_cpu_seconds = threadCpuSeconds() - cpu_cal;
 
   // Final pass.
   const long frames = *i1 - *i0 + 1;
@@ -299,6 +309,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
   double previous_rms_mm = 0.0;
   long last_reinit_row = -1000;
   const auto t_fit = Clock::now();
+  const double cpu_fit = threadCpuSeconds();
   for (long f = *i0; f <= *i1; ++f) {
     const long row = f - *i0;
     FrameFit& ff = result.frames[static_cast<size_t>(row)];
@@ -359,6 +370,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
     if (opt.progress) opt.progress(row + 1, frames);
   }
   result.fit_seconds = seconds(t_fit, Clock::now());
+  result.fit_cpu_seconds = threadCpuSeconds() - cpu_fit;
 
   std::vector<double> rms, mx;
   for (const FrameFit& ff : result.frames)

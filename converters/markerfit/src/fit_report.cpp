@@ -32,9 +32,12 @@ std::string fitReportJson(const FitResult& r, const std::string& c3d_file, const
                   {"frames_rms_over_20mm", over_rms},
                   {"frames_max_over_40mm", over_max},
                   {"fit_seconds", r.fit_seconds},
+                  {"fit_cpu_seconds", r.fit_cpu_seconds},
                   {"calibration_seconds", r.calibration_seconds},
+                  {"calibration_cpu_seconds", r.calibration_cpu_seconds},
                   {"setup_seconds", r.setup_seconds},
-                  {"frames_per_second", r.fit_seconds > 0 ? static_cast<double>(r.frames.size()) / r.fit_seconds : 0.0}};
+                  {"frames_per_second", r.fit_seconds > 0 ? static_cast<double>(r.frames.size()) / r.fit_seconds : 0.0},
+                  {"frames_per_cpu_second", r.fit_cpu_seconds > 0 ? static_cast<double>(r.frames.size()) / r.fit_cpu_seconds : 0.0}};
   j["unmapped_labels"] = r.unmapped_labels;
   nlohmann::ordered_json markers = nlohmann::ordered_json::array();
   for (const MarkerSummary& m : r.markers)

@@ -89,6 +89,8 @@ struct FitResult {
   Solver solver = Solver::Lm;
   Stats rms_mm, max_mm;
   double fit_seconds = 0.0;  ///< wall time of the final pass (excluding calibration)
+  double fit_cpu_seconds = 0.0;          ///< CPU time of the final pass (this thread)
+  double calibration_cpu_seconds = 0.0;  ///< CPU time of the calibration (this thread)
   double calibration_seconds = 0.0;  ///< wall time of the calibration
   double setup_seconds = 0.0;  ///< wall time of the height estimate, model build and solver set-up
 };
