@@ -234,6 +234,7 @@ void refineDisparities(const StereoRig& rig, const cv::Mat& left_gray, const cv:
   const int m = std::max(0, o.margin_px);
   for (StereoBlob& sb : blobs) {
     const Blob& b = sb.left;
+    if (b.area_px < o.min_area_px) continue;
     const int d0 = static_cast<int>(std::lround(sb.disparity_px));
     const int dy = static_cast<int>(std::lround(sb.right.centroid_px.y() - b.centroid_px.y()));
     const cv::Rect box = (cv::Rect(b.box.x - m, b.box.y - m, b.box.width + 2 * m, b.box.height + 2 * m)) &

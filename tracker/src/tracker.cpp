@@ -127,12 +127,19 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     if (options_.disparity.enabled) cv::cvtColor(*img, gray_[c], cv::COLOR_BGR2GRAY);
   });
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
-  refineDisparities(rig_, gray_[0], gray_[1], skin_scratch_[0].labels, stereo_, options_.disparity);
   mergeNecks(stereo_, rig_, 0.08 * (initialised_ ? geometry_.height_m : 1.75));
   out.blobs_left = static_cast<int>(blobs_[0].size());
   out.blobs_right = static_cast<int>(blobs_[1].size());
   out.stereo_blobs = static_cast<int>(stereo_.size());
   labelMeasurement(input, out);
+  // The head's depth from the alignment of its whole region instead of the two centroids (the
+  // torso depth hangs on it; a head fragment seen in one image only moved it by 0.15 m).
+  Measurement& m = obs_.measurement;
+  if (options_.disparity.enabled && m.valid[kHead] && m.blob[kHead] >= 0) {
+    std::vector<StereoBlob> head{stereo_[static_cast<size_t>(m.blob[kHead])]};
+    refineDisparities(rig_, gray_[0], gray_[1], skin_scratch_[0].labels, head, options_.disparity);
+    if (head[0].refined) m.p_world_m[kHead] = head[0].p_world_m;
+  }
   setDepthUncertainty(obs_.measurement, rig_, options_.disparity_sigma_px);
 }
 
@@ -160,7 +167,6 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
       options_.skin = adaptedSkinOptions(options_.skin, reference);
       for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], options_.skin, skin_scratch_[c]);
       stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
-      refineDisparities(rig_, gray_[0], gray_[1], skin_scratch_[0].labels, stereo_, options_.disparity);
       mergeNecks(stereo_, rig_, 0.08 * 1.75);
       obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
       out.blobs_left = static_cast<int>(blobs_[0].size());

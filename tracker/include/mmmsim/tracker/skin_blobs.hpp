@@ -80,12 +80,13 @@ std::vector<StereoBlob> matchStereoBlobs(const StereoRig& rig, const std::vector
                                          const StereoMatchOptions& options);
 
 struct DisparityOptions {
-  /// Off by default: on the rendered sequences it halved the head's depth scatter at 2.6 m but
-  /// made small hand blobs worse (their dilated outline mixes in the shirt behind them).
-  bool enabled = false;
+  /// The tracker refines the head measurement only: hands in front of the body are worse with it
+  /// (their dilated outline mixes in the shirt behind them, at another disparity).
+  bool enabled = true;
   int search_px = 3;    ///< ± around the centroid disparity
   int margin_px = 2;    ///< the blob mask is dilated by this much (its outline carries the signal)
   int max_pixels = 6000;  ///< larger blobs are subsampled (every k-th row)
+  double min_area_px = 0;  ///< smaller blobs are left as they are
 };
 
 /// Only for a rectified rig (same intrinsics, R = I, T along x): replaces each blob's centroid
