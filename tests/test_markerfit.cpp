@@ -5,8 +5,10 @@
 #include "mmmsim/converters/c3d.hpp"
 #include "mmmsim/converters/markerfit/fit.hpp"
 #include "mmmsim/core/error.hpp"
+#include "mmmsim/core/joint_layout.hpp"
 #include "mmmsim/models/mmm_model.hpp"
 #include "mmmsim/sim/model.hpp"
+#include "mmmsim/sim/qpos_map.hpp"
 
 namespace mf = mmmsim::markerfit;
 
@@ -96,6 +98,55 @@ TEST(MarkerFit, CmuSubsetMeetsAccuracyBars) {
     if (f.visible < static_cast<int>(r.markers.size())) missing_rms.push_back(f.rms_mm);
   ASSERT_GE(missing_rms.size(), 40u);
   EXPECT_LT(mf::statsOf(missing_rms).median, 20.0);
-  // The fitted motion is finite and respects the joint limits of the model.
+  // The fitted motion is finite and respects the joint limits of the model it was fitted with.
   EXPECT_TRUE(r.motion.frames.allFinite());
+  mmmsim::models::MmmParams params;
+  params.height_m = r.height_m;
+  params.allowed_collisions = false;
+  const auto model = mmmsim::sim::Model::fromDescription(mmmsim::models::buildMmm(params));
+  const mmmsim::sim::QposMap qmap(mmmsim::mmmLayout(), model);
+  Eigen::VectorXd qpos = Eigen::VectorXd::Zero(model->nq);
+  int outside = 0;
+  for (int f = 0; f < r.motion.frameCount(); ++f) {
+    const Eigen::VectorXd row = r.motion.frames.row(f).transpose();
+    qmap.toQpos(row, qpos);
+    for (int j = 0; j < model->njnt; ++j)
+      if (model->jnt_limited[j]) {
+        const double v = qpos[model->jnt_qposadr[j]];
+        outside += v < model->jnt_range[2 * j] - 1e-9 || v > model->jnt_range[2 * j + 1] + 1e-9;
+      }
+  }
+  EXPECT_EQ(outside, 0);
+}
+
+TEST(MarkerFit, SolverNames) {
+  EXPECT_EQ(mf::parseSolver("lm"), mf::Solver::Lm);
+  EXPECT_EQ(mf::parseSolver("ceres"), mf::Solver::Ceres);
+  EXPECT_STREQ(mf::solverName(mf::Solver::Ceres), "ceres");
+  EXPECT_THROW(mf::parseSolver("LM "), mmmsim::UsageError);
+}
+
+TEST(MarkerFit, LmAndCeresAgreeOnTheSameFrames) {
+  // Same residuals, bounds and Jacobians: on a calibrated slice both meet the bars and the
+  // hand-written LM is not less accurate than Ceres.
+  mf::FitOptions opt;
+  opt.height_m = 2.0;
+  opt.first_frame = cmuCapture().first_frame + 300;
+  opt.last_frame = opt.first_frame + 59;
+  opt.calibration_frames = 15;
+  opt.calibration_rounds = 2;
+  const auto set = mf::loadMarkerSet("cmu");
+  opt.solver = mf::Solver::Lm;
+  const mf::FitResult lm = mf::fitCapture(cmuCapture(), set, opt);
+  opt.solver = mf::Solver::Ceres;
+  const mf::FitResult ceres = mf::fitCapture(cmuCapture(), set, opt);
+  EXPECT_EQ(lm.solver, mf::Solver::Lm);
+  EXPECT_EQ(ceres.solver, mf::Solver::Ceres);
+  EXPECT_LT(lm.rms_mm.median, 20.0);
+  EXPECT_LT(ceres.rms_mm.median, 20.0);
+  EXPECT_LT(lm.rms_mm.median, ceres.rms_mm.median + 1.0);
+  // Warm-started LM frames need few iterations.
+  double iterations = 0;
+  for (const auto& f : lm.frames) iterations += f.iterations;
+  EXPECT_LT(iterations / static_cast<double>(lm.frames.size()), 8.0);
 }
