@@ -84,35 +84,37 @@ void LmSolver::linearise(const Vec& q, const FrameTargets& frame) {
 
 bool LmSolver::computeStep(double mu, const std::array<char, kDof>& held) {
   // Fixed DoF: the held ones (displacement 0) and those a previous round found to cross a bound
-  // (displacement to the bound). The free DoF solve the damped system given those displacements.
+  // (displacement to the bound). The free DoF solve the damped system given those displacements,
+  // compacted to a free × free system.
   std::array<char, kDof> fixed = held;
+  std::array<int, kDof> free_dof;
   Vec displacement = Vec::Zero();
+  step_.setZero();
   for (int round = 0; round < kMaxBoundRounds; ++round) {
-    A_ = H_;
-    for (int i = 0; i < kDof; ++i) {
-      if (fixed[static_cast<size_t>(i)]) continue;
-      A_(i, i) += mu * H_(i, i);
+    int n_free = 0;
+    for (int i = 0; i < kDof; ++i)
+      if (!fixed[static_cast<size_t>(i)]) free_dof[static_cast<size_t>(n_free++)] = i;
+    if (n_free == 0) break;
+    A_free_.resize(n_free, n_free);
+    rhs_free_.resize(n_free);
+    for (int a = 0; a < n_free; ++a) {
+      const int i = free_dof[static_cast<size_t>(a)];
+      for (int b = a; b < n_free; ++b) A_free_(b, a) = H_(free_dof[static_cast<size_t>(b)], i);  // lower triangle
+      A_free_(a, a) += mu * H_(i, i);
       double r = -g_[i];
-      for (int j = 0; j < kDof; ++j)
-        if (fixed[static_cast<size_t>(j)]) r -= H_(i, j) * displacement[j];
-      rhs_[i] = r;
+      if (round > 0)
+        for (int j = 0; j < kDof; ++j)
+          if (displacement[j] != 0.0) r -= H_(i, j) * displacement[j];
+      rhs_free_[a] = r;
     }
-    for (int i = 0; i < kDof; ++i) {
-      if (!fixed[static_cast<size_t>(i)]) continue;
-      A_.row(i).setZero();
-      A_.col(i).setZero();
-      A_(i, i) = 1.0;
-      rhs_[i] = 0.0;
-    }
-    llt_.compute(A_);
+    llt_.compute(A_free_);
     if (llt_.info() != Eigen::Success) return false;
-    step_ = llt_.solve(rhs_);
+    llt_.solveInPlace(rhs_free_);
     bool crossed = false;
-    for (int i = 0; i < kDof; ++i) {
-      if (fixed[static_cast<size_t>(i)]) {
-        step_[i] = displacement[i];
-        continue;
-      }
+    step_ = displacement;
+    for (int a = 0; a < n_free; ++a) {
+      const int i = free_dof[static_cast<size_t>(a)];
+      step_[i] = rhs_free_[a];
       const double target = q_[i] + step_[i];
       if (target < lower_[i] || target > upper_[i]) {
         fixed[static_cast<size_t>(i)] = 1;

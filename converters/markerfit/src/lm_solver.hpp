@@ -56,9 +56,14 @@ class LmSolver {
   std::vector<std::array<int, kDof>> chain_;
   std::vector<int> chain_length_;
   std::array<double, 3 * kDof> jac_{};  // mj_jacSite output, 3 × nv row-major
-  Mat H_, A_;
-  Vec g_, rhs_, step_, q_, q_try_, q_prior_;
-  Eigen::LLT<Mat> llt_;
+  /// Free × free part of the damped system: dynamic size up to kDof, stored in place (no heap).
+  using FreeMat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kDof, kDof>;
+  using FreeVec = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kDof, 1>;
+  Mat H_;
+  Vec g_, step_, q_, q_try_, q_prior_;
+  FreeMat A_free_;
+  FreeVec rhs_free_;
+  Eigen::LLT<FreeMat, Eigen::Lower> llt_;
 };
 
 }  // namespace mmmsim::markerfit::detail
