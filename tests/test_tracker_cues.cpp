@@ -116,6 +116,7 @@ TEST(TrackerCues, NeckBelowAHeadIsMerged) {
     StereoBlob b;
     b.left.centroid_px = s.rig.camera[0].project(p);
     b.right.centroid_px = s.rig.camera[1].project(p);
+    b.disparity_px = b.left.centroid_px.x() - b.right.centroid_px.x();
     b.left.area_px = b.right.area_px = area;
     b.p_world_m = p;
     b.size_m = 2.0 * std::sqrt(area / 3.14159) * 2.3 / 533.0;
@@ -126,4 +127,33 @@ TEST(TrackerCues, NeckBelowAHeadIsMerged) {
   ASSERT_EQ(blobs.size(), 2u);
   EXPECT_NEAR(blobs[0].p_world_m.z(), (2000 * 1.6 + 300 * 1.47) / 2300.0, 0.005);
   EXPECT_NEAR(blobs[1].p_world_m.x(), 0.3, 1e-9);
+}
+
+TEST(TrackerCues, LostHandIsReacquiredWithinReach) {
+  auto blobAt = [](const Eigen::Vector3d& p, double size_m) {
+    StereoBlob b;
+    b.p_world_m = p;
+    b.size_m = size_m;
+    return b;
+  };
+  // Head at 1.6 m; the right hand's blob is 0.5 m from its (lagging) prediction, beyond the gate.
+  const std::vector<StereoBlob> blobs = {blobAt({0, 2.3, 1.6}, 0.2), blobAt({0.6, 2.3, 1.4}, 0.1), blobAt({-0.2, 2.3, 0.9}, 0.1)};
+  const std::array<Eigen::Vector3d, kEntityCount> predicted = {Eigen::Vector3d(0, 2.3, 1.6), Eigen::Vector3d(-0.2, 2.3, 0.9),
+                                                                Eigen::Vector3d(0.2, 2.3, 0.95)};
+  LabelOptions o;
+  const Measurement gated = labelWithPrior(blobs, predicted, o);
+  EXPECT_TRUE(gated.valid[kHead]);
+  EXPECT_TRUE(gated.valid[kLeftHand]);
+  EXPECT_FALSE(gated.valid[kRightHand]);
+  ArmReach reach;
+  reach.p_world_shoulder_m = {Eigen::Vector3d(-0.19, 2.3, 1.45), Eigen::Vector3d(0.19, 2.3, 1.45)};
+  reach.right_world = Eigen::Vector3d::UnitX();
+  reach.reach_m = 0.6;
+  const Measurement m = labelWithPrior(blobs, predicted, o, reach);
+  ASSERT_TRUE(m.valid[kRightHand]);
+  EXPECT_EQ(m.blob[kRightHand], 1);
+  EXPECT_EQ(m.blob[kLeftHand], 2);
+  // Out of reach: not taken.
+  reach.reach_m = 0.2;
+  EXPECT_FALSE(labelWithPrior(blobs, predicted, o, reach).valid[kRightHand]);
 }

@@ -15,6 +15,15 @@
 using namespace mmmsim;
 using namespace mmmsim::tracker;
 
+namespace {
+models::HmcParams hmcParams(double height_m) {
+  models::HmcParams p;
+  p.height_m = height_m;
+  p.mass_kg = 70;
+  return p;
+}
+}  // namespace
+
 TEST(TrackerHmcBody, RotationXZYMatchesCore) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-3, 3);
@@ -26,7 +35,7 @@ TEST(TrackerHmcBody, RotationXZYMatchesCore) {
 
 TEST(TrackerHmcBody, ForwardKinematicsAgreesWithMujoco) {
   const double H = 1.83;
-  const models::ModelDescription desc = models::buildHmc({H, 70});
+  const models::ModelDescription desc = models::buildHmc(hmcParams(H));
   const HmcGeometry g = hmcGeometryFromDescription(desc, H, Appearance::Model);
   const sim::Model model = sim::Model::fromDescription(desc);
   sim::Data data(model);
@@ -72,7 +81,7 @@ TEST(TrackerHmcBody, ForwardKinematicsAgreesWithMujoco) {
 }
 
 TEST(TrackerHmcBody, ScaledGeometryEqualsTheModelOfThatHeight) {
-  const HmcGeometry direct = hmcGeometryFromDescription(models::buildHmc({1.62, 70}), 1.62);
+  const HmcGeometry direct = hmcGeometryFromDescription(models::buildHmc(hmcParams(1.62)), 1.62);
   const HmcGeometry scaled = hmcGeometryFromModels(1.62);
   ASSERT_EQ(direct.primitives.size(), scaled.primitives.size());
   HmcState q = HmcState::Zero();

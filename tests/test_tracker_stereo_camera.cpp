@@ -53,7 +53,7 @@ TEST(TrackerStereoCamera, ReadsRenderStyleCalibrationAndProjects) {
   // Up in the world is up in the image.
   EXPECT_LT(rig.camera[0].project(Eigen::Vector3d(0, 2.0, 1.8)).y(), 239.5);
   // Triangulation inverts the projection.
-  for (const Eigen::Vector3d q : {Eigen::Vector3d(0.3, 2.4, 1.1), Eigen::Vector3d(-0.5, 1.6, 1.9)}) {
+  for (const Eigen::Vector3d& q : {Eigen::Vector3d(0.3, 2.4, 1.1), Eigen::Vector3d(-0.5, 1.6, 1.9)}) {
     double gap = 1;
     const Eigen::Vector3d t = rig.triangulate(rig.camera[0].project(q), rig.camera[1].project(q), &gap);
     EXPECT_LT((t - q).norm(), 1e-9);
