@@ -322,6 +322,7 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
       const Eigen::VectorXd* known = calibrated_pose.first == f ? &calibrated_pose.second : nullptr;
       started = fitWithoutHistory(solver, mapped, root, targets, visible, {Eigen::VectorXd::Zero(solver.nq())}, known,
                                   opt.first_frame_iterations, q, sr);
+      markerErrors(solver, q, targets, visible, err_m);
     } else {
       // Start from the constant-velocity prediction; the prior still pulls towards the previous frame.
       q_prev = q;
@@ -337,14 +338,14 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
         FrameSolver::Result s2;
         if (fitWithoutHistory(solver, mapped, root, targets, visible, {q_prev}, nullptr, opt.first_frame_iterations, q_try, s2)) {
           markerErrors(solver, q_try, targets, visible, err_try);
-          if (rmsOf(err_try, visible) < rms_m) q = q_try, sr = s2;
+          if (rmsOf(err_try, visible) < rms_m) q = q_try, sr = s2, err_m = err_try;
         }
       }
       q_velocity = q - q_prev;
     }
     ff.iterations = sr.iterations;
     ff.converged = sr.converged;
-    markerErrors(solver, q, targets, visible, err_m);
+    // err_m holds the errors at q (both branches above leave it so).
     ff.rms_mm = rmsOf(err_m, visible) * 1e3;
     if (ff.visible) previous_rms_mm = ff.rms_mm;
     ff.max_mm = ff.visible ? err_m.maxCoeff() * 1e3 : 0.0;
