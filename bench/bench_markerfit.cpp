@@ -61,7 +61,7 @@ void BM_FitFrames(benchmark::State& state) {
   mf::FitOptions opt;
   opt.solver = state.range(0) == 0 ? mf::Solver::Lm : mf::Solver::Ceres;
   opt.calibrate = state.range(1) != 0;
-  opt.height_m = 2.0;  // the estimate for this file; skips the estimate's cost
+  opt.height_m = 1.8;  // what the height search picks for this file; skips estimate and search
   opt.first_frame = 40;
   opt.last_frame = 1239;
   const auto set = mf::loadMarkerSet("cmu");

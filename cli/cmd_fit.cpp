@@ -1,5 +1,5 @@
 // mmmsim fit FILE.c3d --markerset NAME|PATH [--height H] --out motion.txt [--report fit.json]
-// [--frames A:B] [--solver lm|ceres] [--no-calibrate] [--quiet]: fits the MMM model to the markers
+// [--frames A:B] [--solver lm|ceres] [--no-calibrate] [--no-height-search] [--quiet]: fits the MMM model to the markers
 // of a C3D file; the motion (seed text format, MMM layout) and the report are written atomically
 // after the whole fit succeeded.
 #include <fmt/format.h>
@@ -42,7 +42,7 @@ void registerFit(CLI::App& app) {
   struct Options {
     std::string file, markerset, out, report, frames, solver = "lm";
     double height_m = 0.0;
-    bool no_calibrate = false, quiet = false;
+    bool no_calibrate = false, no_height_search = false, quiet = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("fit", "Fit the MMM model to the markers of a C3D file (markers -> MMM motion)");
@@ -55,6 +55,8 @@ void registerFit(CLI::App& app) {
   sub->add_option("--solver", opt->solver, "per-frame solver: lm (bounded Levenberg-Marquardt, default) or ceres")
       ->capture_default_str();
   sub->add_flag("--no-calibrate", opt->no_calibrate, "skip the per-capture marker-offset calibration");
+  sub->add_flag("--no-height-search", opt->no_height_search,
+                "use the marker-distance height estimate as it is (default: best of estimate x 0.85..1.05 by a short calibration)");
   sub->add_flag("--quiet", opt->quiet, "no progress on stderr (shown for >= 200 frames: a bar on a terminal, a line per 10 % otherwise)");
   addCommand(app, sub, [opt] {
     if (!std::isfinite(opt->height_m) || opt->height_m < 0 || (opt->height_m > 0 && (opt->height_m < 0.5 || opt->height_m > 2.5)))
@@ -66,6 +68,7 @@ void registerFit(CLI::App& app) {
     markerfit::FitOptions fo;
     fo.height_m = opt->height_m;
     fo.calibrate = !opt->no_calibrate;
+    fo.search_height = !opt->no_height_search;
     fo.solver = markerfit::parseSolver(opt->solver);
     if (!opt->frames.empty()) std::tie(fo.first_frame, fo.last_frame) = parseFrames(opt->frames);
     // Progress on stderr for fits of >= 200 frames unless --quiet: a bar redrawn in place on a
@@ -97,7 +100,10 @@ void registerFit(CLI::App& app) {
         "{}: {} frames fitted with marker set '{}' ({} markers), height {:.3f} m ({}), calibration {}\n"
         "marker RMS per frame [mm]: mean {:.1f}, median {:.1f}, p95 {:.1f}, max {:.1f}; max error per frame [mm]: median {:.1f}, p95 {:.1f}\n"
         "fit {:.2f} s ({:.0f} frames/s), calibration {:.2f} s; wrote {}\n",
-        opt->file, r.frames.size(), set.name, r.markers.size(), r.height_m, r.height_estimated ? "estimated" : "given",
+        opt->file, r.frames.size(), set.name, r.markers.size(), r.height_m,
+        r.height_searched    ? fmt::format("searched around the estimate {:.3f} m", r.height_estimate_m)
+        : r.height_estimated ? std::string("estimated")
+                             : std::string("given"),
         r.calibrated ? "on" : "off", r.rms_mm.mean, r.rms_mm.median, r.rms_mm.p95, r.rms_mm.max, r.max_mm.median, r.max_mm.p95,
         r.fit_seconds, r.fit_seconds > 0 ? static_cast<double>(r.frames.size()) / r.fit_seconds : 0.0, r.calibration_seconds, opt->out);
     return 0;

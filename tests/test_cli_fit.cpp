@@ -103,6 +103,12 @@ TEST(CliFit, ShortFitWritesMotionAndReport) {
 
   const nlohmann::json j = readJson(report);
   EXPECT_EQ(j["solver"], "lm");
+  // No --height: estimated, then the best of estimate × 0.85..1.05.
+  EXPECT_TRUE(j["height_estimated"].get<bool>());
+  EXPECT_TRUE(j["height_searched"].get<bool>());
+  const double h = j["height_m"], h0 = j["height_estimate_m"];
+  EXPECT_GE(h, 0.85 * h0 - 1e-9);
+  EXPECT_LE(h, 1.05 * h0 + 1e-9);
   EXPECT_EQ(j["frames_fitted"], 120);
   ASSERT_EQ(j["frames"].size(), 120u);
   EXPECT_EQ(j["frames"][0]["frame"], 40);

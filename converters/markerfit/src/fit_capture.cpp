@@ -4,6 +4,7 @@
 #include <ctime>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include <fmt/format.h>
 
@@ -152,7 +153,7 @@ void checkRequiredLabels(const c3d::Capture& capture, const MarkerSet& set, cons
 /// index -1 when the calibration found no frame to work with.
 std::pair<long, Eigen::VectorXd> calibrate(FrameSolver& solver, const c3d::Capture& capture, const MappedMarkers& mapped,
                                            const RootAddresses& root, long i0, long i1, const FitOptions& opt,
-                                           std::vector<Eigen::Vector3d>& offset_m) {
+                                           std::vector<Eigen::Vector3d>& offset_m, double* mean_rms_m = nullptr) {
   const int n = solver.markerCount();
   const long frames = i1 - i0 + 1;
   const int K = std::max(1, opt.calibration_frames);
@@ -180,7 +181,10 @@ std::pair<long, Eigen::VectorXd> calibrate(FrameSolver& solver, const c3d::Captu
     }
     if (seen >= std::max(6, (n * 4) / 5)) coarse.push_back({f, q});
   }
-  if (coarse.empty()) return {-1, q};
+  if (coarse.empty()) {
+    if (mean_rms_m) *mean_rms_m = std::numeric_limits<double>::infinity();
+    return {-1, q};
+  }
   std::vector<Cal> cal;
   const size_t stride = std::max<size_t>(1, coarse.size() / static_cast<size_t>(K));
   for (size_t i = 0; i < coarse.size(); i += stride) cal.push_back(coarse[i]);
@@ -215,7 +219,66 @@ std::pair<long, Eigen::VectorXd> calibrate(FrameSolver& solver, const c3d::Captu
       solver.solve(targets, visible, c.q, c.q, 2 * opt.max_iterations);
     }
   }
+  if (mean_rms_m) {
+    Eigen::VectorXd err;
+    double sum = 0.0;
+    for (const Cal& c : cal) {
+      detail::framePositions(capture, mapped, c.index, targets, visible);
+      markerErrors(solver, c.q, targets, visible, err);
+      sum += rmsOf(err, visible);
+    }
+    *mean_rms_m = sum / static_cast<double>(cal.size());
+  }
   return {cal.front().index, cal.front().q};
+}
+
+/// The MMM at height H compiled, with the frame solver for the mapped markers.
+struct Fitter {
+  sim::Model model;
+  std::unique_ptr<FrameSolver> solver;
+  RootAddresses root;
+};
+
+Fitter makeFitter(double height_m, const MarkerSet& set, const MappedMarkers& mapped, const FitOptions& opt) {
+  models::MmmParams params;
+  params.height_m = height_m;
+  params.allowed_collisions = false;
+  Fitter fitter{sim::Model::fromDescription(models::buildMmm(params)), nullptr, {}};
+  std::vector<int> site_ids;
+  std::vector<double> weights;
+  for (const MarkerMapping& m : mapped.markers) {
+    const int sid = fitter.model.siteId(m.site);
+    if (sid < 0)
+      throw InputError(set.name, 0, 0,
+                       fmt::format("marker {}: the MMM model has no site '{}' (sites: cmu_<label>, kit_<label>, score_<joint>)", m.label, m.site));
+    site_ids.push_back(sid);
+    weights.push_back(m.weight);
+  }
+  fitter.solver = std::make_unique<FrameSolver>(fitter.model, site_ids, weights, opt.prior_weight, opt.solver);
+  fitter.root = rootAddresses(fitter.model);
+  return fitter;
+}
+
+/// Height search around the marker-distance estimate h0: for H = h0 × {0.85 … 1.05} a short
+/// calibration (≤ 20 frames, 2 rounds); the H whose calibrated frames fit with the lowest mean
+/// marker RMS wins. Always solved with the LM solver.
+double searchHeight(const c3d::Capture& capture, const MarkerSet& set, const MappedMarkers& mapped, long i0, long i1,
+                    const FitOptions& opt, double h0) {
+  FitOptions quick = opt;
+  quick.solver = Solver::Lm;  // a modelling step: the fast solver whichever fits the motion
+  quick.calibration_frames = std::min(opt.calibration_frames, 20);
+  quick.calibration_rounds = 2;
+  double best_h = h0, best_rms = std::numeric_limits<double>::infinity();
+  for (double factor : {0.85, 0.90, 0.95, 1.0, 1.05}) {
+    const double h = h0 * factor;
+    if (h < 0.5 || h > 2.5) continue;
+    Fitter fitter = makeFitter(h, set, mapped, quick);
+    std::vector<Eigen::Vector3d> offset_m(mapped.markers.size(), Eigen::Vector3d::Zero());
+    double rms = 0.0;
+    calibrate(*fitter.solver, capture, mapped, fitter.root, i0, i1, quick, offset_m, &rms);
+    if (rms < best_rms) best_rms = rms, best_h = h;
+  }
+  return best_h;
 }
 
 }  // namespace
@@ -264,22 +327,16 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
     result.height_estimated = result.height_m > 0;
     if (result.height_m <= 0) result.height_m = 1.75;
   }
-  models::MmmParams params;
-  params.height_m = result.height_m;
-  params.allowed_collisions = false;
-  const sim::Model model = sim::Model::fromDescription(models::buildMmm(params));
-  std::vector<int> site_ids;
-  std::vector<double> weights;
-  for (const MarkerMapping& m : mapped.markers) {
-    const int sid = model.siteId(m.site);
-    if (sid < 0)
-      throw InputError(set.name, 0, 0, fmt::format("marker {}: the MMM model has no site '{}' (sites: cmu_<label>, kit_<label>, score_<joint>)", m.label, m.site));
-    site_ids.push_back(sid);
-    weights.push_back(m.weight);
+  result.height_estimate_m = result.height_m;
+  if (result.height_estimated && opt.search_height && opt.calibrate) {
+    result.height_m = searchHeight(capture, set, mapped, *i0, *i1, opt, result.height_m);
+    result.height_searched = true;
   }
   result.solver = opt.solver;
-  FrameSolver solver(model, site_ids, weights, opt.prior_weight, opt.solver);
-  const RootAddresses root = rootAddresses(model);
+  Fitter fitter = makeFitter(result.height_m, set, mapped, opt);
+  const sim::Model& model = fitter.model;
+  FrameSolver& solver = *fitter.solver;
+  const RootAddresses root = fitter.root;
 
   std::vector<Eigen::Vector3d> offset_m(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   const auto t_cal = Clock::now();

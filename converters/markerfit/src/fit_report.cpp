@@ -16,6 +16,8 @@ std::string fitReportJson(const FitResult& r, const std::string& c3d_file, const
   j["marker_set"] = marker_set;
   j["height_m"] = r.height_m;
   j["height_estimated"] = r.height_estimated;
+  j["height_estimate_m"] = r.height_estimate_m;
+  j["height_searched"] = r.height_searched;
   j["calibrated"] = r.calibrated;
   j["solver"] = solverName(r.solver);
   j["units"] = "mm";

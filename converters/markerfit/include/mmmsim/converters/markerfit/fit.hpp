@@ -30,6 +30,9 @@ struct FitOptions {
   long first_frame = -1;  ///< C3D frame number of the first frame to fit; -1 = the file's first
   long last_frame = -1;   ///< C3D frame number of the last frame (inclusive); -1 = the file's last
   bool calibrate = true;  ///< per-capture marker-offset calibration before the final pass
+  /// When the height is estimated (height_m = 0) and calibrate is on: try H = estimate × {0.85,
+  /// 0.9, 0.95, 1, 1.05} with a short calibration each and keep the best (README).
+  bool search_height = true;
   int calibration_frames = 60;   ///< frames (spread over the range) used by the calibration
   int calibration_rounds = 4;    ///< alternations of pose fit and offset update
   double max_offset_mm = 120.0;  ///< a calibrated site moves at most this far from the nominal
@@ -85,6 +88,8 @@ struct FitResult {
   std::vector<std::string> unmapped_labels;  ///< marker-set labels absent from the file
   double height_m = 0.0;
   bool height_estimated = false;
+  double height_estimate_m = 0.0;  ///< the marker-distance estimate (= height_m unless searched)
+  bool height_searched = false;    ///< height_m is the best of the height search
   bool calibrated = false;
   Solver solver = Solver::Lm;
   Stats rms_mm, max_mm;
@@ -92,7 +97,7 @@ struct FitResult {
   double fit_cpu_seconds = 0.0;          ///< CPU time of the final pass (this thread)
   double calibration_cpu_seconds = 0.0;  ///< CPU time of the calibration (this thread)
   double calibration_seconds = 0.0;  ///< wall time of the calibration
-  double setup_seconds = 0.0;  ///< wall time of the height estimate, model build and solver set-up
+  double setup_seconds = 0.0;  ///< wall time of the height estimate and search, model build and solver set-up
 };
 
 /// Fits the capture. Throws InputError when the capture has no frames, lacks the set's required
