@@ -35,6 +35,7 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
         double& s = sum[part];
         int& n = count[part];
         forEachContourPoint(place(prim, pose), cam, o.contour, [&](const Eigen::Vector2d& px) {
+          if (o.skip_outside_image && !cam.inImage(px)) return;
           s += kTable.cost[map.at(px.x(), px.y())];
           ++n;
         });

@@ -28,6 +28,10 @@ struct CueOptions {
   /// Prior on the torso tilt (rad): adds (tilt/σ)² with tilt the angle of the torso axis from the
   /// world vertical; 0 = off.
   double upright_sigma_rad = 0.35;
+  /// Contour samples outside the image are not scored (false: they count as edge-less, cost 1,
+  /// which pulls an arm that leaves the field of view back into it). A part with no sample in
+  /// either image keeps the full cost.
+  bool skip_outside_image = true;
   ContourOptions contour;
 };
 
