@@ -7,7 +7,8 @@
 //
 // Input: 30 synthetic frames (tracker/synthetic_view: the hmc primitives drawn flat over a plain
 // background, skin-coloured head and hands, noise σ = 3) of a person 2.5 m in front of an
-// ARMAR-III-like rig (f = 533 px, baseline 0.093 m), waving in a loop of 30 frames so that the
+// ARMAR-III-like rig (f = 533 px, baseline 0.093 m), both arms and the trunk swinging in a loop of
+// 30 frames (hands below the head on the first frame, as the initialisation assumes) so that the
 // tracker keeps tracking (no re-initialisation) while the benchmark cycles through them.
 // The first-frame search runs outside the timed loop.
 #include <benchmark/benchmark.h>
@@ -48,14 +49,17 @@ const Input& input() {
     for (int f = 0; f < kLoopFrames; ++f) {
       const double phase = 2 * std::numbers::pi * f / kLoopFrames;
       HmcState q = HmcState::Zero();
+      q[kTx] = 0.1 * std::sin(phase);
       q[kTy] = 2.5;
       q[kTz] = 0.53 * kHeight_m;
-      q[kBTz] = std::numbers::pi + 0.1 * std::sin(phase);
+      q[kBTz] = std::numbers::pi + 0.2 * std::sin(phase);
       q[kLSx] = 0.3;
-      q[kLSy] = 0.4 + 0.2 * std::sin(phase);
-      q[kRSx] = 1.5;
-      q[kRSy] = -1.3;
-      q[kREx] = 1.5 + 0.4 * std::sin(2 * phase);
+      q[kLSy] = 1.2 + 0.5 * std::sin(phase);
+      q[kLEx] = 1.0 + 0.4 * std::sin(2 * phase);
+      q[kRSx] = 0.8 + 0.4 * std::sin(phase);
+      q[kRSz] = 0.2;
+      q[kRSy] = -0.3;
+      q[kREx] = 0.8 + 0.3 * std::cos(phase);
       HmcPose pose;
       forwardKinematics(g, q, pose);
       look.noise_seed = 2 * f + 1;
