@@ -103,7 +103,9 @@ HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& d, double
     g.updateSkinCentroids(false);
   }
   // Limits: the MMM's human limits for the shoulders and elbows; the base within a workspace.
-  const models::ModelDescription mmm = models::buildMmm({height_m, 70.0});
+  models::MmmParams mmm_params;
+  mmm_params.height_m = height_m;
+  const models::ModelDescription mmm = models::buildMmm(mmm_params);
   const char* names[kHmcDof] = {nullptr, nullptr, nullptr, nullptr, nullptr, nullptr, "LSx_joint", "LSz_joint",
                                 "LSy_joint", "LEx_joint", "RSx_joint", "RSz_joint", "RSy_joint", "REx_joint"};
   const double pi = 3.14159265358979323846;
@@ -143,7 +145,11 @@ HmcGeometry scaledGeometry(const HmcGeometry& unit, double height_m) {
 HmcGeometry hmcGeometryFromModels(double height_m) {
   // Building the descriptions is not free; every size of the hmc is a fraction of H, so the
   // model of H = 1 m is built once and scaled (tested against buildHmc(H) directly).
-  static const HmcGeometry unit = hmcGeometryFromDescription(models::buildHmc({1.0, 70.0}), 1.0);
+  static const HmcGeometry unit = [] {
+    models::HmcParams p;
+    p.height_m = 1.0;
+    return hmcGeometryFromDescription(models::buildHmc(p), 1.0);
+  }();
   return scaledGeometry(unit, height_m);
 }
 
