@@ -15,7 +15,9 @@ option(MMMSIM_BENCH "Build the Google Benchmark programs in bench/" ON)
 
 add_compile_options(-Wall -Wextra)
 if(MMMSIM_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # -O1: unoptimised Eigen code under ASan is ~50× slower (the tracker and fitting tests would
+  # take many minutes); -O1 keeps exact ASan/UBSan reports. Assertions stay on (Debug).
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -O1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

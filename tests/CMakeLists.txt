@@ -2,9 +2,17 @@
 # get MMMSIM_SHARED_DIR; tests that need a display are registered with xvfb-run.
 include(GoogleTest)
 
-# mmmsim_test(NAME LIBS lib... [DISPLAY])
+# mmmsim_test(NAME LIBS lib... [DISPLAY] [GL])
+# DISPLAY: needs an X display (hidden GLFW window); GL: opens an OpenGL context (DISPLAY implies it).
 function(mmmsim_test name)
-  cmake_parse_arguments(T "DISPLAY" "" "LIBS" ${ARGN})
+  cmake_parse_arguments(T "DISPLAY;GL" "" "LIBS" ${ARGN})
+  set(env "")
+  if(MMMSIM_SANITIZE AND (T_DISPLAY OR T_GL))
+    # Mesa's software driver is dlopen'ed and leaks a few bytes it never frees; LeakSanitizer
+    # cannot name a dlclose'd library in a suppression, so leak checking is off for GL tests
+    # (ASan's and UBSan's other checks stay on).
+    set(env ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE
@@ -13,9 +21,9 @@ function(mmmsim_test name)
   if(T_DISPLAY)
     # The wrapper uses the display that scripts/test.sh starts, or a private Xvfb.
     set_property(TARGET ${name} PROPERTY CROSSCOMPILING_EMULATOR "${MMMSIM_SOURCE_DIR}/scripts/with_display.sh")
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ${env})
   else()
-    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${env})
   endif()
   add_dependencies(${name} mmmsim)
 endfunction()
@@ -71,7 +79,7 @@ mmmsim_test(test_render_offscreen LIBS mmmsim_render opencv_imgproc DISPLAY)
 mmmsim_test(test_render_stereo LIBS mmmsim_render opencv_calib3d opencv_imgproc DISPLAY)
 mmmsim_test(test_render_sequence LIBS mmmsim_render opencv_imgcodecs DISPLAY)
 mmmsim_test(test_render_scenario LIBS mmmsim_render)
-mmmsim_test(test_render_egl LIBS mmmsim_render opencv_imgproc)
+mmmsim_test(test_render_egl LIBS mmmsim_render opencv_imgproc GL)
 mmmsim_test(test_scenarios LIBS mmmsim_scenarios)
 mmmsim_test(test_kitxml_cli LIBS mmmsim_core nlohmann_json::nlohmann_json)
 mmmsim_test(test_bvh_cli LIBS mmmsim_core nlohmann_json::nlohmann_json)
@@ -79,7 +87,7 @@ mmmsim_test(test_tracker_stereo_camera LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_particle_filter LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_cues LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_sequence LIBS mmmsim_tracker mmmsim_render DISPLAY)
-mmmsim_test(test_cli_check LIBS mmmsim_validate)
+mmmsim_test(test_cli_check LIBS mmmsim_validate GL)  # the HTML report renders the worst frame
 mmmsim_test(test_cli_view LIBS opencv_core opencv_imgcodecs opencv_videoio DISPLAY)
 
 # A short libFuzzer run of every parser of others' formats (ASan/UBSan, clang-14 in build-fuzz/;
