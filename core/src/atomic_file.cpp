@@ -15,7 +15,11 @@ namespace fs = std::filesystem;
 
 void writeFileAtomically(const fs::path& path, const std::function<void(std::ostream&)>& write) {
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
-  std::string pattern = (dir / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
+  // Built by appending: `"." + string` trips a false GCC 12 -Wrestrict warning.
+  std::string name(1, '.');
+  name += path.filename().string();
+  name += ".tmp.XXXXXX";
+  std::string pattern = (dir / name).string();
   const int fd = mkstemp(pattern.data());
   if (fd < 0) throw std::runtime_error("cannot create a temporary file next to " + path.string() + ": " + std::strerror(errno));
   ::close(fd);

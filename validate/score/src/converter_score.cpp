@@ -79,7 +79,7 @@ ConverterScore scoreMmmToArmar(const Motion& mmm, const models::ModelDescription
                                   {robot.body("Shoulder_1_R"), robot.body("Elbow_R"), robot.body("Wrist_1_R")}};
   for (int side = 0; side < 2; ++side) {
     HandScore h;
-    h.side = side == 0 ? "l" : "r";
+    h.side.assign(1, side == 0 ? 'l' : 'r');  // (not `= "l"`: GCC 12 warns -Wrestrict falsely)
     h.mmm_arm_length_mm = armLength(human, mmm_arm[side]);
     h.armar_arm_length_mm = armLength(robot, armar_arm[side]);
     out.hands.push_back(h);
