@@ -8,8 +8,25 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 
 namespace mmmsim::test {
+
+/// A fresh temporary directory for one test, removed with everything in it at scope exit.
+/// `dir / "name"` and `dir.file("name")` give a path inside it as a string.
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& tag = "mmmsim_test") {
+    static std::mt19937_64 rng(std::random_device{}());
+    path = std::filesystem::temp_directory_path() / (tag + "_" + std::to_string(::getpid()) + "_" + std::to_string(rng()));
+    std::filesystem::create_directories(path);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  ~TempDir() { std::filesystem::remove_all(path); }
+  std::string file(const std::string& name) const { return (path / name).string(); }
+  std::string operator/(const std::string& name) const { return file(name); }
+};
 
 struct CliResult {
   int exit_code = -1;

@@ -12,20 +12,10 @@
 
 using namespace mmmsim;
 namespace fs = std::filesystem;
+using mmmsim::test::TempDir;
 
 namespace {
 const fs::path kData = fs::path(MMMSIM_SOURCE_DIR) / "scenarios" / "data";
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("mmmsim_cli_check_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(readWholeFile(path)); }
 }  // namespace

@@ -15,19 +15,10 @@
 using namespace mmmsim;
 using mmmsim::test::CliResult;
 using mmmsim::test::runCli;
+using mmmsim::test::TempDir;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("mmmsim_convert_" + std::to_string(::getpid()) + "_" + std::to_string(std::rand()));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-};
 
 void write(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
 

@@ -17,20 +17,10 @@
 
 namespace fs = std::filesystem;
 using mmmsim::test::runCli;
+using mmmsim::test::TempDir;
 
 namespace {
 const std::string kCmu = MMMSIM_SHARED_DIR "/data/external/c3d/cmu_01_01.c3d";
-
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("mmmsim_cli_fit_" + std::to_string(::getpid()) + "_" +
-                                        std::to_string(reinterpret_cast<std::uintptr_t>(this)));
-    fs::create_directories(path);
-  }
-  ~TempDir() { fs::remove_all(path); }
-  std::string operator/(const std::string& name) const { return (path / name).string(); }
-};
 
 nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(mmmsim::readWholeFile(path)); }
 
