@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
-#include <regex>
 
 #include "check_fixtures.hpp"
 #include "mmmsim/validate/report.hpp"
@@ -40,10 +39,15 @@ TEST(ReportHtml, SelfContainedWithAllPlots) {
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   // 3000 frames on a 824 px wide plot: thinned to at most 4 points per pixel column.
-  const std::regex poly("points=\"([^\"]*)\"");
+  // (A plain search: libstdc++'s recursive std::regex overflows the stack on such long attributes.)
   size_t longest = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), poly); it != std::sregex_iterator(); ++it)
-    longest = std::max(longest, static_cast<size_t>(std::count((*it)[1].first, (*it)[1].second, ' ')));
+  const std::string key = "points=\"";
+  for (size_t at = html.find(key); at != std::string::npos; at = html.find(key, at)) {
+    at += key.size();
+    const size_t end = html.find('"', at);
+    ASSERT_NE(end, std::string::npos);
+    longest = std::max(longest, static_cast<size_t>(std::count(html.begin() + static_cast<long>(at), html.begin() + static_cast<long>(end), ' ')));
+  }
   EXPECT_GT(longest, 100u);
   EXPECT_LT(longest, 4u * 830u);
 }
