@@ -10,4 +10,6 @@ foreach(src ${MMMSIM_BENCH_SOURCES})
     endif()
   endforeach()
   target_compile_definitions(${name} PRIVATE MMMSIM_SHARED_DIR="${MMMSIM_SHARED_DIR}" MMMSIM_SOURCE_DIR="${MMMSIM_SOURCE_DIR}")
+  # Shared fixtures (random in-limit configurations, kinematics-only models) live with the tests.
+  target_include_directories(${name} PRIVATE ${MMMSIM_SOURCE_DIR}/tests)
 endforeach()

@@ -11,6 +11,7 @@
 #include "mmmsim/core/rotation.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/mmm_model.hpp"
+#include "retarget_fixtures.hpp"  // tests/
 
 namespace {
 
@@ -19,17 +20,8 @@ using namespace mmmsim::converters;
 
 constexpr int kFrames = 4096;
 
-// Kinematics only: no allowed-collision sampling (it is slow and f2/f3 do not need it).
-models::ModelDescription kinematicArmar3() {
-  models::Armar3Params p;
-  p.allowed_collisions = false;
-  return models::buildArmar3(p);
-}
-models::ModelDescription kinematicMmm() {
-  models::MmmParams p;
-  p.allowed_collisions = false;
-  return models::buildMmm(p);
-}
+using test::kinematicArmar3;
+using test::kinematicMmm;
 
 std::vector<double> randomMmmFrames() {
   std::mt19937_64 rng(1);

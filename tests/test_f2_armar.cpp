@@ -10,6 +10,7 @@
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/forward_kinematics.hpp"
 #include "mmmsim/models/mmm_model.hpp"
+#include "retarget_fixtures.hpp"
 
 using namespace mmmsim;
 using namespace mmmsim::converters;
@@ -18,17 +19,8 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-// Kinematics only: no allowed-collision sampling (it is slow and f2/f3 do not need it).
-models::ModelDescription kinematicArmar3() {
-  models::Armar3Params p;
-  p.allowed_collisions = false;
-  return models::buildArmar3(p);
-}
-models::ModelDescription kinematicMmm() {
-  models::MmmParams p;
-  p.allowed_collisions = false;
-  return models::buildMmm(p);
-}
+using test::kinematicArmar3;
+using test::kinematicMmm;
 
 struct Fixture {
   models::ModelDescription armar = kinematicArmar3();
@@ -73,14 +65,8 @@ const Fixture& fixture() {
 }
 
 Eigen::Matrix<double, kArmarDof, 1> randomArmar(std::mt19937_64& rng, const ArmarCorrespondence& c) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  Eigen::Matrix<double, kArmarDof, 1> q;
-  for (int i = 0; i < kArmarDof; ++i) {
-    const AngleRange& r = c.ranges()[static_cast<size_t>(i)];
-    q[i] = std::isfinite(r.lo) ? r.lo + (r.hi - r.lo) * u(rng) : 4000.0 * (u(rng) - 0.5);
-  }
-  q[c.platformYaw()] = M_PI * (2 * u(rng) - 1);  // compared as is: keep it in (−π, π]
-  for (const char* eye : {"Cameras", "Eye_Left", "Eye_Right"}) q[models::armar3Layout()->componentIndex(eye)] = 0;  // not mapped
+  Eigen::Matrix<double, kArmarDof, 1> q = test::randomInLimitArmar(rng, c);
+  q[c.platformYaw()] = M_PI * (2 * std::uniform_real_distribution<double>(0.0, 1.0)(rng) - 1);  // compared as is: keep it in (−π, π]
   return q;
 }
 

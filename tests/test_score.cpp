@@ -10,23 +10,15 @@
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/mmm_model.hpp"
 #include "mmmsim/validate/converter_score.hpp"
+#include "retarget_fixtures.hpp"
 
 using namespace mmmsim;
 using namespace mmmsim::validate;
 
 namespace {
 
-// Kinematics only: no allowed-collision sampling (it is slow and f2/f3 do not need it).
-models::ModelDescription kinematicArmar3() {
-  models::Armar3Params p;
-  p.allowed_collisions = false;
-  return models::buildArmar3(p);
-}
-models::ModelDescription kinematicMmm() {
-  models::MmmParams p;
-  p.allowed_collisions = false;
-  return models::buildMmm(p);
-}
+using test::kinematicArmar3;
+using test::kinematicMmm;
 
 struct Models {
   models::ModelDescription mmm = kinematicMmm();
@@ -65,15 +57,10 @@ TEST(Score, InLimitRobotConfigurationsCorrespondExactlyInMuJoCo) {
   const converters::ArmarToMmm inverse(m.armar, m.mmm);
   const auto& c = inverse.correspondence();
   std::mt19937_64 rng(99);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
   Motion armar(models::armar3Layout(), 10000);
   for (int f = 0; f < armar.frameCount(); ++f) {
     armar.timestamps_ms[static_cast<size_t>(f)] = f;
-    for (int i = 0; i < converters::kArmarDof; ++i) {
-      const converters::AngleRange& r = c.ranges()[static_cast<size_t>(i)];
-      armar.frames(f, i) = std::isfinite(r.lo) ? r.lo + (r.hi - r.lo) * u(rng) : 4000 * (u(rng) - 0.5);
-    }
-    for (int i : c.undrivenJoints()) armar.frames(f, i) = 0;
+    armar.frames.row(f) = test::randomInLimitArmar(rng, c).transpose();
   }
   const ConverterScore s = scoreMmmToArmar(inverse.convert(armar), m.mmm, m.armar);
   EXPECT_EQ(s.frames, 10000);
