@@ -40,18 +40,7 @@ cv::Mat renderModelPicture(const models::ModelDescription& description, const Pi
     zeroPoseBounds(bare.get(), data.get(), lo, hi);
   }
   SceneDecoration deco;
-  TextureSpec sky;
-  sky.name = "sky";
-  sky.type = "skybox";
-  sky.builtin = "gradient";
-  sky.rgb1 = Eigen::Vector3d(0.75, 0.82, 0.90);
-  sky.rgb2 = Eigen::Vector3d(0.25, 0.28, 0.32);
-  sky.size_px = 256;
-  TextureSpec floor_tex;
-  floor_tex.name = "floor_tex";
-  floor_tex.rgb1 = Eigen::Vector3d(0.55, 0.55, 0.55);
-  floor_tex.rgb2 = Eigen::Vector3d(0.45, 0.45, 0.45);
-  deco.textures = {sky, floor_tex};
+  deco.textures = {gradientSkyTexture("sky"), greyCheckerTexture("floor_tex")};
   MaterialSpec floor_mat;
   floor_mat.name = "floor_mat";
   floor_mat.texture = "floor_tex";

@@ -17,21 +17,12 @@ namespace {
 /// The MMM display model: the description plus a floor and a light.
 std::string humanDisplayMjcf(const models::ModelDescription& mmm) {
   SceneDecoration deco;
-  TextureSpec floor_tex;
-  floor_tex.name = "view_floor_tex";
-  floor_tex.rgb1 = Eigen::Vector3d(0.55, 0.55, 0.55);
-  floor_tex.rgb2 = Eigen::Vector3d(0.45, 0.45, 0.45);
+  const TextureSpec floor_tex = greyCheckerTexture("view_floor_tex");
   MaterialSpec floor_mat;
   floor_mat.name = "view_floor_mat";
   floor_mat.texture = floor_tex.name;
   floor_mat.texrepeat_u = floor_mat.texrepeat_v = 10;
-  TextureSpec sky;
-  sky.name = "view_sky";
-  sky.type = "skybox";
-  sky.builtin = "gradient";
-  sky.rgb1 = Eigen::Vector3d(0.75, 0.82, 0.90);
-  sky.rgb2 = Eigen::Vector3d(0.25, 0.28, 0.32);
-  deco.textures = {floor_tex, sky};
+  deco.textures = {floor_tex, gradientSkyTexture("view_sky")};
   deco.materials = {floor_mat};
   PlaneSpec floor;
   floor.name = "view_floor";

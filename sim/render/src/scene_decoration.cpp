@@ -154,4 +154,22 @@ std::string decorateMjcf(const std::string& mjcf, const SceneDecoration& deco) {
   return printer.CStr();
 }
 
+TextureSpec gradientSkyTexture(const std::string& name) {
+  TextureSpec sky;
+  sky.name = name;
+  sky.type = "skybox";
+  sky.builtin = "gradient";
+  sky.rgb1 = Eigen::Vector3d(0.75, 0.82, 0.90);
+  sky.rgb2 = Eigen::Vector3d(0.25, 0.28, 0.32);
+  return sky;
+}
+
+TextureSpec greyCheckerTexture(const std::string& name) {
+  TextureSpec floor;
+  floor.name = name;
+  floor.rgb1 = Eigen::Vector3d(0.55, 0.55, 0.55);
+  floor.rgb2 = Eigen::Vector3d(0.45, 0.45, 0.45);
+  return floor;
+}
+
 }  // namespace mmmsim::render

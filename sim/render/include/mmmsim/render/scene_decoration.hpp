@@ -67,6 +67,11 @@ struct SceneDecoration {
   int numstacks = 0;
 };
 
+/// The neutral look shared by the model pictures and the viewer: a blue-grey gradient sky box
+/// and a grey checker texture for floors.
+TextureSpec gradientSkyTexture(const std::string& name);
+TextureSpec greyCheckerTexture(const std::string& name);
+
 /// Returns the decorated MJCF text. Throws std::invalid_argument when the input is not MJCF or a
 /// named geom does not exist.
 std::string decorateMjcf(const std::string& mjcf, const SceneDecoration& decoration);
