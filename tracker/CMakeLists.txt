@@ -4,6 +4,7 @@ add_library(mmmsim_tracker
   src/stereo_camera.cpp
   src/gradient_map.cpp
   src/skin_blobs.cpp
+  src/skin_colour_split.cpp
   src/measurement.cpp
   src/synthetic_view.cpp
   src/arm_ik.cpp

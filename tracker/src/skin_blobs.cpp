@@ -93,8 +93,8 @@ SkinOptions adaptedSkinOptions(const SkinOptions& g, const Blob& reference, int 
   const int sat_tol = std::max(min_sat_tol, static_cast<int>(std::ceil(spread * reference.sd_sat)));
   const int lo = static_cast<int>(std::floor(mean_hue)) - hue_tol, hi = static_cast<int>(std::ceil(mean_hue)) + hue_tol;
   o.hue_high = std::min(g.hue_high, hi);
-  if (lo > 0) {
-    o.hue_low = lo;
+  if (lo > 0 || g.hue_low > 0) {
+    o.hue_low = std::max(g.hue_low, lo);
     o.hue_wrap_low = 181;  // no wrapped reds
   } else {
     o.hue_low = 0;

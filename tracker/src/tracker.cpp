@@ -156,6 +156,8 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
     obs_.measurement = labelWithPrior(stereo_, entityPoints(pose), options_.labels, reach);
   } else {
     obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
+    const Measurement& m0 = obs_.measurement;
+    if (options_.split_skin_colour && (!m0.valid[kHead] || (!m0.valid[kLeftHand] && !m0.valid[kRightHand]))) splitSkinColour(input);
     // Narrow the skin colour to this person's (the head blob's) and look again.
     if (options_.adapt_skin_colour && obs_.measurement.valid[kHead]) {
       const StereoBlob& head = stereo_[static_cast<size_t>(obs_.measurement.blob[kHead])];
@@ -165,15 +167,69 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
       reference.sd_hue = std::max(head.left.sd_hue, head.right.sd_hue);
       reference.sd_sat = std::max(head.left.sd_sat, head.right.sd_sat);
       options_.skin = adaptedSkinOptions(options_.skin, reference);
-      for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], options_.skin, skin_scratch_[c]);
-      stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
-      mergeNecks(stereo_, rig_, 0.08 * 1.75);
-      obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
+      segmentAndLabelFirst(input, options_.skin);
       out.blobs_left = static_cast<int>(blobs_[0].size());
       out.blobs_right = static_cast<int>(blobs_[1].size());
       out.stereo_blobs = static_cast<int>(stereo_.size());
     }
   }
+}
+
+void Tracker::segmentAndLabelFirst(const cv::Mat* const input[2], const SkinOptions& skin) {
+  for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], skin, skin_scratch_[c]);
+  stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
+  mergeNecks(stereo_, rig_, 0.08 * 1.75);
+  obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
+}
+
+void Tracker::splitSkinColour(const cv::Mat* const input[2]) {
+  // The clusters of the generic rule's pixels in the left image (its mask, HSV and components are
+  // in the scratch).
+  const cv::Mat hsv = skin_scratch_[0].hsv.clone(), mask = skin_scratch_[0].mask.clone();
+  const cv::Mat generic_labels = skin_scratch_[0].labels.clone(), generic_stats = skin_scratch_[0].stats.clone();
+  // A head is the top of the person: its blob must reach the top of the generic region it lies in
+  // (within half its own height). A skin-coloured shirt's cluster otherwise passes its chest off as
+  // a head (the real head sits on top of the same generic region).
+  auto headOnTop = [&](const Measurement& m) {
+    if (!m.valid[kHead]) return false;
+    const Blob& head = stereo_[static_cast<size_t>(m.blob[kHead])].left;
+    const cv::Mat& labels = skin_scratch_[0].labels;
+    for (int y = head.box.y; y < head.box.y + head.box.height; ++y)
+      for (int x = head.box.x; x < head.box.x + head.box.width; ++x) {
+        if (labels.at<int>(y, x) != head.label) continue;
+        const int g = generic_labels.at<int>(y, x);
+        if (g <= 0) continue;
+        return head.box.y - generic_stats.at<int>(g, cv::CC_STAT_TOP) <= head.box.height / 2;
+      }
+    return false;
+  };
+  auto score = [&](const Measurement& m) { return headOnTop(m) ? 10 + m.valid[kLeftHand] + m.valid[kRightHand] : 0; };
+  int best_score = score(obs_.measurement);
+  const SkinOptions generic = options_.skin;
+  std::optional<SkinOptions> best;
+  for (int k = 2; k <= 3; ++k) {
+    const std::vector<ColourCluster> clusters = skinColourClusters(hsv, mask, k);
+    for (int j = 0; j < static_cast<int>(clusters.size()); ++j) {
+      const SkinOptions candidate = clusterSkinOptions(generic, clusters, j);
+      segmentAndLabelFirst(input, candidate);
+      const int s = score(obs_.measurement);
+      if (std::getenv("TRKDBG")) {
+        std::fprintf(stderr, "k=%d j=%d cl h %.1f±%.1f s %.1f±%.1f n %d -> rule h %d-%d wrap %d s %d-%d: blobs %zu %zu stereo %zu score %d\n", k, j,
+                     clusters[j].mean_hue, clusters[j].sd_hue, clusters[j].mean_sat, clusters[j].sd_sat, clusters[j].pixels, candidate.hue_low,
+                     candidate.hue_high, candidate.hue_wrap_low, candidate.sat_low, candidate.sat_high, blobs_[0].size(), blobs_[1].size(),
+                     stereo_.size(), s);
+        for (const StereoBlob& b : stereo_)
+          std::fprintf(stderr, "   blob (%.2f %.2f %.2f) size %.2f len %.2f area %.0f\n", b.p_world_m.x(), b.p_world_m.y(), b.p_world_m.z(), b.size_m,
+                       b.length_m, b.left.area_px);
+      }
+      if (s > best_score) {
+        best_score = s;
+        best = candidate;
+      }
+    }
+  }
+  if (best) options_.skin = *best;
+  segmentAndLabelFirst(input, options_.skin);
 }
 
 void Tracker::evaluate(std::vector<HmcState>& particles) {
@@ -437,6 +493,17 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   forwardKinematics(geometry_, mean_, out.pose, R_world_ref_);
   out.measurement = obs_.measurement;
   evaluateEnergy(geometry_, out.pose, obs_, options_.cues, &out.energy);
+  if (const char* dbg = std::getenv("TRKDBG"); dbg && std::atoi(dbg) >= 2) {
+    const Measurement& m = obs_.measurement;
+    std::fprintf(stderr, "F %d", frame_);
+    for (int e = 0; e < kEntityCount; ++e)
+      std::fprintf(stderr, " m%d %d %.0f %.0f %.0f", e, int(m.valid[e]), 1000 * m.p_world_m[e].x(), 1000 * m.p_world_m[e].y(), 1000 * m.p_world_m[e].z());
+    for (int side = 0; side < 2; ++side)
+      std::fprintf(stderr, " c%d %.0f %.0f %.0f h%d %.0f %.0f %.0f", side, 1000 * out.pose.p_world_hand_cue_m[side].x(), 1000 * out.pose.p_world_hand_cue_m[side].y(),
+                   1000 * out.pose.p_world_hand_cue_m[side].z(), side, 1000 * out.pose.p_world_hand_m[side].x(), 1000 * out.pose.p_world_hand_m[side].y(),
+                   1000 * out.pose.p_world_hand_m[side].z());
+    std::fprintf(stderr, " E %.2f %.2f %.2f blobs %d %d %d\n", out.energy.part[0], out.energy.part[1], out.energy.part[2], out.blobs_left, out.blobs_right, out.stereo_blobs);
+  }
   ++frame_;
   return out;
 }

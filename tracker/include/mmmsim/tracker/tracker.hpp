@@ -13,6 +13,7 @@
 
 #include "mmmsim/tracker/cues.hpp"
 #include "mmmsim/tracker/particle_filter.hpp"
+#include "mmmsim/tracker/skin_colour_split.hpp"
 #include "mmmsim/tracker/thread_pool.hpp"
 
 namespace mmmsim::tracker {
@@ -54,6 +55,10 @@ struct TrackerOptions {
   double disparity_sigma_px = 0.3;
   /// On the first frame, narrow the skin thresholds to the colour of the head blob.
   bool adapt_skin_colour = true;
+  /// On the first frame, when the generic skin rule gives no head or no hand blob (skin-coloured
+  /// clothing joins trunk, arms and head into one region), split its pixels into 2 and 3 colour
+  /// clusters and use the cluster rule whose blobs give a head and most hands (skin_colour_split.hpp).
+  bool split_skin_colour = true;
   int init_particles = 3000;
   int init_layers = 10;
 
@@ -100,6 +105,12 @@ class Tracker {
  private:
   void preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult& out);
   void labelMeasurement(const cv::Mat* const input[2], FrameResult& out);
+  /// Segments both images with `skin`, matches, merges necks and labels without prior.
+  void segmentAndLabelFirst(const cv::Mat* const input[2], const SkinOptions& skin);
+  /// First frame: the colour-cluster rule instead of the generic one when that finds a better
+  /// head-and-hands arrangement (split_skin_colour). Leaves blobs_, stereo_ and the measurement of
+  /// the rule it keeps.
+  void splitSkinColour(const cv::Mat* const input[2]);
   void searchFirstFrame();
   void predict();
   /// Re-solves the arms of q for the measured hands (and moves the base to the measured head),
