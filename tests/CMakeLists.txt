@@ -35,6 +35,12 @@ mmmsim_test(test_cli_info LIBS mmmsim_core)
 
 # Further units register below, one line each.
 mmmsim_test(test_three_axis_solver LIBS mmmsim_retarget)
+mmmsim_test(test_vector_math LIBS mmmsim_retarget)
+# The slower vector-math paths too (this machine would pick AVX2): the same tests, forced.
+foreach(backend sse2 scalar)
+  add_test(NAME VectorMath.backend_${backend} COMMAND test_vector_math)
+  set_tests_properties(VectorMath.backend_${backend} PROPERTIES ENVIRONMENT MMMSIM_VECTOR_MATH=${backend})
+endforeach()
 mmmsim_test(test_f1_hmc LIBS mmmsim_retarget)
 mmmsim_test(test_f2_armar LIBS mmmsim_retarget)
 mmmsim_test(test_f3_task6d LIBS mmmsim_retarget)

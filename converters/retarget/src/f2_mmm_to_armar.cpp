@@ -5,6 +5,7 @@
 #include "fast_rotation.hpp"
 #include "mmm_offsets.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
+#include "mmmsim/converters/vector_math.hpp"
 #include "mmmsim/core/rotation.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 
@@ -17,9 +18,10 @@ using detail::composeXZY;
 // Below this the root's heading is undefined (R_root is a half turn about a horizontal axis).
 constexpr double kHeadingUndefined = 1e-12;
 
-// Solves one three-axis group for the target and writes the chosen solution.
-void solveGroup(const ArmarGroup& g, const Matrix3d& target, double* armar, const double* previous, F2Flags& flags, int bit) {
-  const ThreeAxisSolutions s = g.chain.solve(target);
+// Picks one three-axis group's solution (angles from the frame's atan2 batch) and writes it.
+void chooseGroupSolution(const ArmarGroup& g, const ThreeAxisSinCos& sc, const double* q6, const Matrix3d& target, double* armar,
+                         const double* previous, F2Flags& flags, int bit) {
+  const ThreeAxisSolutions s = g.chain.fromAngles(sc, q6, target);
   std::array<Eigen::Vector3d, 2> candidates = s.q;
   Eigen::Vector3d prev;
   if (previous)
@@ -50,47 +52,62 @@ void MmmToArmar::convert(const double* mmm, double* armar, F2Flags& flags, const
   flags = F2Flags{};
   for (int q : c.undrivenJoints()) armar[q] = 0.0;  // the eyes (case 2); every other joint is written below
 
-  // Platform yaw: the twist of R_root about world z, ψ = atan2(R10 − R01, R00 + R11).
-  const Matrix3d R_world_root = composeXZY(mmm + o.rt);
+  // Every sine and cosine of the frame in one batch: the X'Z'Y' angles of the nine segments used.
+  enum Segment { kRoot, kPelvis, kVt6, kScL, kSL, kScR, kSR, kVc7, kSb, kSegments };
+  const int offset[kSegments] = {o.rt, o.p, o.vt6, o.sc(0), o.s(0), o.sc(1), o.s(1), o.vc7, o.sb};
+  double angle[3 * kSegments], sn[3 * kSegments], cs[3 * kSegments];
+  for (int k = 0; k < kSegments; ++k)
+    for (int i = 0; i < 3; ++i) angle[3 * k + i] = mmm[offset[k] + i];
+  sinCosBatch(angle, sn, cs, 3 * kSegments);
+  auto R = [&](Segment k) { return composeXZY(sn + 3 * k, cs + 3 * k); };
+
+  // Platform heading: the twist of R_root about world z, ψ = atan2(R10 − R01, R00 + R11).
+  const Matrix3d R_world_root = R(kRoot);
   const double ys = R_world_root(1, 0) - R_world_root(0, 1), yc = R_world_root(0, 0) + R_world_root(1, 1);
   const double yh = std::sqrt(ys * ys + yc * yc);
-  double yaw, cos_yaw, sin_yaw;
-  if (yh < kHeadingUndefined) {
-    flags.heading_undefined = true;
-    yaw = previous ? previous[c.platformYaw()] : 0.0;
-    ::sincos(yaw, &sin_yaw, &cos_yaw);
-  } else {
-    yaw = std::atan2(ys, yc);
+  double cos_yaw, sin_yaw;
+  const bool heading_defined = yh >= kHeadingUndefined;
+  if (heading_defined) {
     cos_yaw = yc / yh;
     sin_yaw = ys / yh;
+  } else {
+    flags.heading_undefined = true;
+    ::sincos(previous ? previous[c.platformYaw()] : 0.0, &sin_yaw, &cos_yaw);
   }
-  // Unwrapped against the previous frame, or (first frame) against the MMM root's own heading angle.
+
+  // The three-axis targets. Hip: the torso relative to the platform (root tilt, pelvis and vt6
+  // merged). Shoulders: sternoclavicular ∘ shoulder (the seed's merge). Neck: Head_Tilt copies
+  // the skullbase flexion α, so Neck 1–3 take R_VC7·R_SB·Rx(α)ᵀ.
+  enum Group { kHip, kShoulderL, kShoulderR, kNeck, kGroups };
+  const ArmarGroup* group[kGroups] = {&c.hip(), &c.shoulder(0), &c.shoulder(1), &c.neck()};
+  const int bit[kGroups] = {kGroupHip, kGroupShoulderL, kGroupShoulderR, kGroupNeck};
+  Matrix3d Rx_back;  // Rx(−α_SB)
+  Rx_back << 1, 0, 0, 0, cs[3 * kSb], sn[3 * kSb], 0, -sn[3 * kSb], cs[3 * kSb];
+  const Matrix3d target[kGroups] = {detail::rotZ(cos_yaw, sin_yaw).transpose() * R_world_root * R(kPelvis) * R(kVt6),
+                                    R(kScL) * R(kSL), R(kScR) * R(kSR), R(kVc7) * R(kSb) * Rx_back};
+
+  // Every arc tangent of the frame in one batch: six per group, then the heading.
+  ThreeAxisSinCos sc[kGroups];
+  double ay[6 * kGroups + 1], ax[6 * kGroups + 1], q[6 * kGroups + 1];
+  for (int g = 0; g < kGroups; ++g) {
+    sc[g] = group[g]->chain.solveSinCos(target[g]);
+    for (int b = 0; b < 2; ++b)
+      for (int k = 0; k < 3; ++k) ay[6 * g + 3 * b + k] = sc[g].s[b][k], ax[6 * g + 3 * b + k] = sc[g].c[b][k];
+  }
+  ay[6 * kGroups] = ys;
+  ax[6 * kGroups] = yc;
+  atan2Batch(ay, ax, q, 6 * kGroups + 1);
+
+  // Platform: yaw unwrapped against the previous frame, or (first frame) against the MMM root's
+  // own heading angle; the hip centre stands over the MMM root.
+  const double yaw = heading_defined ? q[6 * kGroups] : (previous ? previous[c.platformYaw()] : 0.0);
   armar[c.platformYaw()] = bestRepresentative(yaw, c.platformYawRange(), previous ? previous[c.platformYaw()] : mmm[o.rt + 1]);
-  // Platform position: the hip centre stands over the MMM root.
   const Eigen::Vector2d& h = c.hipOffsetXY_mm();
   armar[c.platformX()] = mmm[o.t + 0] - (cos_yaw * h.x() - sin_yaw * h.y());
   armar[c.platformY()] = mmm[o.t + 1] - (sin_yaw * h.x() + cos_yaw * h.y());
 
-  // Hip: the torso's rotation relative to the platform (root tilt, pelvis and vt6 merged).
-  const Matrix3d R_platform_torso =
-      detail::rotZ(cos_yaw, sin_yaw).transpose() * R_world_root * composeXZY(mmm + o.p) * composeXZY(mmm + o.vt6);
-  solveGroup(c.hip(), R_platform_torso, armar, previous, flags, kGroupHip);
-
-  // Shoulders: sternoclavicular ∘ shoulder (the seed's merge).
-  for (int side = 0; side < 2; ++side)
-    solveGroup(c.shoulder(side), composeXZY(mmm + o.sc(side)) * composeXZY(mmm + o.s(side)), armar, previous, flags,
-               side == 0 ? kGroupShoulderL : kGroupShoulderR);
-
-  // Neck: Head_Tilt copies the skullbase flexion; Neck 1–3 take R_VC7·R_SB·Rx(α_SB)ᵀ.
-  {
-    const double a_sb = mmm[o.sb];
-    double s, cs;
-    ::sincos(a_sb, &s, &cs);
-    Matrix3d Rx_back;
-    Rx_back << 1, 0, 0, 0, cs, s, 0, -s, cs;  // Rx(−α)
-    solveGroup(c.neck(), composeXZY(mmm + o.vc7) * composeXZY(mmm + o.sb) * Rx_back, armar, previous, flags, kGroupNeck);
-    mapAngle(c.headTilt(), c.ranges(), mmm, armar, previous);
-  }
+  for (int g = 0; g < kGroups; ++g) chooseGroupSolution(*group[g], sc[g], q + 6 * g, target[g], armar, previous, flags, bit[g]);
+  mapAngle(c.headTilt(), c.ranges(), mmm, armar, previous);
 
   // Elbows and wrists: exact affine maps.
   for (int side = 0; side < 2; ++side) {

@@ -1,19 +1,15 @@
 #pragma once
-// Inline rotation kernels for the per-frame hot paths (f2 at ≥ 10⁶ frames/s): closed-form
-// X'Z'Y' composition with one sincos per angle, and Rodrigues from a known (cos, sin).
-// They compute exactly what core's composeEuler / an angle-axis rotation compute (tested
-// against them); core stays the reference implementation.
+// Inline rotation kernels for the per-frame hot path of f2 (≥ 10⁶ frames/s): rotations built
+// from sines and cosines that were computed in one batch (vector_math.hpp). They compute what
+// core's composeEuler computes; core stays the reference implementation.
 #include <Eigen/Core>
 #include <cmath>
 
 namespace mmmsim::converters::detail {
 
-/// R_X'Z'Y'(a, b, c) = Rx(a)·Rz(b)·Ry(c), written out.
-inline Eigen::Matrix3d composeXZY(double a, double b, double c) {
-  double sa, ca, sb, cb, sc, cc;
-  ::sincos(a, &sa, &ca);
-  ::sincos(b, &sb, &cb);
-  ::sincos(c, &sc, &cc);
+/// R_X'Z'Y' = Rx(a)·Rz(b)·Ry(c) from the sines s = (sin a, sin b, sin c) and cosines c, written out.
+inline Eigen::Matrix3d composeXZY(const double* s, const double* c) {
+  const double sa = s[0], sb = s[1], sc = s[2], ca = c[0], cb = c[1], cc = c[2];
   Eigen::Matrix3d R;
   R(0, 0) = cb * cc;
   R(0, 1) = -sb;
@@ -24,17 +20,6 @@ inline Eigen::Matrix3d composeXZY(double a, double b, double c) {
   R(2, 0) = sa * sb * cc - ca * sc;
   R(2, 1) = sa * cb;
   R(2, 2) = sa * sb * sc + ca * cc;
-  return R;
-}
-inline Eigen::Matrix3d composeXZY(const double* q) { return composeXZY(q[0], q[1], q[2]); }
-
-/// Rotation about the unit axis k with the given cosine and sine of the angle.
-inline Eigen::Matrix3d rodrigues(const Eigen::Vector3d& k, double c, double s) {
-  const double t = 1.0 - c;
-  Eigen::Matrix3d R;
-  R << c + t * k.x() * k.x(), t * k.x() * k.y() - s * k.z(), t * k.x() * k.z() + s * k.y(),
-      t * k.x() * k.y() + s * k.z(), c + t * k.y() * k.y(), t * k.y() * k.z() - s * k.x(),
-      t * k.x() * k.z() - s * k.y(), t * k.y() * k.z() + s * k.x(), c + t * k.z() * k.z();
   return R;
 }
 

@@ -21,14 +21,15 @@ Eigen::Vector3d unitAxis(const Eigen::Vector3d& a, const char* which) {
 // Angle that rotates `from` onto `to` about the unit axis (Paden–Kahan subproblem 1), from their
 // components perpendicular to the axis. Taking the perpendicular parts first (rather than
 // from·to − (a·from)(a·to)) keeps the angle accurate when both lie close to the axis.
-// Also returns its cosine and sine (so no sincos is needed to rebuild the rotation).
+// The angle is kept as its (cos, sin): the rotation is rebuilt from them, and the arc tangent
+// is taken later (solve, or batched over several chains by the caller).
 struct Angle {
-  double q, c, s;
+  double c, s;
 };
-Angle fromSinCos(double s, double c) {
+Angle unitSinCos(double s, double c) {
   const double h = std::sqrt(s * s + c * c);  // no overflow risk for unit-scale vectors; hypot is 3× slower
-  if (!(h > 0)) return {0.0, 1.0, 0.0};
-  return {std::atan2(s, c), c / h, s / h};
+  if (!(h > 0)) return {1.0, 0.0};
+  return {c / h, s / h};
 }
 
 Eigen::Vector3d perpendicularPart(const Eigen::Vector3d& axis, const Eigen::Vector3d& v) { return v - axis.dot(v) * axis; }
@@ -81,9 +82,9 @@ ThreeAxisChain::ThreeAxisChain(const Eigen::Matrix3d& before, const Eigen::Vecto
   w_ = v_[1] - d12_ * v_[0];
   const Eigen::Vector3d p_perp2 = perpendicularPart(v_[1], v_[2]);
   k_ = {v_[1].dot(p_perp2.cross(u)), v_[1].dot(p_perp2.cross(n_)), p_perp2.dot(u), p_perp2.dot(n_)};
-  two_phi_u_ = 2.0 * std::atan2(k_[0], k_[2]);
-  mirror_c2_ = std::cos(two_phi_u_);
-  mirror_s2_ = std::sin(two_phi_u_);
+  const double two_phi_u = 2.0 * std::atan2(k_[0], k_[2]);
+  mirror_c2_ = std::cos(two_phi_u);
+  mirror_s2_ = std::sin(two_phi_u);
   // Any unit vector ⊥ v3; take the cross product with the world axis least aligned with v3.
   Eigen::Index least = 0;
   v_[2].cwiseAbs().minCoeff(&least);
@@ -106,6 +107,24 @@ Eigen::Matrix3d ThreeAxisChain::compose(const Eigen::Vector3d& q) const {
 }
 
 ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const {
+  const ThreeAxisSinCos sc = solveSinCos(R_target);
+  double q[6];
+  for (int b = 0; b < 2; ++b)
+    for (int k = 0; k < 3; ++k) q[3 * b + k] = std::atan2(sc.s[b][k], sc.c[b][k]);
+  return fromAngles(sc, q, R_target);
+}
+
+ThreeAxisSolutions ThreeAxisChain::fromAngles(const ThreeAxisSinCos& sc, const double* q, const Eigen::Matrix3d& R_target) const {
+  ThreeAxisSolutions out;
+  out.singular = sc.singular;
+  out.exact = sc.exact;
+  for (int b = 0; b < 2; ++b)
+    for (int k = 0; k < 3; ++k) out.q[b][k] = q[3 * b + k] == -M_PI ? M_PI : q[3 * b + k];  // atan2 is in [−π, π]
+  if (!out.exact) out.residual_rad = rotationDistance(compose(out.q[0]), R_target);
+  return out;
+}
+
+ThreeAxisSinCos ThreeAxisChain::solveSinCos(const Eigen::Matrix3d& R_target) const {
   const Eigen::Vector3d& v1 = v_[0];
   const Eigen::Vector3d& v2 = v_[1];
   const Eigen::Vector3d& v3 = v_[2];
@@ -122,7 +141,7 @@ ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const 
   const double perp1 = v1.cross(q).squaredNorm();
   const double perp2 = v2.cross(p).squaredNorm();
   double g2 = (b * b <= a * a) ? perp1 - b * b * s12_ : perp2 - a * a * s12_;
-  ThreeAxisSolutions out;
+  ThreeAxisSinCos out;
   if (g2 < 0) {
     // Rounding below 1e-12 means tangent cones (a single solution); beyond it the target is out of reach.
     if (g2 < -1e-12) out.exact = false;
@@ -134,17 +153,10 @@ ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const 
   // q2 (about v2, from v3 to c): c's part ⊥ v2 is a·u ± g·n with u = v1 − d·v2; in the plane ⊥ v2,
   // written in the basis (p⊥, v2 × p⊥), it is a·U ± g·N (constants k_), so the two branches are
   // mirror images about U: q2⁻ = 2·φ_U − q2⁺.
-  const double s2p = a * k_[0] + g * k_[1], c2p = a * k_[2] + g * k_[3];
   Angle q2[2];
-  q2[0] = fromSinCos(s2p, c2p);
-  {
-    // Mirror (c, s) about the direction (cos φ_U, sin φ_U): angle 2φ_U − q.
-    const double c = mirror_c2_ * q2[0].c + mirror_s2_ * q2[0].s, sn = mirror_s2_ * q2[0].c - mirror_c2_ * q2[0].s;
-    double q = two_phi_u_ - q2[0].q;
-    if (q > M_PI) q -= 2 * M_PI;
-    if (q <= -M_PI) q += 2 * M_PI;
-    q2[1] = {q, c, sn};
-  }
+  q2[0] = unitSinCos(a * k_[0] + g * k_[1], a * k_[2] + g * k_[3]);
+  // Mirror (c, s) about the direction (cos φ_U, sin φ_U): angle 2φ_U − q.
+  q2[1] = {mirror_c2_ * q2[0].c + mirror_s2_ * q2[0].s, mirror_s2_ * q2[0].c - mirror_c2_ * q2[0].s};
   // q1 (about v1, from c to q): c's part ⊥ v1 is b·w ± g·n with w = v2 − d·v1.
   const Eigen::Vector3d q_perp1 = perpendicularPart(v1, q);
   const double e1 = v1.dot(w_.cross(q_perp1)), e2 = v1.dot(n_.cross(q_perp1));
@@ -154,15 +166,12 @@ ThreeAxisSolutions ThreeAxisChain::solve(const Eigen::Matrix3d& R_target) const 
   const Eigen::Vector3d Mx3 = M * x3_;
   for (int branch = 0; branch < 2; ++branch) {
     const double gb = branch == 0 ? g : -g;
-    const Angle q1 = out.singular ? Angle{0.0, 1.0, 0.0} : fromSinCos(b * e1 + gb * e2, b * e3 + gb * e4);
+    const Angle q1 = out.singular ? Angle{1.0, 0.0} : unitSinCos(b * e1 + gb * e2, b * e3 + gb * e4);
     const Eigen::Vector3d y = rotateVector(v2, q2[branch].c, -q2[branch].s, rotateVector(v1, q1.c, -q1.s, Mx3));
-    double q3 = std::atan2(v3.dot(x3_.cross(y)), x3_.dot(y));
-    if (q3 == -M_PI) q3 = M_PI;
-    out.q[branch] = Eigen::Vector3d(q1.q, q2[branch].q, q3);  // atan2 is already in [−π, π]
-    for (int k = 0; k < 2; ++k)
-      if (out.q[branch][k] == -M_PI) out.q[branch][k] = M_PI;
+    out.s[branch][0] = q1.s, out.c[branch][0] = q1.c;
+    out.s[branch][1] = q2[branch].s, out.c[branch][1] = q2[branch].c;
+    out.s[branch][2] = v3.dot(x3_.cross(y)), out.c[branch][2] = x3_.dot(y);
   }
-  if (!out.exact) out.residual_rad = rotationDistance(compose(out.q[0]), R_target);
   return out;
 }
 

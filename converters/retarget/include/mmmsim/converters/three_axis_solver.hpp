@@ -27,6 +27,14 @@ struct ThreeAxisSolutions {
   double residual_rad = 0;
 };
 
+/// Both solutions before their arc tangents: q[b][k] = atan2(s[b][k], c[b][k]). Hot paths collect
+/// these from several chains and take all the arc tangents in one batch (vector_math.hpp).
+struct ThreeAxisSinCos {
+  double s[2][3], c[2][3];
+  bool singular = false;
+  bool exact = true;
+};
+
 class ThreeAxisChain {
  public:
   /// Throws std::invalid_argument when an axis is not a unit vector (|‖a‖ − 1| > 1e-9; axes are
@@ -55,6 +63,11 @@ class ThreeAxisChain {
   /// to the singularity.
   ThreeAxisSolutions solve(const Eigen::Matrix3d& R_target) const;
 
+  /// solve() in two steps: the (sin, cos) of every angle, then the angles from their arc
+  /// tangents (`q[3·branch + k]` = atan2 of pair k of that branch) wrapped to (−π, π].
+  ThreeAxisSinCos solveSinCos(const Eigen::Matrix3d& R_target) const;
+  ThreeAxisSolutions fromAngles(const ThreeAxisSinCos& sc, const double* q, const Eigen::Matrix3d& R_target) const;
+
   /// The reduced axes v1, v2, v3 (all in the frame after A) and the fixed rotations.
   const Eigen::Vector3d& reducedAxis(int i) const { return v_[i]; }
 
@@ -68,7 +81,7 @@ class ThreeAxisChain {
   double d12_ = 0, s12_ = 1;  // v1·v2 and 1 − (v1·v2)²
   Eigen::Vector3d w_;         // v2 − (v1·v2)·v1
   std::array<double, 4> k_{};  // q2 subproblem in the plane ⊥ v2 (see solve)
-  double two_phi_u_ = 0, mirror_c2_ = 1, mirror_s2_ = 0;
+  double mirror_c2_ = 1, mirror_s2_ = 0;  // cos and sin of 2φ_U (the q2 branches' mirror)
   Eigen::Vector3d x3_;  // a unit vector ⊥ v3: q3 is the angle that turns it onto its target
 };
 
