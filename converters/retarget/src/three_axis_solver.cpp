@@ -35,7 +35,7 @@ Angle unitSinCos(double s, double c) {
 Eigen::Vector3d perpendicularPart(const Eigen::Vector3d& axis, const Eigen::Vector3d& v) { return v - axis.dot(v) * axis; }
 
 // Rodrigues on a vector: the rotation about the unit axis k with cosine c and sine s, applied to v.
-Eigen::Vector3d rotateVector(const Eigen::Vector3d& k, double c, double s, const Eigen::Vector3d& v) {
+inline __attribute__((always_inline)) Eigen::Vector3d rotateVector(const Eigen::Vector3d& k, double c, double s, const Eigen::Vector3d& v) {
   return c * v + s * k.cross(v) + ((1.0 - c) * k.dot(v)) * k;
 }
 
