@@ -1,9 +1,14 @@
 // Image cues on synthetic stereo views of the hmc model: skin blobs are found, matched and
 // triangulated near the model's skin centroids and labelled by side; the gradient cue prefers the
-// true pose; the neck merge; the depth-aware distance cue.
+// true pose; the neck merge; the depth-aware distance cue; the forearm ends of short sleeves; the
+// colour-cluster split of a skin-coloured shirt.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
 #include "mmmsim/tracker/cues.hpp"
+#include "mmmsim/tracker/hand_tip.hpp"
+#include "mmmsim/tracker/skin_colour_split.hpp"
 #include "mmmsim/tracker/measurement.hpp"
 #include "mmmsim/tracker/synthetic_view.hpp"
 
@@ -156,4 +161,76 @@ TEST(TrackerCues, LostHandIsReacquiredWithinReach) {
   // Out of reach: not taken.
   reach.reach_m = 0.2;
   EXPECT_FALSE(labelWithPrior(blobs, predicted, o, reach).valid[kRightHand]);
+}
+
+TEST(TrackerCues, ForearmEndsOfShortSleevesAreTriangulatedAtTheirModelPoints) {
+  Scene s(true);
+  SkinScratch scratch_left, scratch_right;
+  const std::vector<Blob> bl = findSkinBlobs(s.left, SkinOptions{}, scratch_left);
+  const std::vector<Blob> br = findSkinBlobs(s.right, SkinOptions{}, scratch_right);
+  const std::vector<StereoBlob> sb = matchStereoBlobs(s.rig, bl, br, StereoMatchOptions{});
+  const Measurement m = labelWithoutPrior(sb, s.rig, LabelOptions{});
+  ASSERT_EQ(m.count(), 3);
+  // The raised right arm is seen side-on: both ends are measured, near the model's tip and elbow-end points.
+  const ForearmEnds right = measureForearmEnds(s.rig, sb[static_cast<size_t>(m.blob[kRightHand])], scratch_left.labels,
+                                               scratch_right.labels, s.pose.p_world_elbow_m[1], HandTipOptions{});
+  ASSERT_TRUE(right.distal);
+  ASSERT_TRUE(right.proximal);
+  EXPECT_LT((right.p_world_distal_m - s.pose.p_world_hand_tip_cue_m[1]).norm(), 0.04);
+  EXPECT_LT((right.p_world_proximal_m - s.pose.p_world_elbow_cue_m[1]).norm(), 0.04);
+  // The two model points are a forearm apart, so the test above tells the ends apart.
+  EXPECT_GT((s.pose.p_world_hand_tip_cue_m[1] - s.pose.p_world_elbow_cue_m[1]).norm(), 0.15);
+  // With the elbow predicted at the hand, the ends swap.
+  const ForearmEnds swapped = measureForearmEnds(s.rig, sb[static_cast<size_t>(m.blob[kRightHand])], scratch_left.labels,
+                                                 scratch_right.labels, s.pose.p_world_hand_m[1], HandTipOptions{});
+  ASSERT_TRUE(swapped.proximal);
+  EXPECT_GT((swapped.p_world_proximal_m - s.pose.p_world_elbow_cue_m[1]).norm(), 0.15);
+  EXPECT_LT((swapped.p_world_proximal_m - s.pose.p_world_hand_tip_cue_m[1]).norm(), 0.08);
+}
+
+TEST(TrackerCues, ForearmEndAtTheImageBorderIsNotUsed) {
+  cv::Mat labels(100, 200, CV_32S, cv::Scalar(0));
+  cv::rectangle(labels, cv::Point(100, 45), cv::Point(199, 54), cv::Scalar(1), cv::FILLED);  // a bar up to the right border
+  cv::Mat mask;
+  labels.convertTo(mask, CV_8U, 255);
+  Blob b;
+  b.label = 1;
+  b.box = cv::Rect(100, 45, 100, 10);
+  b.area_px = 1000;
+  b.centroid_px = {149.5, 49.5};
+  b.length_px = 100;
+  b.width_px = 10;
+  b.axis_px = {1, 0};
+  const ForearmEndsPx ends = forearmEndsPx(b, labels, {90, 50}, HandTipOptions{});
+  EXPECT_TRUE(ends.proximal);
+  EXPECT_NEAR(ends.p_proximal_px.x(), 104.5, 0.6);  // the first bar width from the elbow side
+  EXPECT_FALSE(ends.distal);                         // the far end touches the border
+  const ForearmEndsPx inside = forearmEndsPx(b, labels, {300, 50}, HandTipOptions{});  // elbow on the border side
+  EXPECT_FALSE(inside.proximal);
+  EXPECT_FALSE(inside.distal);
+}
+
+TEST(TrackerCues, SkinColouredShirtIsSplitOffByColourClusters) {
+  // A skin-coloured disc (the head) on a more saturated "shirt" of the same hue: the generic rule
+  // takes both as one region; the cluster rule of the disc's colour takes the disc alone.
+  cv::Mat hsv(200, 200, CV_8UC3, cv::Scalar(100, 20, 150));  // greyish background
+  cv::rectangle(hsv, cv::Point(50, 80), cv::Point(150, 199), cv::Scalar(13, 152, 115), cv::FILLED);
+  cv::circle(hsv, cv::Point(100, 50), 30, cv::Scalar(12, 110, 190), cv::FILLED);
+  cv::Mat bgr;
+  cv::cvtColor(hsv, bgr, cv::COLOR_HSV2BGR);
+  SkinScratch scratch;
+  const SkinOptions generic;
+  const std::vector<Blob> all = findSkinBlobs(bgr, generic, scratch);
+  ASSERT_EQ(all.size(), 1u);
+  const std::vector<ColourCluster> clusters = skinColourClusters(scratch.hsv, scratch.mask, 2);
+  ASSERT_EQ(clusters.size(), 2u);
+  const int disc = clusters[0].mean_sat < clusters[1].mean_sat ? 0 : 1;
+  EXPECT_NEAR(clusters[static_cast<size_t>(disc)].mean_sat, 110, 4);
+  EXPECT_NEAR(clusters[static_cast<size_t>(1 - disc)].mean_sat, 152, 4);
+  const SkinOptions narrowed = clusterSkinOptions(generic, clusters, disc);
+  EXPECT_LT(narrowed.sat_high, 152);
+  const std::vector<Blob> head = findSkinBlobs(bgr, narrowed, scratch);
+  ASSERT_EQ(head.size(), 1u);
+  EXPECT_NEAR(head[0].area_px, 3.14159 * 30 * 30, 150);
+  EXPECT_NEAR(head[0].centroid_px.y(), 50, 1.5);
 }

@@ -5,6 +5,7 @@ add_library(mmmsim_tracker
   src/gradient_map.cpp
   src/skin_blobs.cpp
   src/skin_colour_split.cpp
+  src/hand_tip.cpp
   src/measurement.cpp
   src/synthetic_view.cpp
   src/arm_ik.cpp

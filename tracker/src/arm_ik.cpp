@@ -43,9 +43,9 @@ double swivelAngle(const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& 
 }
 
 ArmIkResult solveArmIk(const HmcGeometry& g, int side, const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& p_shoulder,
-                       const Eigen::Vector3d& target, double swivel, const HmcState& current) {
+                       const Eigen::Vector3d& target, double swivel, const HmcState& current, double point_from_elbow_m) {
   ArmIkResult out;
-  const double L1 = g.upper_arm_m, L2 = g.handCueFromElbow();
+  const double L1 = g.upper_arm_m, L2 = point_from_elbow_m > 0 ? point_from_elbow_m : g.handCueFromElbow();
   Eigen::Vector3d d = target - p_shoulder;
   double D = d.norm();
   Eigen::Vector3d axis = D > 1e-9 ? Eigen::Vector3d(d / D) : Eigen::Vector3d(-R_world_torso.col(2));

@@ -58,7 +58,7 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
     static constexpr int kEntityPart[kEntityCount] = {kPartTorso, kPartLeftArm, kPartRightArm};
     const Measurement& m = frame.measurement;
     for (int i = 0; i < kEntityCount; ++i) {
-      if (!m.valid[i]) continue;
+      if (!m.valid[i] || m.cut[i]) continue;
       // |f − c|² with the component along the viewing ray weighted by the larger depth variance.
       const Eigen::Vector3d delta = points[i] - m.p_world_m[i];
       const double along = delta.dot(m.ray_world[i]);
@@ -66,6 +66,20 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
       const double d = across_sq / var + along * along / (var + m.depth_sigma_m[i] * m.depth_sigma_m[i]);
       e.distance += d;
       e.part[kEntityPart[i]] += d;
+    }
+    auto term = [&](const Eigen::Vector3d& model, const Eigen::Vector3d& measured, const Eigen::Vector3d& ray, double sd) {
+      const Eigen::Vector3d delta = model - measured;
+      const double along = delta.dot(ray);
+      const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
+      return o.tip_weight * (across_sq / var + along * along / (var + sd * sd));
+    };
+    for (int side = 0; side < 2 && o.tip_weight > 0; ++side) {
+      double d = 0;
+      if (m.tip_valid[side]) d += term(pose.p_world_hand_tip_cue_m[side], m.p_world_tip_m[side], m.tip_ray_world[side], m.tip_depth_sigma_m[side]);
+      if (m.elbow_valid[side])
+        d += term(pose.p_world_elbow_cue_m[side], m.p_world_elbow_end_m[side], m.elbow_ray_world[side], m.elbow_depth_sigma_m[side]);
+      e.distance += d;
+      e.part[kEntityPart[kLeftHand + side]] += d;
     }
   }
   if (o.upright_sigma_rad > 0) {

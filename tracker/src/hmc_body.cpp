@@ -52,6 +52,22 @@ void HmcGeometry::updateSkinCentroids(bool short_sleeves_) {
                                        : Eigen::Vector3d(0, 0, -(forearm_m + wrist_to_hand_m));
   // On the forearm axis (the hand's 0.004 H palm offset is dropped), as the arm IK assumes.
   p_forearm_hand_cue_m.x() = p_forearm_hand_cue_m.y() = 0;
+  // The skin region's extent along the forearm axis; the tip cue is the middle of its distal cap
+  // (the widths of forearm and hand differ little, so the cap's area centroid is its middle).
+  double lo = 0, hi = 0, r_forearm = 0;
+  bool any = false;
+  for (const Primitive& p : primitives) {
+    if (p.skin == Skin::Forearm && p.segment == Segment::LeftForearm) r_forearm = std::max({r_forearm, p.r0_m, p.r1_m});
+    const bool hand = p.skin == Skin::Hand || (short_sleeves && p.skin == Skin::Forearm);
+    if (!hand || p.segment != Segment::LeftForearm) continue;
+    const double r = std::max(p.r0_m, p.r1_m);
+    const double a = std::min(p.p0_seg_m.z(), p.p1_seg_m.z()) - r, b = std::max(p.p0_seg_m.z(), p.p1_seg_m.z()) + r;
+    lo = any ? std::min(lo, a) : a;
+    hi = any ? std::max(hi, b) : b;
+    any = true;
+  }
+  p_forearm_elbow_cue_m = Eigen::Vector3d(0, 0, -r_forearm);
+  p_forearm_hand_tip_cue_m = any ? Eigen::Vector3d(0, 0, lo + 0.5 * kTipCapFraction * (hi - lo)) : p_forearm_hand_cue_m;
 }
 
 void setHumanAppearance(HmcGeometry& g) {
@@ -144,6 +160,8 @@ void forwardKinematics(const HmcGeometry& g, const HmcState& q, HmcPose& pose, c
     pose.p_world_wrist_m[side] = p_wrist;
     pose.p_world_hand_m[side] = p_wrist - g.wrist_to_hand_m * R_world_fa.col(2);
     pose.p_world_hand_cue_m[side] = p_elbow + R_world_fa * g.p_forearm_hand_cue_m;
+    pose.p_world_hand_tip_cue_m[side] = p_elbow + g.p_forearm_hand_tip_cue_m.z() * R_world_fa.col(2);
+    pose.p_world_elbow_cue_m[side] = p_elbow + g.p_forearm_elbow_cue_m.z() * R_world_fa.col(2);
     pose.R_world_segment[static_cast<int>(upperArm(side))] = R_world_ua;
     pose.p_world_segment_m[static_cast<int>(upperArm(side))] = p_shoulder;
     pose.R_world_segment[static_cast<int>(forearm(side))] = R_world_fa;

@@ -15,6 +15,15 @@ void setDepthUncertainty(Measurement& m, const StereoRig& rig, double disparity_
     const double z = (cam.R_cam_world * m.p_world_m[e] + cam.t_cam_world_m).z();
     m.depth_sigma_m[e] = z * z / (cam.fx * rig.baseline_m) * disparity_sigma_px;
   }
+  auto set = [&](const Eigen::Vector3d& p, Eigen::Vector3d& ray, double& sigma) {
+    ray = (p - cam.p_world_centre_m).normalized();
+    const double z = (cam.R_cam_world * p + cam.t_cam_world_m).z();
+    sigma = z * z / (cam.fx * rig.baseline_m) * disparity_sigma_px;
+  };
+  for (int side = 0; side < 2; ++side) {
+    if (m.tip_valid[side]) set(m.p_world_tip_m[side], m.tip_ray_world[side], m.tip_depth_sigma_m[side]);
+    if (m.elbow_valid[side]) set(m.p_world_elbow_end_m[side], m.elbow_ray_world[side], m.elbow_depth_sigma_m[side]);
+  }
 }
 
 void mergeNecks(std::vector<StereoBlob>& blobs, const StereoRig& rig, double min_head_size_m) {

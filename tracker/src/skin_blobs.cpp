@@ -81,6 +81,12 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
       const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
       const double lambda_max = 0.5 * (cxx + cyy) + std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
       b.length_px = std::sqrt(12.0 * std::max(0.0, lambda_max));
+      b.width_px = std::sqrt(12.0 * std::max(0.0, cxx + cyy - lambda_max));
+      // Eigenvector of λ_max: (cxy, λ − cxx), or (λ − cyy, cxy); the better conditioned one.
+      Eigen::Vector2d axis(cxy, lambda_max - cxx);
+      const Eigen::Vector2d other(lambda_max - cyy, cxy);
+      if (other.squaredNorm() > axis.squaredNorm()) axis = other;
+      b.axis_px = axis.norm() > 1e-12 ? Eigen::Vector2d(axis.normalized()) : Eigen::Vector2d::UnitX();
     }
   }
   return blobs;

@@ -54,6 +54,10 @@ Eigen::Vector3d nearestEuler(const Eigen::Matrix3d& R, const Eigen::Vector3d& ne
   return best;
 }
 
+bool touchesBorder(const cv::Rect& box, const PinholeCamera& cam, int margin_px) {
+  return box.x < margin_px || box.y < margin_px || box.x + box.width > cam.width - margin_px || box.y + box.height > cam.height - margin_px;
+}
+
 }  // namespace
 
 HmcState defaultNoise() {
@@ -140,6 +144,21 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     refineDisparities(rig_, gray_[0], gray_[1], skin_scratch_[0].labels, head, options_.disparity);
     if (head[0].refined) m.p_world_m[kHead] = head[0].p_world_m;
   }
+  if (options_.hand_tips && initialised_ && geometry_.short_sleeves) {
+    for (int side = 0; side < 2; ++side) {
+      const int e = side == 0 ? kLeftHand : kRightHand;
+      if (!m.valid[e] || m.blob[e] < 0) continue;
+      const ForearmEnds ends = measureForearmEnds(rig_, stereo_[static_cast<size_t>(m.blob[e])], skin_scratch_[0].labels,
+                                                  skin_scratch_[1].labels, predicted_pose_.p_world_elbow_m[side], options_.hand_tip);
+      m.tip_valid[side] = ends.distal;
+      m.p_world_tip_m[side] = ends.p_world_distal_m;
+      m.elbow_valid[side] = ends.proximal;
+      m.p_world_elbow_end_m[side] = ends.p_world_proximal_m;
+      const StereoBlob& sb = stereo_[static_cast<size_t>(m.blob[e])];
+      m.cut[e] = ends.proximal && (touchesBorder(sb.left.box, rig_.camera[0], options_.hand_tip.border_px) ||
+                                   touchesBorder(sb.right.box, rig_.camera[1], options_.hand_tip.border_px));
+    }
+  }
   setDepthUncertainty(obs_.measurement, rig_, options_.disparity_sigma_px);
 }
 
@@ -147,7 +166,7 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
   if (initialised_) {
     HmcState predicted = mean_;
     if (have_previous_mean_) predicted += options_.velocity_gain * (mean_ - previous_mean_);
-    HmcPose pose;
+    HmcPose& pose = predicted_pose_;
     forwardKinematics(geometry_, predicted, pose, R_world_ref_);
     ArmReach reach;
     reach.p_world_shoulder_m = pose.p_world_shoulder_m;
@@ -336,13 +355,20 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
   const Eigen::Matrix3d& R_world_torso = pose.R(Segment::Torso);
   for (int side = 0; side < 2; ++side) {
     const int e = side == 0 ? kLeftHand : kRightHand;
-    if (!m.valid[e] || (pose.p_world_hand_cue_m[side] + shift - m.p_world_m[e]).norm() <= options_.ik_gate_m) continue;
+    if (!m.valid[e] || m.cut[e]) continue;
+    // With a measured hand tip (short sleeves) the tip is the IK target: the centroid alone leaves
+    // the forearm free to point towards or away from the camera.
+    const bool tip = m.tip_valid[side];
+    const bool off = (pose.p_world_hand_cue_m[side] + shift - m.p_world_m[e]).norm() > options_.ik_gate_m ||
+                     (tip && (pose.p_world_hand_tip_cue_m[side] + shift - m.p_world_tip_m[side]).norm() > options_.ik_gate_m);
+    if (!off) continue;
+    const Eigen::Vector3d& point = tip ? pose.p_world_hand_tip_cue_m[side] : pose.p_world_hand_cue_m[side];
     const Eigen::Vector3d shoulder = pose.p_world_shoulder_m[side] + shift;
-    const double swivel_now = swivelAngle(R_world_torso, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_cue_m[side]);
+    const double swivel_now = swivelAngle(R_world_torso, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], point);
     const double swivel = swivel_now + factor * options_.ik_swivel_sigma_rad * rng.normal();
-    const Eigen::Vector3d target =
-        m.p_world_m[side == 0 ? kLeftHand : kRightHand] + s * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
-    const ArmIkResult ik = solveArmIk(geometry_, side, R_world_torso, shoulder, target, swivel, q);
+    const Eigen::Vector3d target = (tip ? m.p_world_tip_m[side] : m.p_world_m[e]) + s * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+    const ArmIkResult ik =
+        solveArmIk(geometry_, side, R_world_torso, shoulder, target, swivel, q, tip ? -geometry_.p_forearm_hand_tip_cue_m.z() : 0.0);
     q.segment<3>(shoulderIndex(side)) = ik.shoulder_xzy;
     q[elbowIndex(side)] = ik.elbow;
   }
@@ -447,7 +473,14 @@ void Tracker::searchFirstFrame() {
 
 void Tracker::predict() {
   resample(options_.particles, kStreamResample);
-  const HmcState velocity = have_previous_mean_ ? HmcState(options_.velocity_gain * (mean_ - previous_mean_)) : HmcState::Zero();
+  HmcState velocity = have_previous_mean_ ? HmcState(options_.velocity_gain * (mean_ - previous_mean_)) : HmcState::Zero();
+  // An arm whose hand is predicted in view of both cameras but was not measured: the blob was lost
+  // (cut by the border, merged), not the hand; out of view, the motion may well go on.
+  for (int side = 0; side < 2 && have_previous_mean_; ++side)
+    if (!obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand] &&
+        rig_.camera[0].inImage(rig_.camera[0].project(predicted_pose_.p_world_hand_m[side])) &&
+        rig_.camera[1].inImage(rig_.camera[1].project(predicted_pose_.p_world_hand_m[side])))
+      velocity.segment<4>(shoulderIndex(side)) = options_.unmeasured_velocity_gain * (mean_ - previous_mean_).segment<4>(shoulderIndex(side));
   for (HmcState& q : particles_) q += velocity;
   diffuse(particles_, 1.0, kStreamPredict, true);
 }
@@ -502,6 +535,13 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
       std::fprintf(stderr, " c%d %.0f %.0f %.0f h%d %.0f %.0f %.0f", side, 1000 * out.pose.p_world_hand_cue_m[side].x(), 1000 * out.pose.p_world_hand_cue_m[side].y(),
                    1000 * out.pose.p_world_hand_cue_m[side].z(), side, 1000 * out.pose.p_world_hand_m[side].x(), 1000 * out.pose.p_world_hand_m[side].y(),
                    1000 * out.pose.p_world_hand_m[side].z());
+    for (int side = 0; side < 2; ++side)
+      std::fprintf(stderr, " t%d %d %.0f %.0f %.0f k%d %.0f %.0f %.0f", side, int(m.tip_valid[side]), 1000 * m.p_world_tip_m[side].x(), 1000 * m.p_world_tip_m[side].y(),
+                   1000 * m.p_world_tip_m[side].z(), side, 1000 * out.pose.p_world_hand_tip_cue_m[side].x(), 1000 * out.pose.p_world_hand_tip_cue_m[side].y(),
+                   1000 * out.pose.p_world_hand_tip_cue_m[side].z());
+    for (int side = 0; side < 2; ++side)
+      std::fprintf(stderr, " q%d %d %.0f %.0f %.0f", side, int(m.elbow_valid[side]), 1000 * m.p_world_elbow_end_m[side].x(), 1000 * m.p_world_elbow_end_m[side].y(),
+                   1000 * m.p_world_elbow_end_m[side].z());
     std::fprintf(stderr, " E %.2f %.2f %.2f blobs %d %d %d\n", out.energy.part[0], out.energy.part[1], out.energy.part[2], out.blobs_left, out.blobs_right, out.stereo_blobs);
   }
   ++frame_;

@@ -25,6 +25,9 @@ struct CueOptions {
   /// Share of w_g of the torso part; each arm gets half of the rest.
   double torso_gradient_share = 0.4;
   double distance_sigma_m = 0.04;   ///< σ_d (across the viewing ray; along it the stereo depth error adds)
+  /// Weight of the forearm-end terms (short sleeves, Measurement::tip_valid and elbow_valid): the
+  /// same distance with the tip and elbow-end cue points (HmcGeometry), added to the arm's part.
+  double tip_weight = 1.0;
   /// Prior on the torso tilt (rad): adds (tilt/σ)² with tilt the angle of the torso axis from the
   /// world vertical; 0 = off.
   double upright_sigma_rad = 0.35;

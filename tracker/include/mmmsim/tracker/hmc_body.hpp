@@ -81,6 +81,14 @@ struct HmcGeometry {
   /// the mirror, which does not change a point on the axis). Set by updateSkinCentroids().
   Eigen::Vector3d p_torso_head_cue_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d p_forearm_hand_cue_m = Eigen::Vector3d::Zero();
+  /// Short sleeves only: the centroid of the distal kTipCapFraction of the skin region's length
+  /// along the forearm axis (about the hand centre), the point the hand-tip measurement
+  /// (hand_tip.hpp) is compared with. Forearm frame, on the axis.
+  Eigen::Vector3d p_forearm_hand_tip_cue_m = Eigen::Vector3d::Zero();
+  static constexpr double kTipCapFraction = 0.4;
+  /// Short sleeves only: the middle of the proximal cap (one forearm diameter long) of the skin
+  /// region, one forearm radius below the elbow on the forearm axis (hand_tip.hpp). Forearm frame.
+  Eigen::Vector3d p_forearm_elbow_cue_m = Eigen::Vector3d::Zero();
   bool short_sleeves = false;
 
   /// Recomputes the distance-cue points for the given clothing.
@@ -106,6 +114,8 @@ struct HmcPose {
   /// The distance-cue points (skin-region centroids).
   Eigen::Vector3d p_world_head_cue_m;
   std::array<Eigen::Vector3d, 2> p_world_hand_cue_m;
+  std::array<Eigen::Vector3d, 2> p_world_hand_tip_cue_m;  ///< HmcGeometry::p_forearm_hand_tip_cue_m
+  std::array<Eigen::Vector3d, 2> p_world_elbow_cue_m;     ///< HmcGeometry::p_forearm_elbow_cue_m
 
   const Eigen::Matrix3d& R(Segment s) const { return R_world_segment[static_cast<int>(s)]; }
   const Eigen::Vector3d& p(Segment s) const { return p_world_segment_m[static_cast<int>(s)]; }

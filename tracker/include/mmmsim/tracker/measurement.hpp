@@ -24,6 +24,19 @@ struct Measurement {
   /// along it (m) that the stereo depth adds (setDepthUncertainty; zero = isotropic).
   std::array<Eigen::Vector3d, kEntityCount> ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
   std::array<double, kEntityCount> depth_sigma_m{};
+  /// Short sleeves: the forearm ends of each side ([0] left), the triangulated centroids of the
+  /// distal (tip) and proximal (elbow end) caps of the hand-and-forearm blob (hand_tip.hpp), with
+  /// their viewing rays and depth σ as above.
+  std::array<bool, 2> tip_valid{}, elbow_valid{};
+  std::array<Eigen::Vector3d, 2> p_world_tip_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> p_world_elbow_end_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  std::array<Eigen::Vector3d, 2> tip_ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
+  std::array<Eigen::Vector3d, 2> elbow_ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
+  std::array<double, 2> tip_depth_sigma_m{}, elbow_depth_sigma_m{};
+  /// The entity's blob is cut off by the image border: its centroid is biased towards the part in
+  /// view, and the distance cue and the IK proposals do not use it (set for short-sleeve hands whose
+  /// elbow end is measured instead).
+  std::array<bool, kEntityCount> cut{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 

@@ -36,6 +36,8 @@ struct Blob {
   /// Length of its major axis (px): sqrt(12·λ_max) of the pixel covariance, the length of a bar
   /// with the same second moment (a hand ≈ 0.11 H, hand and bare forearm ≈ 0.27 H).
   double length_px = 0;
+  double width_px = 0;  ///< the same along the minor axis
+  Eigen::Vector2d axis_px = Eigen::Vector2d::UnitX();  ///< unit direction of the major axis (image)
   int label = 0;  ///< its label in SkinScratch::labels
 };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mmmsim/tracker/cues.hpp"
+#include "mmmsim/tracker/hand_tip.hpp"
 #include "mmmsim/tracker/particle_filter.hpp"
 #include "mmmsim/tracker/skin_colour_split.hpp"
 #include "mmmsim/tracker/thread_pool.hpp"
@@ -38,6 +39,10 @@ struct TrackerOptions {
   /// the heaviest one, per part; ≤ 0 = of all particles (the seed's weighted mean).
   double mode_radius_sigmas = 8.0;
   double velocity_gain = 0.8;      ///< prediction: q + gain·(last mean − the mean before)
+  /// The same gain for an arm whose hand has no measurement in this frame (out of view, blob lost):
+  /// without a measurement nothing checks the extrapolation, and a constant velocity ran such an
+  /// arm 0.8 m away within 8 frames.
+  double unmeasured_velocity_gain = 0.0;
   /// Per-DoF diffusion noise σ of the first layer (m, rad); zero = the defaults.
   HmcState noise = HmcState::Zero();
   int threads = 2;
@@ -59,6 +64,10 @@ struct TrackerOptions {
   /// clothing joins trunk, arms and head into one region), split its pixels into 2 and 3 colour
   /// clusters and use the cluster rule whose blobs give a head and most hands (skin_colour_split.hpp).
   bool split_skin_colour = true;
+  /// Short sleeves: also measure each hand's distal end (hand_tip.hpp) and score and propose the
+  /// arms with it, from the second frame on (the predicted elbow tells the ends apart).
+  bool hand_tips = true;
+  HandTipOptions hand_tip;
   int init_particles = 3000;
   int init_layers = 10;
 
@@ -148,6 +157,7 @@ class Tracker {
   cv::Mat undistort_map_[2][2];
   std::vector<Blob> blobs_[2];
   std::vector<StereoBlob> stereo_;
+  HmcPose predicted_pose_;  ///< forward kinematics of this frame's prediction (labelMeasurement)
 
   std::vector<HmcState> particles_, scratch_;
   std::array<std::vector<double>, kPartCount> part_energy_, part_weight_;
