@@ -1,12 +1,14 @@
 // Image cues on synthetic stereo views of the hmc model: skin blobs are found, matched and
 // triangulated near the model's skin centroids and labelled by side; the gradient cue prefers the
 // true pose; the neck merge; the depth-aware distance cue; the forearm ends of short sleeves; the
-// colour-cluster split of a skin-coloured shirt.
+// colour-cluster split of a skin-coloured shirt; blobs cut by the image border.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
+#include "mmmsim/tracker/common_view.hpp"
 #include "mmmsim/tracker/cues.hpp"
+#include "mmmsim/tracker/cut_planes.hpp"
 #include "mmmsim/tracker/hand_tip.hpp"
 #include "mmmsim/tracker/skin_colour_split.hpp"
 #include "mmmsim/tracker/measurement.hpp"
@@ -233,4 +235,57 @@ TEST(TrackerCues, SkinColouredShirtIsSplitOffByColourClusters) {
   ASSERT_EQ(head.size(), 1u);
   EXPECT_NEAR(head[0].area_px, 3.14159 * 30 * 30, 150);
   EXPECT_NEAR(head[0].centroid_px.y(), 50, 1.5);
+}
+
+TEST(TrackerCues, BlobCutByTheBorderIsCroppedToTheCommonView) {
+  Scene s;
+  const int W = 640;
+  cv::Mat labels_left(480, W, CV_32S, cv::Scalar(0)), labels_right(480, W, CV_32S, cv::Scalar(0));
+  // An object over columns 570…669 in the left image (cut at 639), 30 px of disparity: 540…639 in
+  // the right image, i.e. seen whole there.
+  cv::rectangle(labels_left, cv::Point(570, 100), cv::Point(W - 1, 120), cv::Scalar(1), cv::FILLED);
+  cv::rectangle(labels_right, cv::Point(540, 100), cv::Point(W - 1 - 2, 120), cv::Scalar(1), cv::FILLED);
+  auto blobOf = [](const cv::Mat& labels) {
+    Blob b;
+    b.label = 1;
+    b.box = cv::boundingRect(labels == 1);
+    EXPECT_TRUE(remeasureBlobShape(b, labels));
+    return b;
+  };
+  std::vector<Blob> left{blobOf(labels_left)}, right{blobOf(labels_right)};
+  EXPECT_NEAR(left[0].area_px / right[0].area_px, 70.0 / 98.0, 1e-9);
+  cropToCommonView(s.rig, left, right, labels_left, labels_right);
+  EXPECT_TRUE(left[0].cut);
+  ASSERT_TRUE(right[0].cut);
+  EXPECT_EQ(right[0].view_x_hi, W - 1 - 30);
+  EXPECT_EQ(right[0].box.x + right[0].box.width - 1, W - 1 - 30);
+  EXPECT_DOUBLE_EQ(right[0].area_px, left[0].area_px);
+  EXPECT_NEAR(left[0].centroid_px.x() - right[0].centroid_px.x(), 30.0, 1e-9);
+}
+
+TEST(TrackerCues, CutHandIsComparedWithTheModelSkinInView) {
+  HmcGeometry g = HmcGeometry::fromHeight(1.75);
+  g.updateSkinCentroids(false);
+  HmcPose pose;
+  forwardKinematics(g, HmcState::Zero(), pose);  // arms hanging: the forearm axis is world z
+  const Eigen::Vector3d dir = pose.R(forearm(0)).col(2);
+  EXPECT_TRUE(visibleSkinOffset(g, pose, 0, nullptr, 0).isZero());
+  // A plane across the forearm halfway along the hand's skin, keeping the part nearer the elbow.
+  const double mid = 0.5 * (g.skin_lo_m + g.skin_hi_m);
+  const Eigen::Vector3d p_cut = pose.p_world_elbow_m[0] + mid * dir;
+  Eigen::Vector4d plane;
+  plane << dir, -dir.dot(p_cut);  // n·p + c ≥ 0 on the elbow side (z > mid)
+  const Eigen::Vector3d offset = visibleSkinOffset(g, pose, 0, &plane, 1);
+  EXPECT_NEAR(offset.dot(dir), 0.5 * (mid + g.skin_hi_m) - mid, 1e-9);
+  EXPECT_NEAR((offset - offset.dot(dir) * dir).norm(), 0.0, 1e-12);
+  // The border planes of a blob at the right border of an image keep the image side.
+  Scene s;
+  Blob b;
+  b.box = cv::Rect(600, 100, 40, 20);
+  std::array<Eigen::Vector4d, 8> planes{};
+  ASSERT_EQ(appendCutPlanes(b, s.rig.camera[0], 2, planes, 0), 1);
+  const Eigen::Vector3d inside = s.rig.camera[0].p_world_centre_m + 2.0 * s.rig.camera[0].rayWorld({500, 110});
+  const Eigen::Vector3d outside = s.rig.camera[0].p_world_centre_m + 2.0 * s.rig.camera[0].rayWorld({700, 110});
+  EXPECT_GT(planes[0].head<3>().dot(inside) + planes[0][3], 0);
+  EXPECT_LT(planes[0].head<3>().dot(outside) + planes[0][3], 0);
 }

@@ -6,6 +6,8 @@ add_library(mmmsim_tracker
   src/skin_blobs.cpp
   src/skin_colour_split.cpp
   src/hand_tip.cpp
+  src/common_view.cpp
+  src/cut_planes.cpp
   src/measurement.cpp
   src/synthetic_view.cpp
   src/arm_ik.cpp

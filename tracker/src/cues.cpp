@@ -1,5 +1,7 @@
 #include "mmmsim/tracker/cues.hpp"
 
+#include "mmmsim/tracker/cut_planes.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -58,9 +60,16 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
     static constexpr int kEntityPart[kEntityCount] = {kPartTorso, kPartLeftArm, kPartRightArm};
     const Measurement& m = frame.measurement;
     for (int i = 0; i < kEntityCount; ++i) {
-      if (!m.valid[i] || m.cut[i]) continue;
+      if (!m.valid[i]) continue;
+      // A cut hand blob: its centroid is that of the part in view (cut_planes.hpp). With short
+      // sleeves its elbow end, which the cut does not bias, is used instead (the crop line of the
+      // common view follows the elbow's disparity, not the cut forearm's).
+      if (i != kHead && m.cut[i] && m.elbow_valid[i - kLeftHand]) continue;
+      Eigen::Vector3d model = points[i];
+      if (i != kHead && m.cut_planes[i - kLeftHand] > 0)
+        model += visibleSkinOffset(g, pose, i - kLeftHand, m.cut_plane[i - kLeftHand].data(), m.cut_planes[i - kLeftHand]);
       // |f − c|² with the component along the viewing ray weighted by the larger depth variance.
-      const Eigen::Vector3d delta = points[i] - m.p_world_m[i];
+      const Eigen::Vector3d delta = model - m.p_world_m[i];
       const double along = delta.dot(m.ray_world[i]);
       const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
       const double d = across_sq / var + along * along / (var + m.depth_sigma_m[i] * m.depth_sigma_m[i]);

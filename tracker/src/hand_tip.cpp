@@ -14,7 +14,7 @@ ForearmEndsPx forearmEndsPx(const Blob& b, const cv::Mat& labels, const Eigen::V
   double t_min = std::numeric_limits<double>::infinity(), t_max = -t_min;
   for (int y = b.box.y; y < b.box.y + b.box.height; ++y) {
     const int* lab = labels.ptr<int>(y);
-    for (int x = b.box.x; x < b.box.x + b.box.width; ++x) {
+    for (int x = std::max(b.box.x, b.view_x_lo); x < std::min(b.box.x + b.box.width, b.view_x_hi + 1); ++x) {
       if (lab[x] != b.label) continue;
       const double t = (Eigen::Vector2d(x, y) - b.centroid_px).dot(axis);
       t_min = std::min(t_min, t);
@@ -32,14 +32,16 @@ ForearmEndsPx forearmEndsPx(const Blob& b, const cv::Mat& labels, const Eigen::V
   Eigen::Vector2d sum_d = Eigen::Vector2d::Zero(), sum_p = Eigen::Vector2d::Zero();
   int n_d = 0, n_p = 0;
   bool border_d = false, border_p = false;
-  const int x_hi = labels.cols - 1 - o.border_px, y_hi = labels.rows - 1 - o.border_px;
+  // The image border, or the edge of the part both cameras see (common_view.hpp).
+  const int x_lo = std::max(0, b.view_x_lo) + o.border_px, x_hi = std::min(labels.cols - 1, b.view_x_hi) - o.border_px;
+  const int y_hi = labels.rows - 1 - o.border_px;
   for (int y = b.box.y; y < b.box.y + b.box.height; ++y) {
     const int* lab = labels.ptr<int>(y);
-    for (int x = b.box.x; x < b.box.x + b.box.width; ++x) {
+    for (int x = std::max(b.box.x, b.view_x_lo); x < std::min(b.box.x + b.box.width, b.view_x_hi + 1); ++x) {
       if (lab[x] != b.label) continue;
       const double t = (Eigen::Vector2d(x, y) - b.centroid_px).dot(axis);
       const double s = distal_is_max ? t_max - t : t - t_min;
-      const bool at_border = x < o.border_px || y < o.border_px || x > x_hi || y > y_hi;
+      const bool at_border = x < x_lo || y < o.border_px || x > x_hi || y > y_hi;
       if (s <= distal_cut) {
         sum_d += Eigen::Vector2d(x, y);
         ++n_d;

@@ -67,6 +67,8 @@ void HmcGeometry::updateSkinCentroids(bool short_sleeves_) {
     any = true;
   }
   p_forearm_elbow_cue_m = Eigen::Vector3d(0, 0, -r_forearm);
+  skin_lo_m = any ? lo : -(forearm_m + wrist_to_hand_m);
+  skin_hi_m = short_sleeves ? 0.0 : -forearm_m;
   p_forearm_hand_tip_cue_m = any ? Eigen::Vector3d(0, 0, lo + 0.5 * kTipCapFraction * (hi - lo)) : p_forearm_hand_cue_m;
 }
 

@@ -27,6 +27,11 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
       s.kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * o.open_radius_px + 1, 2 * o.open_radius_px + 1));
     cv::morphologyEx(s.mask, s.mask, cv::MORPH_OPEN, s.kernel);
   }
+  if (o.close_radius_px > 0) {
+    const int k = 2 * o.close_radius_px + 1;
+    if (s.close_kernel.empty() || s.close_kernel.rows != k) s.close_kernel = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(k, k));
+    cv::morphologyEx(s.mask, s.mask, cv::MORPH_CLOSE, s.close_kernel);
+  }
   const int n = cv::connectedComponentsWithStats(s.mask, s.labels, s.stats, s.centroids, 8, CV_32S);
   std::vector<Blob> blobs;
   for (int i = 1; i < n; ++i) {

@@ -11,6 +11,7 @@
 
 #include "mmmsim/core/rotation.hpp"
 #include "mmmsim/tracker/arm_ik.hpp"
+#include "mmmsim/tracker/cut_planes.hpp"
 
 namespace mmmsim::tracker {
 
@@ -52,10 +53,6 @@ Eigen::Vector3d nearestEuler(const Eigen::Matrix3d& R, const Eigen::Vector3d& ne
     }
   }
   return best;
-}
-
-bool touchesBorder(const cv::Rect& box, const PinholeCamera& cam, int margin_px) {
-  return box.x < margin_px || box.y < margin_px || box.x + box.width > cam.width - margin_px || box.y + box.height > cam.height - margin_px;
 }
 
 }  // namespace
@@ -130,8 +127,18 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     blobs_[c] = findSkinBlobs(*img, options_.skin, skin_scratch_[c]);
     if (options_.disparity.enabled) cv::cvtColor(*img, gray_[c], cv::COLOR_BGR2GRAY);
   });
+  if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
   mergeNecks(stereo_, rig_, 0.08 * (initialised_ ? geometry_.height_m : 1.75));
+  if (const char* dbg = std::getenv("TRKDBG"); dbg && std::atoi(dbg) >= 3) {
+    for (int c = 0; c < 2; ++c)
+      for (const Blob& b : blobs_[c])
+        std::fprintf(stderr, "B %d %d c %.1f %.1f area %.0f box %d %d %d %d len %.1f w %.1f\n", frame_, c, b.centroid_px.x(), b.centroid_px.y(), b.area_px, b.box.x, b.box.y,
+                     b.box.width, b.box.height, b.length_px, b.width_px);
+    for (const StereoBlob& b : stereo_)
+      std::fprintf(stderr, "S %d (%.0f %.0f %.0f) L %.1f %.1f R %.1f %.1f\n", frame_, 1000 * b.p_world_m.x(), 1000 * b.p_world_m.y(), 1000 * b.p_world_m.z(), b.left.centroid_px.x(),
+                   b.left.centroid_px.y(), b.right.centroid_px.x(), b.right.centroid_px.y());
+  }
   out.blobs_left = static_cast<int>(blobs_[0].size());
   out.blobs_right = static_cast<int>(blobs_[1].size());
   out.stereo_blobs = static_cast<int>(stereo_.size());
@@ -154,10 +161,19 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
       m.p_world_tip_m[side] = ends.p_world_distal_m;
       m.elbow_valid[side] = ends.proximal;
       m.p_world_elbow_end_m[side] = ends.p_world_proximal_m;
-      const StereoBlob& sb = stereo_[static_cast<size_t>(m.blob[e])];
-      m.cut[e] = ends.proximal && (touchesBorder(sb.left.box, rig_.camera[0], options_.hand_tip.border_px) ||
-                                   touchesBorder(sb.right.box, rig_.camera[1], options_.hand_tip.border_px));
     }
+  }
+  // Hand blobs cut by a border: the planes that cut them (the distance cue compares their centroid
+  // with the model's skin in view; no IK proposals from them).
+  for (int side = 0; side < 2 && initialised_ && options_.cut_hands; ++side) {
+    const int e = side == 0 ? kLeftHand : kRightHand;
+    if (!m.valid[e] || m.blob[e] < 0) continue;
+    const StereoBlob& sb = stereo_[static_cast<size_t>(m.blob[e])];
+    const int border = options_.hand_tip.border_px;
+    int n = appendCutPlanes(sb.left, rig_.camera[0], border, m.cut_plane[side], 0);
+    n = appendCutPlanes(sb.right, rig_.camera[1], border, m.cut_plane[side], n);
+    m.cut_planes[side] = n;
+    m.cut[e] = n > 0;
   }
   setDepthUncertainty(obs_.measurement, rig_, options_.disparity_sigma_px);
 }
@@ -196,6 +212,7 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
 
 void Tracker::segmentAndLabelFirst(const cv::Mat* const input[2], const SkinOptions& skin) {
   for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], skin, skin_scratch_[c]);
+  if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
   mergeNecks(stereo_, rig_, 0.08 * 1.75);
   obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);

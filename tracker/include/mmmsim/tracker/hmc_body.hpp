@@ -89,6 +89,9 @@ struct HmcGeometry {
   /// Short sleeves only: the middle of the proximal cap (one forearm diameter long) of the skin
   /// region, one forearm radius below the elbow on the forearm axis (hand_tip.hpp). Forearm frame.
   Eigen::Vector3d p_forearm_elbow_cue_m = Eigen::Vector3d::Zero();
+  /// The visible skin of the hand region along the forearm axis, z from skin_lo_m (the hand's end)
+  /// to skin_hi_m (the sleeve's edge: the elbow with short sleeves, the wrist with long ones).
+  double skin_lo_m = 0, skin_hi_m = 0;
   bool short_sleeves = false;
 
   /// Recomputes the distance-cue points for the given clothing.

@@ -37,6 +37,11 @@ struct Measurement {
   /// view, and the distance cue and the IK proposals do not use it (set for short-sleeve hands whose
   /// elbow end is measured instead).
   std::array<bool, kEntityCount> cut{};
+  /// Hands whose blob is cut: the planes of the image borders (and common-view crops) that cut it,
+  /// (n, c) with n·p + c ≥ 0 on the visible side (world, m). The distance cue then compares the
+  /// centroid with the middle of the model's skin that lies on the visible side (cut_planes.hpp).
+  std::array<std::array<Eigen::Vector4d, 8>, 2> cut_plane{};
+  std::array<int, 2> cut_planes{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 

@@ -22,6 +22,10 @@ struct SkinOptions {
   int val_low = 40, val_high = 255;
   int min_area_px = 30;   ///< smaller blobs are noise
   int open_radius_px = 1; ///< morphological opening of the mask (0 = none)
+  /// Morphological closing after the opening (0 = none): joins the fragments that shading and
+  /// noise cut a hand into (two images cut differently, and a fragment matched with a whole hand
+  /// put its depth 0.3 m off).
+  int close_radius_px = 2;
   int max_blobs = 6;      ///< largest blobs kept per image
 };
 
@@ -38,12 +42,17 @@ struct Blob {
   double length_px = 0;
   double width_px = 0;  ///< the same along the minor axis
   Eigen::Vector2d axis_px = Eigen::Vector2d::UnitX();  ///< unit direction of the major axis (image)
+  /// Set by cropToCommonView (common_view.hpp): only the columns view_x_lo…view_x_hi of the blob are
+  /// seen by both cameras, and its shape above is that of this part; `cut` = a border of either
+  /// image cuts it.
+  int view_x_lo = 0, view_x_hi = 1 << 30;
+  bool cut = false;
   int label = 0;  ///< its label in SkinScratch::labels
 };
 
 /// Per-image scratch so that repeated calls do not reallocate.
 struct SkinScratch {
-  cv::Mat hsv, mask, labels, stats, centroids, kernel;
+  cv::Mat hsv, mask, labels, stats, centroids, kernel, close_kernel;
 };
 
 /// Skin blobs of one BGR image, largest first.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mmmsim/tracker/cues.hpp"
+#include "mmmsim/tracker/common_view.hpp"
 #include "mmmsim/tracker/hand_tip.hpp"
 #include "mmmsim/tracker/particle_filter.hpp"
 #include "mmmsim/tracker/skin_colour_split.hpp"
@@ -67,6 +68,10 @@ struct TrackerOptions {
   /// Short sleeves: also measure each hand's distal end (hand_tip.hpp) and score and propose the
   /// arms with it, from the second frame on (the predicted elbow tells the ends apart).
   bool hand_tips = true;
+  /// Crop blobs that a side border cuts in one image to the part both cameras see (common_view.hpp).
+  bool common_view = true;
+  /// Score a hand blob cut by a border against the model's skin in view (cut_planes.hpp).
+  bool cut_hands = true;
   HandTipOptions hand_tip;
   int init_particles = 3000;
   int init_layers = 10;
