@@ -61,10 +61,11 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
     const Measurement& m = frame.measurement;
     for (int i = 0; i < kEntityCount; ++i) {
       if (!m.valid[i]) continue;
-      // A cut hand blob: its centroid is that of the part in view (cut_planes.hpp). With short
-      // sleeves its elbow end, which the cut does not bias, is used instead (the crop line of the
-      // common view follows the elbow's disparity, not the cut forearm's).
-      if (i != kHead && m.cut[i] && m.elbow_valid[i - kLeftHand]) continue;
+      // A cut hand blob: its centroid is that of the part in view (cut_planes.hpp). Cut by a side
+      // border, with short sleeves, its elbow end, which the cut does not bias, is used instead: the
+      // common-view crop line follows the elbow's disparity, not the cut forearm's. (A top or
+      // bottom border cuts both images along the same rows.)
+      if (i != kHead && m.cut[i] && m.cut_by_column[i - kLeftHand] && m.elbow_valid[i - kLeftHand]) continue;
       Eigen::Vector3d model = points[i];
       if (i != kHead && m.cut_planes[i - kLeftHand] > 0)
         model += visibleSkinOffset(g, pose, i - kLeftHand, m.cut_plane[i - kLeftHand].data(), m.cut_planes[i - kLeftHand]);

@@ -21,14 +21,17 @@ Eigen::Vector4d borderPlane(const PinholeCamera& cam, double at_px, bool row, bo
 
 }  // namespace
 
-int appendCutPlanes(const Blob& b, const PinholeCamera& cam, int border_px, std::array<Eigen::Vector4d, 8>& planes, int count) {
+int appendCutPlanes(const Blob& b, const PinholeCamera& cam, int border_px, std::array<Eigen::Vector4d, 8>& planes, int count,
+                    bool* column) {
   auto add = [&](const Eigen::Vector4d& p) {
     if (count < static_cast<int>(planes.size())) planes[static_cast<size_t>(count++)] = p;
   };
   const int x0 = b.box.x, x1 = b.box.x + b.box.width - 1, y0 = b.box.y, y1 = b.box.y + b.box.height - 1;
   const int lo = std::max(0, b.view_x_lo), hi = std::min(cam.width - 1, b.view_x_hi);
-  if (x0 < lo + border_px) add(borderPlane(cam, lo - 0.5, false, false));
-  if (x1 > hi - border_px) add(borderPlane(cam, hi + 0.5, false, true));
+  const bool cut_lo = x0 < lo + border_px, cut_hi = x1 > hi - border_px;
+  if (cut_lo) add(borderPlane(cam, lo - 0.5, false, false));
+  if (cut_hi) add(borderPlane(cam, hi + 0.5, false, true));
+  if (column && (cut_lo || cut_hi)) *column = true;
   if (y0 < border_px) add(borderPlane(cam, -0.5, true, false));
   if (y1 > cam.height - 1 - border_px) add(borderPlane(cam, cam.height - 0.5, true, true));
   return count;

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -69,6 +70,14 @@ HmcState defaultNoise() {
 Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry)
     : rig_(std::move(rig)), options_(std::move(options)), factory_(std::move(geometry)) {
   if (options_.noise.isZero()) options_.noise = defaultNoise();
+  if (const char* off = std::getenv("TRK_OFF")) {
+    const std::string o(off);
+    if (o.find("tips") != std::string::npos) options_.hand_tips = false;
+    if (o.find("view") != std::string::npos) options_.common_view = false;
+    if (o.find("cut") != std::string::npos) options_.cut_hands = false;
+    if (o.find("close") != std::string::npos) options_.skin.close_radius_px = 0;
+    if (o.find("uvg") != std::string::npos) options_.unmeasured_velocity_gain = options_.velocity_gain;
+  }
   options_.particles = std::max(options_.particles, 1);
   options_.layers = std::max(options_.layers, 1);
   options_.threads = std::max(options_.threads, 1);
@@ -170,8 +179,10 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     if (!m.valid[e] || m.blob[e] < 0) continue;
     const StereoBlob& sb = stereo_[static_cast<size_t>(m.blob[e])];
     const int border = options_.hand_tip.border_px;
-    int n = appendCutPlanes(sb.left, rig_.camera[0], border, m.cut_plane[side], 0);
-    n = appendCutPlanes(sb.right, rig_.camera[1], border, m.cut_plane[side], n);
+    bool column = false;
+    int n = appendCutPlanes(sb.left, rig_.camera[0], border, m.cut_plane[side], 0, &column);
+    n = appendCutPlanes(sb.right, rig_.camera[1], border, m.cut_plane[side], n, &column);
+    m.cut_by_column[side] = column;
     m.cut_planes[side] = n;
     m.cut[e] = n > 0;
   }

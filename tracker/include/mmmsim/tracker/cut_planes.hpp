@@ -15,8 +15,10 @@ namespace mmmsim::tracker {
 
 /// Appends to `planes` (from index `count`, at most planes.size()) the border planes of `cam` that
 /// cut `blob`: the image borders its box comes within `border_px` of, and its view_x_lo/view_x_hi
-/// crop columns. A plane (n, c) has n·p + c ≥ 0 on the visible side (world, m). Returns the new count.
-int appendCutPlanes(const Blob& blob, const PinholeCamera& cam, int border_px, std::array<Eigen::Vector4d, 8>& planes, int count);
+/// crop columns. A plane (n, c) has n·p + c ≥ 0 on the visible side (world, m). Returns the new count;
+/// `column` (if given) is set when a side border or crop column cuts the blob.
+int appendCutPlanes(const Blob& blob, const PinholeCamera& cam, int border_px, std::array<Eigen::Vector4d, 8>& planes, int count,
+                    bool* column = nullptr);
 
 /// Offset (world, m) from the hand cue point to the middle of the visible part of the skin interval
 /// [skin_lo_m, skin_hi_m] of forearm `side` given the planes; zero with no planes. When nothing of it

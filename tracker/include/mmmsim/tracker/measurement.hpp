@@ -42,6 +42,8 @@ struct Measurement {
   /// centroid with the middle of the model's skin that lies on the visible side (cut_planes.hpp).
   std::array<std::array<Eigen::Vector4d, 8>, 2> cut_plane{};
   std::array<int, 2> cut_planes{};
+  /// A side border (or common-view crop) is among them.
+  std::array<bool, 2> cut_by_column{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 
