@@ -6,7 +6,6 @@
 #include <cstdlib>
 #include <cmath>
 #include <numbers>
-#include <string>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -70,14 +69,6 @@ HmcState defaultNoise() {
 Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry)
     : rig_(std::move(rig)), options_(std::move(options)), factory_(std::move(geometry)) {
   if (options_.noise.isZero()) options_.noise = defaultNoise();
-  if (const char* off = std::getenv("TRK_OFF")) {
-    const std::string o(off);
-    if (o.find("tips") != std::string::npos) options_.hand_tips = false;
-    if (o.find("view") != std::string::npos) options_.common_view = false;
-    if (o.find("cut") != std::string::npos) options_.cut_hands = false;
-    if (o.find("close") != std::string::npos) options_.skin.close_radius_px = 0;
-    if (o.find("uvg") != std::string::npos) options_.unmeasured_velocity_gain = options_.velocity_gain;
-  }
   options_.particles = std::max(options_.particles, 1);
   options_.layers = std::max(options_.layers, 1);
   options_.threads = std::max(options_.threads, 1);
@@ -139,15 +130,6 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
   if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
   mergeNecks(stereo_, rig_, 0.08 * (initialised_ ? geometry_.height_m : 1.75));
-  if (const char* dbg = std::getenv("TRKDBG"); dbg && std::atoi(dbg) >= 3) {
-    for (int c = 0; c < 2; ++c)
-      for (const Blob& b : blobs_[c])
-        std::fprintf(stderr, "B %d %d c %.1f %.1f area %.0f box %d %d %d %d len %.1f w %.1f\n", frame_, c, b.centroid_px.x(), b.centroid_px.y(), b.area_px, b.box.x, b.box.y,
-                     b.box.width, b.box.height, b.length_px, b.width_px);
-    for (const StereoBlob& b : stereo_)
-      std::fprintf(stderr, "S %d (%.0f %.0f %.0f) L %.1f %.1f R %.1f %.1f\n", frame_, 1000 * b.p_world_m.x(), 1000 * b.p_world_m.y(), 1000 * b.p_world_m.z(), b.left.centroid_px.x(),
-                   b.left.centroid_px.y(), b.right.centroid_px.x(), b.right.centroid_px.y());
-  }
   out.blobs_left = static_cast<int>(blobs_[0].size());
   out.blobs_right = static_cast<int>(blobs_[1].size());
   out.stereo_blobs = static_cast<int>(stereo_.size());
@@ -260,15 +242,6 @@ void Tracker::splitSkinColour(const cv::Mat* const input[2]) {
       const SkinOptions candidate = clusterSkinOptions(generic, clusters, j);
       segmentAndLabelFirst(input, candidate);
       const int s = score(obs_.measurement);
-      if (std::getenv("TRKDBG")) {
-        std::fprintf(stderr, "k=%d j=%d cl h %.1f±%.1f s %.1f±%.1f n %d -> rule h %d-%d wrap %d s %d-%d: blobs %zu %zu stereo %zu score %d\n", k, j,
-                     clusters[j].mean_hue, clusters[j].sd_hue, clusters[j].mean_sat, clusters[j].sd_sat, clusters[j].pixels, candidate.hue_low,
-                     candidate.hue_high, candidate.hue_wrap_low, candidate.sat_low, candidate.sat_high, blobs_[0].size(), blobs_[1].size(),
-                     stereo_.size(), s);
-        for (const StereoBlob& b : stereo_)
-          std::fprintf(stderr, "   blob (%.2f %.2f %.2f) size %.2f len %.2f area %.0f\n", b.p_world_m.x(), b.p_world_m.y(), b.p_world_m.z(), b.size_m,
-                       b.length_m, b.left.area_px);
-      }
       if (s > best_score) {
         best_score = s;
         best = candidate;
@@ -357,10 +330,18 @@ void Tracker::diffuse(std::vector<HmcState>& particles, double factor, std::uint
   const int n = static_cast<int>(particles.size());
   const bool use_ik = ik && options_.ik_sampling && options_.ik_fraction > 0 && obs_.measurement.count() > 0;
   const int take = static_cast<int>(std::lround(std::clamp(options_.ik_fraction, 0.0, 1.0) * 1000));
+  // An arm whose hand blob a side border cuts with its far end unmeasured: the forearm's pointing
+  // towards or away from the camera is not observed; less diffusion keeps it near its prediction.
+  HmcState noise = options_.noise;
+  for (int side = 0; side < 2; ++side) {
+    const int e = side == 0 ? kLeftHand : kRightHand;
+    if (obs_.measurement.cut_by_column[side] && obs_.measurement.valid[e] && !obs_.measurement.tip_valid[side])
+      noise.segment<4>(shoulderIndex(side)) *= options_.cut_arm_noise_factor;
+  }
   pool_->parallelFor(n, [&](int i) {
     CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), stream, static_cast<std::uint64_t>(i));
     HmcState& q = particles[static_cast<size_t>(i)];
-    for (int d = 0; d < kHmcDof; ++d) q[d] += factor * options_.noise[d] * rng.normal();
+    for (int d = 0; d < kHmcDof; ++d) q[d] += factor * noise[d] * rng.normal();
     q = q.cwiseMax(lower_).cwiseMin(upper_);
     // The IK share (spread evenly over the index range): arms re-solved for the measured hands.
     if (use_ik && (i * take) % 1000 < take) proposeByIk(q, rng, factor);
@@ -554,24 +535,6 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   forwardKinematics(geometry_, mean_, out.pose, R_world_ref_);
   out.measurement = obs_.measurement;
   evaluateEnergy(geometry_, out.pose, obs_, options_.cues, &out.energy);
-  if (const char* dbg = std::getenv("TRKDBG"); dbg && std::atoi(dbg) >= 2) {
-    const Measurement& m = obs_.measurement;
-    std::fprintf(stderr, "F %d", frame_);
-    for (int e = 0; e < kEntityCount; ++e)
-      std::fprintf(stderr, " m%d %d %.0f %.0f %.0f", e, int(m.valid[e]), 1000 * m.p_world_m[e].x(), 1000 * m.p_world_m[e].y(), 1000 * m.p_world_m[e].z());
-    for (int side = 0; side < 2; ++side)
-      std::fprintf(stderr, " c%d %.0f %.0f %.0f h%d %.0f %.0f %.0f", side, 1000 * out.pose.p_world_hand_cue_m[side].x(), 1000 * out.pose.p_world_hand_cue_m[side].y(),
-                   1000 * out.pose.p_world_hand_cue_m[side].z(), side, 1000 * out.pose.p_world_hand_m[side].x(), 1000 * out.pose.p_world_hand_m[side].y(),
-                   1000 * out.pose.p_world_hand_m[side].z());
-    for (int side = 0; side < 2; ++side)
-      std::fprintf(stderr, " t%d %d %.0f %.0f %.0f k%d %.0f %.0f %.0f", side, int(m.tip_valid[side]), 1000 * m.p_world_tip_m[side].x(), 1000 * m.p_world_tip_m[side].y(),
-                   1000 * m.p_world_tip_m[side].z(), side, 1000 * out.pose.p_world_hand_tip_cue_m[side].x(), 1000 * out.pose.p_world_hand_tip_cue_m[side].y(),
-                   1000 * out.pose.p_world_hand_tip_cue_m[side].z());
-    for (int side = 0; side < 2; ++side)
-      std::fprintf(stderr, " q%d %d %.0f %.0f %.0f", side, int(m.elbow_valid[side]), 1000 * m.p_world_elbow_end_m[side].x(), 1000 * m.p_world_elbow_end_m[side].y(),
-                   1000 * m.p_world_elbow_end_m[side].z());
-    std::fprintf(stderr, " E %.2f %.2f %.2f blobs %d %d %d\n", out.energy.part[0], out.energy.part[1], out.energy.part[2], out.blobs_left, out.blobs_right, out.stereo_blobs);
-  }
   ++frame_;
   return out;
 }

@@ -72,6 +72,8 @@ struct TrackerOptions {
   bool common_view = true;
   /// Score a hand blob cut by a border against the model's skin in view (cut_planes.hpp).
   bool cut_hands = true;
+  /// Diffusion factor of an arm whose hand is cut by a side border and whose far end is unmeasured.
+  double cut_arm_noise_factor = 0.5;
   HandTipOptions hand_tip;
   int init_particles = 3000;
   int init_layers = 10;
