@@ -40,9 +40,9 @@ struct TrackerOptions {
   /// the heaviest one, per part; ≤ 0 = of all particles (the seed's weighted mean).
   double mode_radius_sigmas = 8.0;
   double velocity_gain = 0.8;      ///< prediction: q + gain·(last mean − the mean before)
-  /// The same gain for an arm whose hand has no measurement in this frame (out of view, blob lost):
-  /// without a measurement nothing checks the extrapolation, and a constant velocity ran such an
-  /// arm 0.8 m away within 8 frames.
+  /// The same gain for an arm whose hand is predicted in view of both cameras but has no
+  /// measurement in this frame (its blob was lost): nothing checks the extrapolation, and a
+  /// constant velocity ran such an arm 0.8 m away within 8 frames. (Out of view, velocity_gain.)
   double unmeasured_velocity_gain = 0.0;
   /// Per-DoF diffusion noise σ of the first layer (m, rad); zero = the defaults.
   HmcState noise = HmcState::Zero();
