@@ -91,6 +91,26 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
       e.distance += d;
       e.part[kEntityPart[kLeftHand + side]] += d;
     }
+    for (int side = 0; side < 2 && o.out_of_view_weight > 0; ++side) {
+      if (!m.out_of_view[side]) continue;
+      // Metric depth inside the view: the smaller of the two cameras' (negative = outside one).
+      double inside_m = 1e9;
+      for (int c = 0; c < 2; ++c) {
+        const PinholeCamera& cam = frame.rig->camera[c];
+        double z = 0;
+        const Eigen::Vector2d px = cam.project(pose.p_world_hand_m[side], &z);
+        if (z <= 0) {
+          inside_m = -1;
+          break;
+        }
+        const double inside_px = std::min({px.x() + 0.5, cam.width - 0.5 - px.x(), px.y() + 0.5, cam.height - 0.5 - px.y()});
+        inside_m = std::min(inside_m, inside_px * z / cam.fx);
+      }
+      if (inside_m <= 0) continue;
+      const double d = o.out_of_view_weight * inside_m * inside_m / var;
+      e.distance += d;
+      e.part[kEntityPart[kLeftHand + side]] += d;
+    }
   }
   if (o.upright_sigma_rad > 0) {
     const double cos_tilt = std::clamp(pose.R(Segment::Torso)(2, 2), -1.0, 1.0);

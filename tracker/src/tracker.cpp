@@ -168,6 +168,12 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     m.cut_planes[side] = n;
     m.cut[e] = n > 0;
   }
+  // Hands that have left the common view: no blob, predicted outside an image.
+  for (int side = 0; side < 2 && initialised_; ++side) {
+    const Eigen::Vector3d& p = predicted_pose_.p_world_hand_m[side];
+    m.out_of_view[side] = !m.valid[side == 0 ? kLeftHand : kRightHand] &&
+                          !(rig_.camera[0].inImage(rig_.camera[0].project(p)) && rig_.camera[1].inImage(rig_.camera[1].project(p)));
+  }
   setDepthUncertainty(obs_.measurement, rig_, options_.disparity_sigma_px);
 }
 

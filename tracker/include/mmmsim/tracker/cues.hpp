@@ -35,6 +35,11 @@ struct CueOptions {
   /// which pulls an arm that leaves the field of view back into it). A part with no sample in
   /// either image keeps the full cost.
   bool skip_outside_image = true;
+  /// Weight of the out-of-view term (Measurement::out_of_view): a hand that has left the common
+  /// view without a blob adds weight·(s/σ_d)², s = how far (m, at the hand's depth) its centre lies
+  /// inside the nearer image border of the camera where it is least inside; 0 = off. The gradient
+  /// cue alone pulls such an arm back onto the textured shirt in view.
+  double out_of_view_weight = 1.0;
   ContourOptions contour;
 };
 

@@ -44,6 +44,11 @@ struct Measurement {
   std::array<int, 2> cut_planes{};
   /// A side border (or common-view crop) is among them.
   std::array<bool, 2> cut_by_column{};
+  /// Hands ([0] left) without a blob whose predicted position lies outside the image of at least
+  /// one camera: the hand has left the common view. The distance cue then scores how far the
+  /// model's hand lies inside both images (CueOptions::out_of_view_weight), because a hand in view
+  /// would have given a blob.
+  std::array<bool, 2> out_of_view{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 
