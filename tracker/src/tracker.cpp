@@ -343,6 +343,7 @@ void Tracker::diffuse(std::vector<HmcState>& particles, double factor, std::uint
     const int e = side == 0 ? kLeftHand : kRightHand;
     if (obs_.measurement.cut_by_column[side] && obs_.measurement.valid[e] && !obs_.measurement.tip_valid[side])
       noise.segment<4>(shoulderIndex(side)) *= options_.cut_arm_noise_factor;
+    if (obs_.measurement.out_of_view[side]) noise.segment<4>(shoulderIndex(side)) *= options_.out_of_view_arm_noise_factor;
   }
   pool_->parallelFor(n, [&](int i) {
     CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), stream, static_cast<std::uint64_t>(i));
@@ -489,12 +490,10 @@ void Tracker::searchFirstFrame() {
 void Tracker::predict() {
   resample(options_.particles, kStreamResample);
   HmcState velocity = have_previous_mean_ ? HmcState(options_.velocity_gain * (mean_ - previous_mean_)) : HmcState::Zero();
-  // An arm whose hand is predicted in view of both cameras but was not measured: the blob was lost
-  // (cut by the border, merged), not the hand; out of view, the motion may well go on.
+  // An arm whose hand was not measured: nothing checks an extrapolation (a lost blob in view, or a
+  // hand that left the view, which the out-of-view cue only keeps outside).
   for (int side = 0; side < 2 && have_previous_mean_; ++side)
-    if (!obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand] &&
-        rig_.camera[0].inImage(rig_.camera[0].project(predicted_pose_.p_world_hand_m[side])) &&
-        rig_.camera[1].inImage(rig_.camera[1].project(predicted_pose_.p_world_hand_m[side])))
+    if (!obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand])
       velocity.segment<4>(shoulderIndex(side)) = options_.unmeasured_velocity_gain * (mean_ - previous_mean_).segment<4>(shoulderIndex(side));
   for (HmcState& q : particles_) q += velocity;
   diffuse(particles_, 1.0, kStreamPredict, true);

@@ -40,9 +40,9 @@ struct TrackerOptions {
   /// the heaviest one, per part; ≤ 0 = of all particles (the seed's weighted mean).
   double mode_radius_sigmas = 8.0;
   double velocity_gain = 0.8;      ///< prediction: q + gain·(last mean − the mean before)
-  /// The same gain for an arm whose hand is predicted in view of both cameras but has no
-  /// measurement in this frame (its blob was lost): nothing checks the extrapolation, and a
-  /// constant velocity ran such an arm 0.8 m away within 8 frames. (Out of view, velocity_gain.)
+  /// The same gain for an arm whose hand has no measurement in this frame (its blob was lost, or
+  /// the hand left the view): nothing checks the extrapolation, and a constant velocity ran such
+  /// an arm 0.8 m away within 8 frames.
   double unmeasured_velocity_gain = 0.0;
   /// Per-DoF diffusion noise σ of the first layer (m, rad); zero = the defaults.
   HmcState noise = HmcState::Zero();
@@ -74,6 +74,9 @@ struct TrackerOptions {
   bool cut_hands = true;
   /// Diffusion factor of an arm whose hand is cut by a side border and whose far end is unmeasured.
   double cut_arm_noise_factor = 0.5;
+  /// Diffusion factor of an arm whose hand has left the common view (Measurement::out_of_view):
+  /// only the part of the arm in view is observed, and its depth hardly.
+  double out_of_view_arm_noise_factor = 0.5;
   HandTipOptions hand_tip;
   int init_particles = 3000;
   int init_layers = 10;
