@@ -93,6 +93,13 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
     }
     for (int side = 0; side < 2 && o.out_of_view_weight > 0; ++side) {
       if (!m.out_of_view[side]) continue;
+      if (o.out_of_view_depth_sigma_m > 0) {
+        const PinholeCamera& cam = frame.rig->camera[0];
+        const double depth = cam.R_cam_world.row(2).dot(pose.p_world_hand_m[side] - pose.p_world_shoulder_m[side]) - m.held_depth_m[side];
+        const double d = depth * depth / (o.out_of_view_depth_sigma_m * o.out_of_view_depth_sigma_m);
+        e.distance += d;
+        e.part[kEntityPart[kLeftHand + side]] += d;
+      }
       // Metric depth inside the view: the smaller of the two cameras' (negative = outside one).
       double inside_m = 1e9;
       for (int c = 0; c < 2; ++c) {

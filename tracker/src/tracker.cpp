@@ -173,6 +173,7 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     const Eigen::Vector3d& p = predicted_pose_.p_world_hand_m[side];
     m.out_of_view[side] = !m.valid[side == 0 ? kLeftHand : kRightHand] &&
                           !(rig_.camera[0].inImage(rig_.camera[0].project(p)) && rig_.camera[1].inImage(rig_.camera[1].project(p)));
+    m.held_depth_m[side] = held_depth_m_[side];
   }
   setDepthUncertainty(obs_.measurement, rig_, options_.disparity_sigma_px);
 }
@@ -533,6 +534,14 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
     previous_mean_ = before;
     have_previous_mean_ = true;
     mean_ = estimate();
+  }
+  // The hand's depth relative to its shoulder while it is measured (the out-of-view hold).
+  {
+    HmcPose pose;
+    forwardKinematics(geometry_, mean_, pose, R_world_ref_);
+    for (int side = 0; side < 2; ++side)
+      if (obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand])
+        held_depth_m_[side] = rig_.camera[0].R_cam_world.row(2).dot(pose.p_world_hand_m[side] - pose.p_world_shoulder_m[side]);
   }
   out.filter_ms = msSince(t1);
   out.q = toHmc(mean_);

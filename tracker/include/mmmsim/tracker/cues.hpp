@@ -40,6 +40,10 @@ struct CueOptions {
   /// inside the nearer image border of the camera where it is least inside; 0 = off. The gradient
   /// cue alone pulls such an arm back onto the textured shirt in view.
   double out_of_view_weight = 1.0;
+  /// σ (m) of the depth hold of an out-of-view hand (Measurement::held_depth_m); 0 = off. Tried
+  /// 0.08–0.4 on hr3_step_point and lean_point: 0.25 and 0.3 passed both (the response is not
+  /// monotonic: 0.08 held lean_point's still-rising arm 0.1 m too near, 22 %; 0.4 let step_point drift).
+  double out_of_view_depth_sigma_m = 0.3;
   ContourOptions contour;
 };
 

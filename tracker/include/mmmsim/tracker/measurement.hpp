@@ -49,6 +49,11 @@ struct Measurement {
   /// model's hand lies inside both images (CueOptions::out_of_view_weight), because a hand in view
   /// would have given a blob.
   std::array<bool, 2> out_of_view{};
+  /// For those hands: the depth (m, along the left camera's optical axis) of the hand relative to
+  /// its shoulder in the estimate of the last frame in which the hand was measured. A hand out of
+  /// view leaves only the arm in view, whose depth the stereo pair hardly sees (an arm held
+  /// sideways has edges along the epipolar lines); the distance cue holds this depth.
+  std::array<double, 2> held_depth_m{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 
