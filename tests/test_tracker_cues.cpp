@@ -1,7 +1,8 @@
 // Image cues on synthetic stereo views of the hmc model: skin blobs are found, matched and
 // triangulated near the model's skin centroids and labelled by side; the gradient cue prefers the
 // true pose; the neck merge; the depth-aware distance cue; the forearm ends of short sleeves; the
-// colour-cluster split of a skin-coloured shirt; blobs cut by the image border.
+// colour-cluster split of a skin-coloured shirt; blobs cut by the image border; a hand that has
+// left the view.
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
@@ -288,4 +289,38 @@ TEST(TrackerCues, CutHandIsComparedWithTheModelSkinInView) {
   const Eigen::Vector3d outside = s.rig.camera[0].p_world_centre_m + 2.0 * s.rig.camera[0].rayWorld({700, 110});
   EXPECT_GT(planes[0].head<3>().dot(inside) + planes[0][3], 0);
   EXPECT_LT(planes[0].head<3>().dot(outside) + planes[0][3], 0);
+}
+
+TEST(TrackerCues, HandThatLeftTheViewIsKeptOutsideAndAtItsHeldDepth) {
+  Scene s;
+  FrameObservation obs;
+  obs.rig = &s.rig;
+  CueOptions o;
+  o.gradient = false;
+  o.upright_sigma_rad = 0;
+  HmcPose pose = s.pose;
+  const PinholeCamera& cam = s.rig.camera[0];
+  const double held = cam.R_cam_world.row(2).dot(pose.p_world_hand_m[1] - pose.p_world_shoulder_m[1]);
+  auto rightArm = [&](bool flagged) {
+    obs.measurement = Measurement{};
+    obs.measurement.out_of_view[1] = flagged;
+    obs.measurement.held_depth_m[1] = held;
+    EnergyParts parts;
+    evaluateEnergy(s.g, pose, obs, o, &parts);
+    return parts.part[kPartRightArm];
+  };
+  // The hand in view (the synthetic pose): a cost only when the hand is flagged as out of view.
+  ASSERT_TRUE(cam.inImage(cam.project(pose.p_world_hand_m[1])));
+  EXPECT_EQ(rightArm(false), 0.0);
+  const double in_view = rightArm(true);
+  EXPECT_GT(in_view, 1.0);
+  // Moved beyond the left image border at the same depth: no cost.
+  const Eigen::Vector3d p_cam = cam.R_cam_world * pose.p_world_hand_m[1] + cam.t_cam_world_m;
+  const double x_out = (-20 - cam.cx) * p_cam.z() / cam.fx;  // 20 px left of the image
+  const Eigen::Vector3d shift_world = cam.R_cam_world.transpose() * Eigen::Vector3d(x_out - p_cam.x(), 0, 0);
+  pose.p_world_hand_m[1] += shift_world;
+  EXPECT_NEAR(rightArm(true), 0.0, 1e-12);
+  // Out of view but 0.1 m nearer the camera than held: the depth hold, (0.1/σ)².
+  pose.p_world_hand_m[1] -= 0.1 * cam.R_cam_world.row(2).transpose();
+  EXPECT_NEAR(rightArm(true), 0.01 / (o.out_of_view_depth_sigma_m * o.out_of_view_depth_sigma_m), 1e-9);
 }
