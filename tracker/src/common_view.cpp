@@ -9,37 +9,24 @@ namespace mmmsim::tracker {
 bool remeasureBlobShape(Blob& b, const cv::Mat& labels) {
   CV_Assert(labels.type() == CV_32S);
   const int x0 = std::max(b.box.x, b.view_x_lo), x1 = std::min(b.box.x + b.box.width - 1, b.view_x_hi);
-  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-  int n = 0, min_x = 1 << 30, max_x = -1, min_y = 1 << 30, max_y = -1;
+  BlobMoments m;
+  int min_x = 1 << 30, max_x = -1, min_y = 1 << 30, max_y = -1;
   for (int y = b.box.y; y < b.box.y + b.box.height; ++y) {
     const int* lab = labels.ptr<int>(y);
     for (int x = x0; x <= x1; ++x) {
       if (lab[x] != b.label) continue;
-      const double dx = x - b.box.x, dy = y - b.box.y;
-      sx += dx;
-      sy += dy;
-      sxx += dx * dx;
-      syy += dy * dy;
-      sxy += dx * dy;
-      ++n;
+      m.add(x - b.box.x, y - b.box.y);
       min_x = std::min(min_x, x);
       max_x = std::max(max_x, x);
       min_y = std::min(min_y, y);
       max_y = std::max(max_y, y);
     }
   }
-  if (n == 0) return false;
-  const double mx = sx / n, my = sy / n;
-  const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
-  const double lambda_max = 0.5 * (cxx + cyy) + std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-  b.centroid_px = {b.box.x + mx, b.box.y + my};
-  b.area_px = n;
-  b.length_px = std::sqrt(12.0 * std::max(0.0, lambda_max));
-  b.width_px = std::sqrt(12.0 * std::max(0.0, cxx + cyy - lambda_max));
-  Eigen::Vector2d axis(cxy, lambda_max - cxx);
-  const Eigen::Vector2d other(lambda_max - cyy, cxy);
-  if (other.squaredNorm() > axis.squaredNorm()) axis = other;
-  b.axis_px = axis.norm() > 1e-12 ? Eigen::Vector2d(axis.normalized()) : Eigen::Vector2d::UnitX();
+  if (m.n == 0) return false;
+  const Eigen::Vector2d mean = m.mean();
+  b.centroid_px = {b.box.x + mean.x(), b.box.y + mean.y()};
+  b.area_px = m.n;
+  m.setShape(b);
   b.box = cv::Rect(min_x, min_y, max_x - min_x + 1, max_y - min_y + 1);
   return true;
 }

@@ -53,8 +53,7 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
   // Colour statistics and second moments of each kept blob (one pass over their boxes).
   for (Blob& b : blobs) {
     double sh = 0, ss = 0, sv = 0, shh = 0, sss = 0;
-    double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
-    int n = 0;
+    BlobMoments m;
     for (int y = b.box.y; y < b.box.y + b.box.height; ++y) {
       const cv::Vec3b* hsv = s.hsv.ptr<cv::Vec3b>(y);
       const int* lab = s.labels.ptr<int>(y);
@@ -67,34 +66,32 @@ std::vector<Blob> findSkinBlobs(const cv::Mat& image, const SkinOptions& o, Skin
         ss += hsv[x][1];
         sss += static_cast<double>(hsv[x][1]) * hsv[x][1];
         sv += hsv[x][2];
-        const double dx = x - b.box.x, dy = y - b.box.y;
-        sx += dx;
-        sy += dy;
-        sxx += dx * dx;
-        syy += dy * dy;
-        sxy += dx * dy;
-        ++n;
+        m.add(x - b.box.x, y - b.box.y);
       }
     }
-    if (n > 0) {
+    if (const int n = m.n; n > 0) {
       b.mean_hue = sh / n;
       b.mean_sat = ss / n;
       b.mean_val = sv / n;
       b.sd_hue = std::sqrt(std::max(0.0, shh / n - b.mean_hue * b.mean_hue));
       b.sd_sat = std::sqrt(std::max(0.0, sss / n - b.mean_sat * b.mean_sat));
-      const double mx = sx / n, my = sy / n;
-      const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
-      const double lambda_max = 0.5 * (cxx + cyy) + std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
-      b.length_px = std::sqrt(12.0 * std::max(0.0, lambda_max));
-      b.width_px = std::sqrt(12.0 * std::max(0.0, cxx + cyy - lambda_max));
-      // Eigenvector of λ_max: (cxy, λ − cxx), or (λ − cyy, cxy); the better conditioned one.
-      Eigen::Vector2d axis(cxy, lambda_max - cxx);
-      const Eigen::Vector2d other(lambda_max - cyy, cxy);
-      if (other.squaredNorm() > axis.squaredNorm()) axis = other;
-      b.axis_px = axis.norm() > 1e-12 ? Eigen::Vector2d(axis.normalized()) : Eigen::Vector2d::UnitX();
+      m.setShape(b);
     }
   }
   return blobs;
+}
+
+void BlobMoments::setShape(Blob& b) const {
+  const double mx = sx / n, my = sy / n;
+  const double cxx = sxx / n - mx * mx, cyy = syy / n - my * my, cxy = sxy / n - mx * my;
+  const double lambda_max = 0.5 * (cxx + cyy) + std::sqrt(0.25 * (cxx - cyy) * (cxx - cyy) + cxy * cxy);
+  b.length_px = std::sqrt(12.0 * std::max(0.0, lambda_max));
+  b.width_px = std::sqrt(12.0 * std::max(0.0, cxx + cyy - lambda_max));
+  // Eigenvector of λ_max: (cxy, λ − cxx), or (λ − cyy, cxy); the better conditioned one.
+  Eigen::Vector2d axis(cxy, lambda_max - cxx);
+  const Eigen::Vector2d other(lambda_max - cyy, cxy);
+  if (other.squaredNorm() > axis.squaredNorm()) axis = other;
+  b.axis_px = axis.norm() > 1e-12 ? Eigen::Vector2d(axis.normalized()) : Eigen::Vector2d::UnitX();
 }
 
 SkinOptions adaptedSkinOptions(const SkinOptions& g, const Blob& reference, int min_hue_tol, int min_sat_tol, double spread) {

@@ -50,6 +50,25 @@ struct Blob {
   int label = 0;  ///< its label in SkinScratch::labels
 };
 
+/// Sums over a blob's pixels of their offsets (dx, dy) from a fixed corner and of the offsets'
+/// products: the centroid and the second moments, from which its shape follows.
+struct BlobMoments {
+  double sx = 0, sy = 0, sxx = 0, syy = 0, sxy = 0;
+  int n = 0;
+  void add(double dx, double dy) {
+    sx += dx;
+    sy += dy;
+    sxx += dx * dx;
+    syy += dy * dy;
+    sxy += dx * dy;
+    ++n;
+  }
+  /// Mean offset (n > 0).
+  Eigen::Vector2d mean() const { return {sx / n, sy / n}; }
+  /// Sets b.length_px, b.width_px and b.axis_px from the pixel covariance (n > 0).
+  void setShape(Blob& b) const;
+};
+
 /// Per-image scratch so that repeated calls do not reallocate.
 struct SkinScratch {
   cv::Mat hsv, mask, labels, stats, centroids, kernel, close_kernel;
