@@ -98,6 +98,7 @@ const Backend& backend() {
 #ifdef MMMSIM_VECTOR_MATH
     const Backend sse2{sinCosSse2, atan2Sse2, "sse2"};
     if (wanted && std::strcmp(wanted, "sse2") == 0) return sse2;
+    __builtin_cpu_init();  // needed if this first runs from a static constructor
     if (__builtin_cpu_supports("avx2")) return Backend{sinCosAvx2, atan2Avx2, "avx2"};
     return sse2;
 #else
