@@ -59,6 +59,13 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
     const double var = o.distance_sigma_m * o.distance_sigma_m;
     static constexpr int kEntityPart[kEntityCount] = {kPartTorso, kPartLeftArm, kPartRightArm};
     const Measurement& m = frame.measurement;
+    // |f − c|² with the component along the viewing ray weighted by the larger depth variance.
+    auto rayDistance = [&](const Eigen::Vector3d& model, const Eigen::Vector3d& measured, const Eigen::Vector3d& ray, double sd) {
+      const Eigen::Vector3d delta = model - measured;
+      const double along = delta.dot(ray);
+      const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
+      return across_sq / var + along * along / (var + sd * sd);
+    };
     for (int i = 0; i < kEntityCount; ++i) {
       if (!m.valid[i]) continue;
       // A cut hand blob: its centroid is that of the part in view (cut_planes.hpp). Cut by a side
@@ -69,25 +76,17 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
       Eigen::Vector3d model = points[i];
       if (i != kHead && m.cut_planes[i - kLeftHand] > 0)
         model += visibleSkinOffset(g, pose, i - kLeftHand, m.cut_plane[i - kLeftHand].data(), m.cut_planes[i - kLeftHand]);
-      // |f − c|² with the component along the viewing ray weighted by the larger depth variance.
-      const Eigen::Vector3d delta = model - m.p_world_m[i];
-      const double along = delta.dot(m.ray_world[i]);
-      const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
-      const double d = across_sq / var + along * along / (var + m.depth_sigma_m[i] * m.depth_sigma_m[i]);
+      const double d = rayDistance(model, m.p_world_m[i], m.ray_world[i], m.depth_sigma_m[i]);
       e.distance += d;
       e.part[kEntityPart[i]] += d;
     }
-    auto term = [&](const Eigen::Vector3d& model, const Eigen::Vector3d& measured, const Eigen::Vector3d& ray, double sd) {
-      const Eigen::Vector3d delta = model - measured;
-      const double along = delta.dot(ray);
-      const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
-      return o.tip_weight * (across_sq / var + along * along / (var + sd * sd));
-    };
     for (int side = 0; side < 2 && o.tip_weight > 0; ++side) {
       double d = 0;
-      if (m.tip_valid[side]) d += term(pose.p_world_hand_tip_cue_m[side], m.p_world_tip_m[side], m.tip_ray_world[side], m.tip_depth_sigma_m[side]);
+      if (m.tip_valid[side])
+        d += o.tip_weight * rayDistance(pose.p_world_hand_tip_cue_m[side], m.p_world_tip_m[side], m.tip_ray_world[side], m.tip_depth_sigma_m[side]);
       if (m.elbow_valid[side])
-        d += term(pose.p_world_elbow_cue_m[side], m.p_world_elbow_end_m[side], m.elbow_ray_world[side], m.elbow_depth_sigma_m[side]);
+        d += o.tip_weight *
+             rayDistance(pose.p_world_elbow_cue_m[side], m.p_world_elbow_end_m[side], m.elbow_ray_world[side], m.elbow_depth_sigma_m[side]);
       e.distance += d;
       e.part[kEntityPart[kLeftHand + side]] += d;
     }

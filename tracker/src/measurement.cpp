@@ -8,18 +8,14 @@ namespace mmmsim::tracker {
 
 void setDepthUncertainty(Measurement& m, const StereoRig& rig, double disparity_sigma_px) {
   const PinholeCamera& cam = rig.camera[0];
-  for (int e = 0; e < kEntityCount; ++e) {
-    if (!m.valid[e]) continue;
-    const Eigen::Vector3d d = m.p_world_m[e] - cam.p_world_centre_m;
-    m.ray_world[e] = d.normalized();
-    const double z = (cam.R_cam_world * m.p_world_m[e] + cam.t_cam_world_m).z();
-    m.depth_sigma_m[e] = z * z / (cam.fx * rig.baseline_m) * disparity_sigma_px;
-  }
+  // The viewing ray of the left camera through a measured point and the depth error of 1 disparity σ there.
   auto set = [&](const Eigen::Vector3d& p, Eigen::Vector3d& ray, double& sigma) {
     ray = (p - cam.p_world_centre_m).normalized();
     const double z = (cam.R_cam_world * p + cam.t_cam_world_m).z();
     sigma = z * z / (cam.fx * rig.baseline_m) * disparity_sigma_px;
   };
+  for (int e = 0; e < kEntityCount; ++e)
+    if (m.valid[e]) set(m.p_world_m[e], m.ray_world[e], m.depth_sigma_m[e]);
   for (int side = 0; side < 2; ++side) {
     if (m.tip_valid[side]) set(m.p_world_tip_m[side], m.tip_ray_world[side], m.tip_depth_sigma_m[side]);
     if (m.elbow_valid[side]) set(m.p_world_elbow_end_m[side], m.elbow_ray_world[side], m.elbow_depth_sigma_m[side]);
