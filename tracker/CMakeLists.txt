@@ -8,6 +8,7 @@ add_library(mmmsim_tracker
   src/hand_tip.cpp
   src/common_view.cpp
   src/cut_planes.cpp
+  src/partial_skin.cpp
   src/measurement.cpp
   src/synthetic_view.cpp
   src/arm_ik.cpp

@@ -376,16 +376,22 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
     // With a measured hand tip (short sleeves) the tip is the IK target: the centroid alone leaves
     // the forearm free to point towards or away from the camera.
     const bool tip = m.tip_valid[side];
-    const bool off = (pose.p_world_hand_cue_m[side] + shift - m.p_world_m[e]).norm() > options_.ik_gate_m ||
+    // A blob that is a piece of this particle's skin is the image of its nearest point (partial_skin.hpp).
+    SkinBlobObservation blob = skinBlobObservation(m, e, rig_.camera[0].p_world_centre_m - shift,
+                                                   options_.cues.distance_sigma_m * options_.cues.distance_sigma_m);
+    blob.p_world_m -= shift;
+    const std::optional<double> z = partialSkinPoint(geometry_, pose, side, blob, options_.cues.partial_skin);
+    const Eigen::Vector3d cue = z ? Eigen::Vector3d(pose.p_world_elbow_m[side] + *z * pose.R(forearm(side)).col(2)) : pose.p_world_hand_cue_m[side];
+    const double point_from_elbow_m = tip ? -geometry_.p_forearm_hand_tip_cue_m.z() : z ? std::max(-*z, 1e-3) : 0.0;
+    const bool off = (cue + shift - m.p_world_m[e]).norm() > options_.ik_gate_m ||
                      (tip && (pose.p_world_hand_tip_cue_m[side] + shift - m.p_world_tip_m[side]).norm() > options_.ik_gate_m);
     if (!off) continue;
-    const Eigen::Vector3d& point = tip ? pose.p_world_hand_tip_cue_m[side] : pose.p_world_hand_cue_m[side];
+    const Eigen::Vector3d& point = tip ? pose.p_world_hand_tip_cue_m[side] : cue;
     const Eigen::Vector3d shoulder = pose.p_world_shoulder_m[side] + shift;
     const double swivel_now = swivelAngle(R_world_torso, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], point);
     const double swivel = swivel_now + factor * options_.ik_swivel_sigma_rad * rng.normal();
     const Eigen::Vector3d target = (tip ? m.p_world_tip_m[side] : m.p_world_m[e]) + s * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
-    const ArmIkResult ik =
-        solveArmIk(geometry_, side, R_world_torso, shoulder, target, swivel, q, tip ? -geometry_.p_forearm_hand_tip_cue_m.z() : 0.0);
+    const ArmIkResult ik = solveArmIk(geometry_, side, R_world_torso, shoulder, target, swivel, q, point_from_elbow_m);
     q.segment<3>(shoulderIndex(side)) = ik.shoulder_xzy;
     q[elbowIndex(side)] = ik.elbow;
   }
