@@ -77,7 +77,8 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
       if (i != kHead && !m.cut[i]) {
         const int side = i - kLeftHand;
         const SkinBlobObservation blob = skinBlobObservation(m, i, frame.rig->camera[0].p_world_centre_m, var);
-        if (const auto z = partialSkinPoint(g, pose, side, blob, o.partial_skin)) model = pose.p_world_elbow_m[side] + *z * pose.R(forearm(side)).col(2);
+        if (const auto z = partialSkinPoint(g, pose, side, blob, o.partial_skin))
+          model = pose.p_world_elbow_m[side] + *z * pose.R(forearm(side)).col(2);
       } else if (i != kHead && m.cut_planes[i - kLeftHand] > 0)
         model += visibleSkinOffset(g, pose, i - kLeftHand, m.cut_plane[i - kLeftHand].data(), m.cut_planes[i - kLeftHand]);
       const double d = rayDistance(model, m.p_world_m[i], m.ray_world[i], m.depth_sigma_m[i]);

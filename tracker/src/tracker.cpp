@@ -381,8 +381,14 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
                                                    options_.cues.distance_sigma_m * options_.cues.distance_sigma_m);
     blob.p_world_m -= shift;
     const std::optional<double> z = partialSkinPoint(geometry_, pose, side, blob, options_.cues.partial_skin);
-    const Eigen::Vector3d cue = z ? Eigen::Vector3d(pose.p_world_elbow_m[side] + *z * pose.R(forearm(side)).col(2)) : pose.p_world_hand_cue_m[side];
-    const double point_from_elbow_m = tip ? -geometry_.p_forearm_hand_tip_cue_m.z() : z ? std::max(-*z, 1e-3) : 0.0;
+    const Eigen::Vector3d cue =
+        z ? Eigen::Vector3d(pose.p_world_elbow_m[side] + *z * pose.R(forearm(side)).col(2)) : pose.p_world_hand_cue_m[side];
+    // The forearm point IK puts at the target (0: the skin centroid).
+    double point_from_elbow_m = 0.0;
+    if (tip)
+      point_from_elbow_m = -geometry_.p_forearm_hand_tip_cue_m.z();
+    else if (z)
+      point_from_elbow_m = std::max(-*z, 1e-3);
     const bool off = (cue + shift - m.p_world_m[e]).norm() > options_.ik_gate_m ||
                      (tip && (pose.p_world_hand_tip_cue_m[side] + shift - m.p_world_tip_m[side]).norm() > options_.ik_gate_m);
     if (!off) continue;
