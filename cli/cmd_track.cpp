@@ -1,5 +1,5 @@
 // mmmsim track DIR [--particles N] [--layers L] [--no-ik] --out hmc.txt [--mmm mmm.txt]
-//                  [--eval report.json] [--seed S] [--threads T] [--height H] [--init-from-gt]
+//                  [--eval report.json] [--diagnostics frames.csv] [--seed S] [--threads T] [--height H] [--init-from-gt]
 // The markerless stereo tracker on a rendered (or any calibrated) stereo sequence directory.
 #include <fmt/format.h>
 
@@ -10,6 +10,7 @@
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
+#include "mmmsim/tracker/diagnostics.hpp"
 #include "mmmsim/tracker/evaluation.hpp"
 #include "mmmsim/tracker/sequence.hpp"
 
@@ -17,7 +18,7 @@ namespace mmmsim::cli {
 
 void registerTrack(CLI::App& app) {
   struct Options {
-    std::string dir, out, mmm, eval;
+    std::string dir, out, mmm, eval, diagnostics;
     int particles = 0, layers = 0, threads = 2, frames = 0;
     std::uint64_t seed = 1;
     double height_m = 0;
@@ -31,6 +32,9 @@ void registerTrack(CLI::App& app) {
   sub->add_option("--out", opt->out, "HMC trajectory (seed text format, mm / rad)")->required();
   sub->add_option("--mmm", opt->mmm, "also write its MMM conversion through f1");
   sub->add_option("--eval", opt->eval, "JSON report of the 3D errors against groundtruth/points.csv and the speed");
+  sub->add_option("--diagnostics", opt->diagnostics,
+                  "CSV per frame and hand: what was measured, estimate − truth in the left camera frame, measured − true skin centroid "
+                  "(needs ground truth)");
   sub->add_option("--particles", opt->particles, "particle count (default: the tracker's)")->check(CLI::PositiveNumber);
   sub->add_option("--layers", opt->layers, "annealing layers per frame (default: the tracker's)")->check(CLI::PositiveNumber);
   sub->add_flag("--no-ik", opt->no_ik, "no inverse-kinematics proposals from the measured hands");
@@ -46,10 +50,11 @@ void registerTrack(CLI::App& app) {
     std::vector<std::filesystem::path> inputs{seq.dir / "calibration.yml"};
     for (const auto& p : seq.left) inputs.push_back(p);
     for (const auto& p : seq.right) inputs.push_back(p);
-    for (const std::string& out : {opt->out, opt->mmm, opt->eval})
+    for (const std::string& out : {opt->out, opt->mmm, opt->eval, opt->diagnostics})
       if (!out.empty()) ensureNotAnInput(out, inputs);
-    if (!opt->eval.empty() && !seq.truth)
-      throw UsageError("--eval needs ground truth: " + (seq.dir / "groundtruth" / "points.csv").string() + " is missing");
+    if ((!opt->eval.empty() || !opt->diagnostics.empty()) && !seq.truth)
+      throw UsageError(std::string(opt->eval.empty() ? "--diagnostics" : "--eval") +
+                       " needs ground truth: " + (seq.dir / "groundtruth" / "points.csv").string() + " is missing");
 
     tracker::RunOptions run_options;
     tracker::TrackerOptions& t = run_options.tracker;
@@ -79,6 +84,7 @@ void registerTrack(CLI::App& app) {
                                    100.0 * g.share_over_100mm);
       }
       if (!opt->eval.empty()) writeFileAtomically(opt->eval, tracker::evaluationJson(ev, run, seq, run_options).dump(2) + "\n");
+      if (!opt->diagnostics.empty()) writeFileAtomically(opt->diagnostics, tracker::diagnosticsCsv(run, seq));
     }
     return 0;
   });

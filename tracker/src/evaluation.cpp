@@ -78,6 +78,7 @@ TrackRun trackSequence(const StereoSequence& seq, const RunOptions& o) {
     if (o.progress) o.progress(i + 1, frames);
   }
   run.height_m = tracker.geometry().height_m;
+  run.geometry = tracker.geometry();
   return run;
 }
 
