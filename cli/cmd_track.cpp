@@ -74,7 +74,7 @@ void registerTrack(CLI::App& app) {
       std::cerr << fmt::format("mmmsim track: {} frames, {} particles × {} layers, {:.1f} frames/s (tracking), {:.1f} frames/s with PNG "
                                "decoding, height {:.3f} m\n",
                                run.frames.size(), t.particles, t.layers, run.fps(),
-                               run.frames.size() / std::max(1e-9, run.track_seconds + run.io_seconds), run.height_m);
+                               run.frames.size() / std::max(1e-9, run.track_seconds + run.io_seconds), run.geometry.height_m);
     if (seq.truth) {
       const tracker::Evaluation ev = tracker::evaluateRun(run.poses, *seq.truth);
       if (!opt->quiet) {

@@ -44,6 +44,14 @@ struct Scene {
   }
 };
 
+// The distance cue alone (no edges, no upright prior).
+CueOptions distanceCueOnly() {
+  CueOptions o;
+  o.gradient = false;
+  o.upright_sigma_rad = 0;
+  return o;
+}
+
 }  // namespace
 
 TEST(TrackerCues, SkinBlobsAreTriangulatedAtTheSkinCentroidsAndLabelledBySide) {
@@ -95,9 +103,7 @@ TEST(TrackerCues, DistanceCueIsSofterAlongTheViewingRay) {
   Scene s;
   FrameObservation obs;
   obs.rig = &s.rig;
-  CueOptions o;
-  o.gradient = false;
-  o.upright_sigma_rad = 0;
+  const CueOptions o = distanceCueOnly();
   const auto model = entityPoints(s.pose);
   obs.measurement.valid = {true, false, false};
   obs.measurement.p_world_m[kHead] = model[kHead];
@@ -295,9 +301,7 @@ TEST(TrackerCues, HandThatLeftTheViewIsKeptOutsideAndAtItsHeldDepth) {
   Scene s;
   FrameObservation obs;
   obs.rig = &s.rig;
-  CueOptions o;
-  o.gradient = false;
-  o.upright_sigma_rad = 0;
+  const CueOptions o = distanceCueOnly();
   HmcPose pose = s.pose;
   const PinholeCamera& cam = s.rig.camera[0];
   const double held = cam.R_cam_world.row(2).dot(pose.p_world_hand_m[1] - pose.p_world_shoulder_m[1]);

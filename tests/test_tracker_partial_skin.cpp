@@ -13,12 +13,8 @@ using namespace mmmsim::tracker;
 
 namespace {
 
-// The cue's metric: across-ray variance var, along-ray var + depth_var.
 double cueMetric(const Eigen::Vector3d& model, const SkinBlobObservation& b) {
-  const Eigen::Vector3d delta = model - b.p_world_m;
-  const double along = delta.dot(b.ray_world);
-  const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
-  return across_sq / b.var_m2 + along * along / (b.var_m2 + b.depth_var_m2);
+  return rayWeightedSquaredDistance(model - b.p_world_m, b.ray_world, b.var_m2, b.depth_var_m2);
 }
 
 struct RandomArm {

@@ -65,7 +65,7 @@ TEST(TrackerSequence, TracksTheWaveWithinBoundsDeterministically) {
   EXPECT_LT(ev.group("hands").max_mm, 120.0);
   EXPECT_LE(ev.group("hands").share_over_100mm, 0.05);
   // The height is estimated from the first frame (the scenario's subject is 1.75 m).
-  EXPECT_NEAR(run.height_m, 1.75, 0.05);
+  EXPECT_NEAR(run.geometry.height_m, 1.75, 0.05);
   EXPECT_EQ(run.hmc.frames.rows(), kFrames);
   EXPECT_TRUE(run.hmc.frames.allFinite());
 

@@ -61,10 +61,7 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
     const Measurement& m = frame.measurement;
     // |f − c|² with the component along the viewing ray weighted by the larger depth variance.
     auto rayDistance = [&](const Eigen::Vector3d& model, const Eigen::Vector3d& measured, const Eigen::Vector3d& ray, double sd) {
-      const Eigen::Vector3d delta = model - measured;
-      const double along = delta.dot(ray);
-      const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
-      return across_sq / var + along * along / (var + sd * sd);
+      return rayWeightedSquaredDistance(model - measured, ray, var, sd * sd);
     };
     for (int i = 0; i < kEntityCount; ++i) {
       if (!m.valid[i]) continue;
@@ -98,8 +95,7 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
     for (int side = 0; side < 2 && o.out_of_view_weight > 0; ++side) {
       if (!m.out_of_view[side]) continue;
       if (o.out_of_view_depth_sigma_m > 0) {
-        const PinholeCamera& cam = frame.rig->camera[0];
-        const double depth = cam.R_cam_world.row(2).dot(pose.p_world_hand_m[side] - pose.p_world_shoulder_m[side]) - m.held_depth_m[side];
+        const double depth = handDepthFromShoulder(frame.rig->camera[0], pose, side) - m.held_depth_m[side];
         const double d = depth * depth / (o.out_of_view_depth_sigma_m * o.out_of_view_depth_sigma_m);
         e.distance += d;
         e.part[kEntityPart[kLeftHand + side]] += d;

@@ -77,7 +77,6 @@ TrackRun trackSequence(const StereoSequence& seq, const RunOptions& o) {
     run.frames.push_back(std::move(r));
     if (o.progress) o.progress(i + 1, frames);
   }
-  run.height_m = tracker.geometry().height_m;
   run.geometry = tracker.geometry();
   return run;
 }
@@ -131,7 +130,7 @@ nlohmann::ordered_json evaluationJson(const Evaluation& ev, const TrackRun& run,
   j["seed"] = o.tracker.seed;
   j["threads"] = o.tracker.threads;
   j["init_from_ground_truth"] = o.init_from_ground_truth;
-  j["subject_height_used_m"] = run.height_m;
+  j["subject_height_used_m"] = run.geometry.height_m;
   j["image_width"] = seq.rig.camera[0].width;
   j["image_height"] = seq.rig.camera[0].height;
   j["fps"] = run.fps();

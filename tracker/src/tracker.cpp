@@ -553,7 +553,7 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
     forwardKinematics(geometry_, mean_, pose, R_world_ref_);
     for (int side = 0; side < 2; ++side)
       if (obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand])
-        held_depth_m_[side] = rig_.camera[0].R_cam_world.row(2).dot(pose.p_world_hand_m[side] - pose.p_world_shoulder_m[side]);
+        held_depth_m_[side] = handDepthFromShoulder(rig_.camera[0], pose, side);
   }
   out.filter_ms = msSince(t1);
   out.q = toHmc(mean_);

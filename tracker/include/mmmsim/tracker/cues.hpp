@@ -80,6 +80,12 @@ struct EnergyParts {
 double evaluateEnergy(const HmcGeometry& geometry, const HmcPose& pose, const FrameObservation& frame, const CueOptions& options,
                       EnergyParts* parts = nullptr);
 
+/// Depth (m, along the camera's optical axis) of the hand of arm `side` relative to its shoulder:
+/// what the out-of-view depth hold keeps (Measurement::held_depth_m).
+inline double handDepthFromShoulder(const PinholeCamera& camera, const HmcPose& pose, int side) {
+  return camera.R_cam_world.row(2).dot(pose.p_world_hand_m[side] - pose.p_world_shoulder_m[side]);
+}
+
 /// The model points the distance cue compares (skin-region centroids): head, left hand, right hand.
 inline std::array<Eigen::Vector3d, kEntityCount> entityPoints(const HmcPose& pose) {
   return {pose.p_world_head_cue_m, pose.p_world_hand_cue_m[0], pose.p_world_hand_cue_m[1]};

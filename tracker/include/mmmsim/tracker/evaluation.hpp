@@ -19,8 +19,7 @@ struct TrackRun {
   std::vector<FrameResult> frames;   ///< per-frame details
   double track_seconds = 0;          ///< image processing + filter (wall clock), images already decoded
   double io_seconds = 0;             ///< PNG decoding
-  double height_m = 0;               ///< the subject height used (estimated or given)
-  HmcGeometry geometry;              ///< the tracker's model after the first frame (height, sleeves)
+  HmcGeometry geometry;              ///< the tracker's model after the first frame (height used, sleeves)
   double fps() const { return track_seconds > 0 ? static_cast<double>(frames.size()) / track_seconds : 0; }
 };
 

@@ -4,6 +4,7 @@
 // afterwards by the nearest predicted position (one-to-one, gated). A missing entity stays invalid
 // and contributes nothing (d_i = 0 in the seed's notation).
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -64,6 +65,14 @@ struct LabelOptions {
   /// First frame: a hand blob is farther than this from the head blob only when it is not a hand.
   double max_hand_from_head_m = 1.0;
 };
+
+/// The distance cue's metric: |δ|² with its component along the unit viewing ray `ray` weighted by
+/// 1/(var + depth_var) instead of 1/var (δ = model − measured, m; variances m²).
+inline double rayWeightedSquaredDistance(const Eigen::Vector3d& delta, const Eigen::Vector3d& ray, double var, double depth_var) {
+  const double along = delta.dot(ray);
+  const double across_sq = std::max(0.0, delta.squaredNorm() - along * along);
+  return across_sq / var + along * along / (var + depth_var);
+}
 
 /// Sets ray_world and depth_sigma_m of the valid entities: a disparity error of `disparity_sigma_px`
 /// moves a point at depth Z by Z²/(f·b)·σ along the ray.
