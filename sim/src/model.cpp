@@ -1,5 +1,7 @@
 #include "mmmsim/sim/model.hpp"
 
+#include <stdexcept>
+
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/models/mjcf_writer.hpp"
 #include "mmmsim/models/mujoco_compile.hpp"
@@ -58,6 +60,20 @@ void Data::kinematics() {
   mj_kinematics(model_.get(), data_.get());
   mj_comPos(model_.get(), data_.get());
   mj_camlight(model_.get(), data_.get());
+}
+
+ModelCopy::ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune)
+    : model_(mj_copyModel(nullptr, source.get())), name_(source.name()) {
+  if (!model_) throw std::runtime_error("MuJoCo: mj_copyModel failed for " + source.name());
+  if (tune) tune(*model_);
+  data_.reset(mj_makeData(model_.get()));
+  if (!data_) throw std::runtime_error("MuJoCo: mj_makeData failed for a copy of " + source.name());
+  mju_copy(data_->qpos, model_->qpos0, model_->nq);
+}
+
+void ModelCopy::setQposAt(const std::vector<int>& qpos_adr, const double* values) {
+  for (size_t j = 0; j < qpos_adr.size(); ++j) data_->qpos[qpos_adr[j]] = values[j];
+  mj_kinematics(model_.get(), data_.get());
 }
 
 }  // namespace mmmsim::sim

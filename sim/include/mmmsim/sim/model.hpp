@@ -2,8 +2,10 @@
 // A compiled MuJoCo model (immutable, shareable between threads) and per-run state.
 // sim::Model owns an mjModel* compiled from a ModelDescription or an MJCF string (through
 // MuJoCo's virtual file system, no temporary files); sim::Data owns an mjData* for one run.
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <mujoco/mujoco.h>
 
@@ -74,6 +76,39 @@ class Data {
   };
   Model model_;  // a copy shares ownership of the compiled mjModel
   std::unique_ptr<mjData, Deleter> data_;
+};
+
+/// A private, mutable copy of a compiled model with its own state, for users that tune the model
+/// before they use it (geom margins, contact-list and stack sizes, colours, visual settings) or
+/// change it while they work (marker fitting moves sites). `tune` runs on the copy before its
+/// mjData is made, so sizes it changes take effect. Owns both (freed on every path, exceptions
+/// included); movable, not copyable. The source Model is not changed.
+class ModelCopy {
+ public:
+  explicit ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune = {});
+  ModelCopy(ModelCopy&&) noexcept = default;
+  ModelCopy& operator=(ModelCopy&&) noexcept = default;
+
+  mjModel* model() { return model_.get(); }
+  const mjModel* model() const { return model_.get(); }
+  mjData* data() { return data_.get(); }
+  const mjData* data() const { return data_.get(); }
+  const std::string& name() const { return name_; }
+
+  /// Sets the listed qpos entries (MuJoCo units; the others keep their value) and runs
+  /// mj_kinematics.
+  void setQposAt(const std::vector<int>& qpos_adr, const double* values);
+
+ private:
+  struct ModelDeleter {
+    void operator()(mjModel* m) const { mj_deleteModel(m); }
+  };
+  struct DataDeleter {
+    void operator()(mjData* d) const { mj_deleteData(d); }
+  };
+  std::unique_ptr<mjModel, ModelDeleter> model_;
+  std::unique_ptr<mjData, DataDeleter> data_;
+  std::string name_;
 };
 
 }  // namespace mmmsim::sim
