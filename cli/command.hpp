@@ -16,6 +16,7 @@ void registerModels(CLI::App& app);
 void registerConvert(CLI::App& app);
 void registerScore(CLI::App& app);
 void registerCheck(CLI::App& app);
+void registerAdapt(CLI::App& app);
 void registerScenario(CLI::App& app);
 void registerMarkers(CLI::App& app);
 void registerFit(CLI::App& app);

@@ -6,6 +6,7 @@ namespace mmmsim::cli {
 inline void registerAll(CLI::App& app) {
   registerInfo(app);
   registerCheck(app);
+  registerAdapt(app);
   registerScenario(app);
   registerModels(app);
   registerConvert(app);

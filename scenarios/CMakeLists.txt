@@ -5,4 +5,4 @@ add_library(mmmsim_scenarios
   src/scenario.cpp
   src/runner.cpp)
 target_include_directories(mmmsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mmmsim_scenarios PUBLIC mmmsim_core mmmsim_validate PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(mmmsim_scenarios PUBLIC mmmsim_core mmmsim_validate PRIVATE mmmsim_retarget nlohmann_json::nlohmann_json)

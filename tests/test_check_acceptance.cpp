@@ -7,7 +7,7 @@
 #include <array>
 #include <random>
 
-#include "mmmsim/validate/robot.hpp"
+#include "mmmsim/validate/check_on_robot.hpp"
 #include "mmmsim/validate/run_checks.hpp"
 #include "mmmsim/validate/trajectory_generator.hpp"
 
@@ -18,10 +18,10 @@ namespace {
 constexpr int kTrajectories = 200;
 constexpr std::uint64_t kSeed = 20070410;
 
-CheckResult checkMotion(const Robot& robot, const Motion& motion, const CheckOptions& options = {}) {
-  const Trajectory t = bindTrajectory(robot.model, motion);
-  const Limits limits = robotLimits(robot, t);
-  return check(CheckInput{robot.model.get(), &t, &limits, &options});
+CheckResult checkMotion(const std::shared_ptr<const Robot>& robot, const Motion& motion, const CheckOptions& options = {}) {
+  RobotCheckSettings settings;
+  settings.options = options;
+  return checkOnRobot(robot, motion, settings).result;
 }
 }  // namespace
 
@@ -39,7 +39,7 @@ TEST(CheckAcceptance, TwoHundredCleanPassAndTwoHundredInjectedFailAtTheirFrames)
     const Motion clean = generator.clean(rng);
     rejections += generator.lastRejections();
     frames += clean.frameCount();
-    const CheckResult ok = checkMotion(*robot, clean);
+    const CheckResult ok = checkMotion(robot, clean);
     EXPECT_TRUE(ok.pass) << "clean trajectory " << i << " failed: "
                          << (ok.violations.empty() ? "" : std::string(codeName(ok.violations[0].code)));
     clean_passed += ok.pass;
@@ -48,7 +48,7 @@ TEST(CheckAcceptance, TwoHundredCleanPassAndTwoHundredInjectedFailAtTheirFrames)
     const auto kind = static_cast<InjectionKind>(std::uniform_int_distribution<int>(0, kInjectionKindCount - 1)(rng));
     const Injection inj = generator.inject(bad, kind, rng);
     ++per_kind[static_cast<size_t>(kind)];
-    const CheckResult r = checkMotion(*robot, bad);
+    const CheckResult r = checkMotion(robot, bad);
     std::string why;
     const bool found = !r.pass && injectionFound(inj, r, &why);
     EXPECT_TRUE(found) << "trajectory " << i << ": " << inj.describe() << ": " << (r.pass ? "passed" : why);

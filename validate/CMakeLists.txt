@@ -21,19 +21,20 @@ add_library(mmmsim_validate
   src/report_html.cpp
   src/svg.cpp
   src/robot.cpp
+  src/check_on_robot.cpp
   src/trajectory_generator.cpp
   src/worst_frame.cpp)
 target_include_directories(mmmsim_validate PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mmmsim_validate PUBLIC mmmsim_core mmmsim_sim mmmsim_models mmmsim_retarget mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
-
-# The worst-frame picture of the HTML report needs the offscreen renderer; without it the
-# report says so and everything else works.
-if(TARGET mmmsim_render)
-  target_link_libraries(mmmsim_validate PRIVATE mmmsim_render opencv_core)
-  target_compile_definitions(mmmsim_validate PRIVATE MMMSIM_HAVE_RENDER=1)
-endif()
+# The safety gate links neither a renderer nor a converter: the worst-frame picture is rendered by
+# the caller (cli/report_pictures.cpp), MMM motions are converted by the caller.
+target_link_libraries(mmmsim_validate PUBLIC mmmsim_core mmmsim_sim mmmsim_models mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 
 # The converter engineer's accuracy scoring lives in score/ when present.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/score/CMakeLists.txt)
   add_subdirectory(score)
+endif()
+
+# adapt's pipeline and reports (needs the converters' adapt stages).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/adapt/CMakeLists.txt AND TARGET mmmsim_adapt)
+  add_subdirectory(adapt)
 endif()

@@ -18,5 +18,5 @@ add_library(mmmsim_markerfit
   src/fit_report.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_markersets.cpp)
 target_include_directories(mmmsim_markerfit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(mmmsim_markerfit PUBLIC mmmsim_core mmmsim_c3d mmmsim_models mmmsim_sim Eigen3::Eigen
+target_link_libraries(mmmsim_markerfit PUBLIC mmmsim_core mmmsim_c3d mmmsim_models mmmsim_sim mmmsim_solve Eigen3::Eigen
   PRIVATE Ceres::ceres mujoco::mujoco nlohmann_json::nlohmann_json fmt::fmt)

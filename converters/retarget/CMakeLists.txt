@@ -9,7 +9,8 @@ set(MMMSIM_RETARGET_SOURCES
   src/f2_armar_to_mmm.cpp
   src/soechting_flanders.cpp
   src/f3_task6d.cpp
-  src/vector_math.cpp)
+  src/vector_math.cpp
+  src/robot_motion.cpp)
 add_library(mmmsim_retarget ${MMMSIM_RETARGET_SOURCES})
 target_include_directories(mmmsim_retarget PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mmmsim_retarget PUBLIC mmmsim_core mmmsim_models Eigen3::Eigen)

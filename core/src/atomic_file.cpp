@@ -54,6 +54,21 @@ void ensureNotAnInput(const fs::path& output, const std::vector<fs::path>& input
   }
 }
 
+void writeFilesAtomically(const std::vector<std::pair<fs::path, std::string>>& files) {
+  std::vector<fs::path> written;
+  try {
+    for (const auto& [path, contents] : files) {
+      if (path.empty()) continue;
+      writeFileAtomically(path, contents);
+      written.push_back(path);
+    }
+  } catch (...) {
+    std::error_code ec;
+    for (const fs::path& p : written) fs::remove(p, ec);  // all or none
+    throw;
+  }
+}
+
 std::string readWholeFile(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, 0, std::string("cannot open: ") + std::strerror(errno));

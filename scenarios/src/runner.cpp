@@ -4,7 +4,8 @@
 
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/validate/report.hpp"
-#include "mmmsim/validate/robot.hpp"
+#include "mmmsim/converters/robot_motion.hpp"
+#include "mmmsim/validate/check_on_robot.hpp"
 
 namespace mmmsim::scenarios {
 
@@ -16,15 +17,17 @@ ScenarioOutcome runScenarioFile(const std::filesystem::path& path) {
   } catch (const UsageError& e) {
     throw InputError(path.string() + ": " + e.what());
   }
-  const Motion motion = validate::motionForRobot(*robot, scenarioMotion(s, mmmLayout()));
-  const validate::Trajectory trajectory = validate::bindTrajectory(robot->model, motion);
-  const validate::Limits limits = validate::robotLimits(*robot, trajectory);
-  const validate::CheckInput input{robot->model.get(), &trajectory, &limits, &s.options};
+  const Motion motion =
+      converters::motionOnRobot(scenarioMotion(s, mmmLayout()), robot->layout, robot->description ? &*robot->description : nullptr, robot->name);
+  validate::RobotCheckSettings settings;
+  settings.options = s.options;
+  const validate::RobotCheck checked = validate::checkOnRobot(robot, motion, settings);
+  const validate::CheckInput input = checked.input();
   ScenarioOutcome out;
   out.name = s.name;
   out.source = path;
   out.expected_pass = s.expect.pass;
-  out.result = validate::check(input);
+  out.result = checked.result;
   for (validate::ReasonCode c : validate::kAllReasonCodes)
     if (out.result.count(c) > 0) out.codes.emplace_back(validate::codeName(c));
   out.mismatches = compareWithExpectation(s.expect, out.result, input);

@@ -134,12 +134,14 @@ Scenario parseScenario(const std::string& json_text, const std::filesystem::path
   }
   if (j.contains("check")) {
     const Json& c = j["check"];
-    onlyKeys(c, {"limit_margin_rad", "jump_rad", "clearance_mm", "collision_step_rad", "start_tolerance_rad", "timestamp_tolerance"}, source, "check");
+    onlyKeys(c, {"limit_margin_rad", "limit_margin_m", "jump_rad", "jump_m", "clearance_mm", "collision_step_rad", "start_tolerance_rad", "timestamp_tolerance"}, source, "check");
     auto opt = [&](const char* key, double& out) {
       if (c.contains(key)) out = number(c[key], source, std::string("check.") + key);
     };
     opt("limit_margin_rad", s.options.limit_margin_rad);
     opt("jump_rad", s.options.jump_rad);
+    opt("limit_margin_m", s.options.limit_margin_m);
+    opt("jump_m", s.options.jump_m);
     opt("clearance_mm", s.options.clearance_mm);
     opt("collision_step_rad", s.options.collision_step_rad);
     opt("start_tolerance_rad", s.options.start_tolerance_rad);

@@ -62,12 +62,14 @@ void Data::kinematics() {
   mj_camlight(model_.get(), data_.get());
 }
 
-ModelCopy::ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune)
-    : model_(mj_copyModel(nullptr, source.get())), name_(source.name()) {
-  if (!model_) throw std::runtime_error("MuJoCo: mj_copyModel failed for " + source.name());
+ModelCopy::ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune) : ModelCopy(*source.get(), source.name(), tune) {}
+
+ModelCopy::ModelCopy(const mjModel& source, const std::string& name, const std::function<void(mjModel&)>& tune)
+    : model_(mj_copyModel(nullptr, &source)), name_(name) {
+  if (!model_) throw std::runtime_error("MuJoCo: mj_copyModel failed for " + name);
   if (tune) tune(*model_);
   data_.reset(mj_makeData(model_.get()));
-  if (!data_) throw std::runtime_error("MuJoCo: mj_makeData failed for a copy of " + source.name());
+  if (!data_) throw std::runtime_error("MuJoCo: mj_makeData failed for a copy of " + name);
   mju_copy(data_->qpos, model_->qpos0, model_->nq);
 }
 

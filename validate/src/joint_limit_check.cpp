@@ -10,7 +10,7 @@ void JointLimitCheck::run(const CheckInput& in, ViolationLog& log) const {
     for (int j = 0; j < t.jointCount(); ++j) {
       const JointLimit& lim = in.limits->joint[j];
       const double q = t.q(k, j);
-      const double margin = lim.margin.value_or(in.options->limit_margin_rad);
+      const double margin = lim.margin.value_or(t.joints[j].translation ? in.options->limit_margin_m : in.options->limit_margin_rad);
       const double lo = lim.lo + margin, hi = lim.hi - margin;
       double bound;
       if (q < lo) bound = lo;

@@ -6,9 +6,9 @@ namespace mmmsim::validate {
 
 void JumpCheck::run(const CheckInput& in, ViolationLog& log) const {
   const Trajectory& t = *in.trajectory;
-  const double limit = in.options->jump_rad;
   for (int k = 1; k < t.frameCount(); ++k) {
     for (int j = 0; j < t.jointCount(); ++j) {
+      const double limit = t.joints[j].translation ? in.options->jump_m : in.options->jump_rad;
       const double step = std::abs(t.q(k, j) - t.q(k - 1, j));
       if (!(step > limit)) continue;
       const JointBinding& b = t.joints[j];

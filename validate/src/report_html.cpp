@@ -6,36 +6,13 @@
 #include <set>
 
 #include "mmmsim/validate/report.hpp"
-#include "svg.hpp"
+#include "mmmsim/validate/svg.hpp"
 
 namespace mmmsim::validate {
 namespace {
 
+using svg::base64;
 using svg::escape;
-
-std::string base64(const std::string& bytes) {
-  static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const unsigned v = (static_cast<unsigned char>(bytes[i]) << 16) | (static_cast<unsigned char>(bytes[i + 1]) << 8) |
-                       static_cast<unsigned char>(bytes[i + 2]);
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += kAlphabet[(v >> 6) & 63];
-    out += kAlphabet[v & 63];
-  }
-  if (i < bytes.size()) {
-    unsigned v = static_cast<unsigned char>(bytes[i]) << 16;
-    if (i + 1 < bytes.size()) v |= static_cast<unsigned char>(bytes[i + 1]) << 8;
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < bytes.size() ? kAlphabet[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
 
 const char* colourOf(ReasonCode c) {
   switch (c) {
@@ -95,8 +72,8 @@ std::string header(const CheckResult& r, const CheckInput& in, const ReportInfo&
   s += fmt::format("<tr><th>frames</th><td>{} ({:.3f} s), {} checked states</td></tr>", r.frames, duration / 1000, r.checked_states);
   const CheckOptions& o = *in.options;
   s += fmt::format(
-      "<tr><th>thresholds</th><td>margin {} rad, jump {} rad, clearance {} mm, collision step {} rad, start tolerance {} rad{}</td></tr>",
-      o.limit_margin_rad, o.jump_rad, o.clearance_mm, o.collision_step_rad, o.start_tolerance_rad,
+      "<tr><th>thresholds</th><td>margin {} rad ({} mm for slides), jump {} rad ({} mm for slides), clearance {} mm, collision step {} rad, start tolerance {} rad{}</td></tr>",
+      o.limit_margin_rad, o.limit_margin_m * 1000.0, o.jump_rad, o.jump_m * 1000.0, o.clearance_mm, o.collision_step_rad, o.start_tolerance_rad,
       o.start_state ? "" : " (no start state given)");
   if (!info.version.empty()) s += fmt::format("<tr><th>mmmsim</th><td>{}</td></tr>", escape(info.version));
   s += "</table>\n<table class=\"counts\"><tr>";
@@ -107,9 +84,74 @@ std::string header(const CheckResult& r, const CheckInput& in, const ReportInfo&
   return s;
 }
 
+/// Frame ranges merged where they overlap or touch, as "a–b, c–d" (at most `shown`, then "+N more").
+std::string mergedRanges(std::vector<std::pair<int, int>> ranges, size_t shown, int* frames_covered) {
+  std::sort(ranges.begin(), ranges.end());
+  std::vector<std::pair<int, int>> merged;
+  for (const auto& r : ranges) {
+    if (!merged.empty() && r.first <= merged.back().second + 1) merged.back().second = std::max(merged.back().second, r.second);
+    else merged.push_back(r);
+  }
+  std::string s;
+  int covered = 0;
+  for (size_t i = 0; i < merged.size(); ++i) {
+    covered += merged[i].second - merged[i].first + 1;
+    if (i == shown) {
+      s += fmt::format(" (+{} more)", merged.size() - shown);
+      continue;
+    }
+    if (i > shown) continue;
+    if (i) s += ", ";
+    s += merged[i].first == merged[i].second ? fmt::format("{}", merged[i].first) : fmt::format("{}–{}", merged[i].first, merged[i].second);
+  }
+  if (frames_covered) *frames_covered = covered;
+  return s;
+}
+
+/// One row per (code, joint or geom pair): the findings merged, most frames first. This is what a
+/// real capture's thousand violation rows come down to.
+std::string groupedFindings(const CheckResult& r, const CheckInput& in) {
+  if (r.violations.empty()) return "<h2>Findings</h2>\n<p>No violations.</p>\n";
+  struct Group {
+    ReasonCode code;
+    std::string subject;
+    std::vector<std::pair<int, int>> ranges;
+    const Violation* worst = nullptr;
+    int findings = 0;
+  };
+  std::map<std::pair<int, std::string>, Group> groups;
+  for (const Violation& v : r.violations) {
+    Group& g = groups[{static_cast<int>(v.code), subjectOf(v, in)}];
+    g.code = v.code;
+    g.subject = subjectOf(v, in);
+    g.ranges.push_back({v.frame_first, v.frame_last});
+    ++g.findings;
+    if (!g.worst || v.excess > g.worst->excess) g.worst = &v;
+  }
+  struct Row {
+    int frames;
+    std::string html;
+  };
+  std::vector<Row> rows;
+  for (auto& [key, g] : groups) {
+    int frames = 0;
+    const std::string ranges = mergedRanges(g.ranges, 6, &frames);
+    rows.push_back({frames, fmt::format("<tr><td style=\"color:{}\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{:.5g}</td><td>{:.5g}</td><td>{}</td></tr>\n",
+                                        colourOf(g.code), codeName(g.code), escape(g.subject), g.findings, ranges, g.worst->value,
+                                        g.worst->limit, unitOf(*g.worst, *in.trajectory))});
+  }
+  std::stable_sort(rows.begin(), rows.end(), [](const Row& a, const Row& b) { return a.frames > b.frames; });
+  std::string s = fmt::format("<h2>Findings by code and subject</h2>\n<p class=\"note\">{} violations in {} groups; frame ranges merged, "
+                              "groups covering the most frames first; worst = the largest excess over the limit.</p>\n",
+                              r.violations.size(), rows.size());
+  s += "<table class=\"viol\"><tr><th>code</th><th>joint / geoms</th><th>findings</th><th>frames</th><th>worst</th><th>limit</th><th>unit</th></tr>\n";
+  for (const Row& row : rows) s += row.html;
+  return s + "</table>\n";
+}
+
 std::string violationTable(const CheckResult& r, const CheckInput& in, size_t max_rows) {
-  if (r.violations.empty()) return "<p>No violations.</p>\n";
-  std::string s = "<h2>Violations</h2>\n<table class=\"viol\"><tr><th>code</th><th>frames</th><th>joint / geoms</th><th>value</th><th>limit</th><th>unit</th><th>note</th></tr>\n";
+  if (r.violations.empty()) return "";
+  std::string s = fmt::format("<details><summary>All {} violations, one row each</summary>\n", r.violations.size()) + "<table class=\"viol\"><tr><th>code</th><th>frames</th><th>joint / geoms</th><th>value</th><th>limit</th><th>unit</th><th>note</th></tr>\n";
   size_t rows = 0;
   for (const Violation& v : r.violations) {
     if (rows++ == max_rows) {
@@ -121,7 +163,7 @@ std::string violationTable(const CheckResult& r, const CheckInput& in, size_t ma
                      colourOf(v.code), codeName(v.code), v.frame_first, v.frame_last, escape(subjectOf(v, in)), v.value, v.limit,
                      unitOf(v, *in.trajectory), escape(note));
   }
-  return s + "</table>\n";
+  return s + "</table></details>\n";
 }
 
 std::string collisionTimeline(const CheckResult& r, const CheckInput& in, const TimeAxis& time) {
@@ -231,7 +273,7 @@ std::string jointPlots(const CheckResult& r, const CheckInput& in, const TimeAxi
         const double t1 = v.frame_last > v.frame_first ? time.at(v.frame_last) : time.at(v.frame_first) + time.end() / std::max(1, r.frames);
         body += p.band(time.at(v.frame_first), t1, colourOf(v.code), 0.25);
       }
-    const double margin = b.toFileUnits(l.margin.value_or(in.options->limit_margin_rad));
+    const double margin = b.toFileUnits(l.margin.value_or(b.translation ? in.options->limit_margin_m : in.options->limit_margin_rad));
     body += p.hline(range_lo, "#d62728", false) + p.hline(range_hi, "#d62728", false);
     body += p.hline(range_lo + margin, "#d62728", true) + p.hline(range_hi - margin, "#d62728", true);
     body += p.line(time.t_s, y, "#1f77b4", 1.3);
@@ -253,10 +295,12 @@ table{border-collapse:collapse;margin:.6em 0} th,td{border:1px solid #ccc;paddin
 td.bad{background:#fdd;font-weight:bold} td.ok{color:#888}
 .note{font-size:12px;color:#555} svg{display:block;margin:4px 0}
 img.worst{border:1px solid #999;max-width:100%}
+details{margin:1em 0} summary{cursor:pointer;font-weight:bold}
 </style></head><body>
 )";
   s += header(result, in, info);
   const TimeAxis time(*in.trajectory);
+  s += groupedFindings(result, in);
   s += "<h2>Worst frame</h2>\n";
   if (worst_frame_png && !worst_frame_png->empty()) {
     s += fmt::format(R"(<img class="worst" alt="worst frame" src="data:image/png;base64,{}">)", base64(*worst_frame_png));
@@ -265,10 +309,10 @@ img.worst{border:1px solid #999;max-width:100%}
     s += fmt::format("<p class=\"note\">No picture of the worst frame: {}</p>\n",
                      escape(worst_frame_caption.empty() ? std::string("no renderer was available") : worst_frame_caption));
   }
-  s += violationTable(result, in, 500);
   s += collisionTimeline(result, in, time);
   s += velocityPlot(in, time);
   s += jointPlots(result, in, time);
+  s += violationTable(result, in, 2000);
   s += "</body></html>\n";
   return s;
 }

@@ -40,7 +40,9 @@ nlohmann::ordered_json reportJson(const CheckResult& result, const CheckInput& i
   if (in.options) {
     const CheckOptions& o = *in.options;
     j["thresholds"] = {{"limit_margin_rad", o.limit_margin_rad},
+                       {"limit_margin_mm", o.limit_margin_m * 1000.0},
                        {"jump_rad", o.jump_rad},
+                       {"jump_mm", o.jump_m * 1000.0},
                        {"clearance_mm", o.clearance_mm},
                        {"collision_step_rad", o.collision_step_rad},
                        {"start_tolerance_rad", o.start_tolerance_rad},

@@ -3,7 +3,6 @@
 #include <mutex>
 #include <set>
 
-#include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 
@@ -19,9 +18,8 @@ std::shared_ptr<const Robot> armar3Robot() {
     const LayoutPtr& layout = models::armar3Layout();
     const auto& simox = models::armar3SimoxJointNames();
     for (int i = 0; i < layout->dof() && i < static_cast<int>(simox.size()); ++i) alias[layout->componentName(i)] = simox[i];
-    auto from_mmm = std::make_shared<const converters::MmmToArmar>(description);
     robot = std::make_shared<const Robot>(Robot{"armar3", sim::Model::fromDescription(description), layout, description,
-                                                models::armar3DefaultProfile(), alias, from_mmm});
+                                                models::armar3DefaultProfile(), alias});
   });
   return robot;
 }
@@ -36,7 +34,7 @@ std::shared_ptr<const Robot> robotFromMjcfFile(const std::filesystem::path& path
   const char* name = model->nnames > 0 ? model->names : "";  // the model's name comes first in names
   std::string robot_name = name && *name ? name : path.stem().string();
   LayoutPtr layout = layoutOfModel(*model.get(), robot_name);
-  return std::make_shared<const Robot>(Robot{robot_name, std::move(model), layout, std::nullopt, std::nullopt, {}, nullptr});
+  return std::make_shared<const Robot>(Robot{robot_name, std::move(model), layout, std::nullopt, std::nullopt, {}});
 }
 
 Limits robotLimits(const Robot& robot, const Trajectory& trajectory, const models::RobotProfile* profile) {
@@ -75,14 +73,6 @@ Limits robotLimits(const Robot& robot, const Trajectory& trajectory, const model
     if (jl.range_hi) l.hi = *jl.range_hi;
   }
   return limits;
-}
-
-Motion motionForRobot(const Robot& robot, const Motion& motion) {
-  if (!motion.layout) throw InputError("motion has no layout");
-  if (motion.layout->name() == robot.layout->name() && motion.layout->dof() == robot.layout->dof()) return motion;
-  if (motion.layout->name() == mmmLayout()->name() && robot.from_mmm) return robot.from_mmm->convert(motion);
-  throw InputError("a motion in layout " + motion.layout->name() + " cannot be checked on robot " + robot.name +
-                   (robot.from_mmm ? " (give it in layout " + robot.layout->name() + " or mmm)" : " (give it in the robot's own layout)"));
 }
 
 }  // namespace mmmsim::validate

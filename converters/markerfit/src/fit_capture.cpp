@@ -1,5 +1,6 @@
 // fitCapture: height, model, per-capture marker calibration, then the sequential per-frame fit.
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <ctime>
 #include <cmath>
@@ -306,14 +307,161 @@ Stats statsOf(std::vector<double> v) {
   return s;
 }
 
-FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const FitOptions& opt) {
-  if (capture.frameCount() <= 0 || capture.pointCount() == 0) throw InputError(capture.source, 0, 0, "the file holds no marker frames");
+namespace {
+
+// Lost track in the final pass: the frame's marker RMS is over kLostTrackRms_m and either grew
+// to kLostTrackGrowth times the previous frame's (e.g. after a long gap) or kReinitEveryFrames
+// frames passed since the last attempt; then the root is re-initialised rigidly and the better
+// fit kept.
+constexpr double kLostTrackRms_m = 0.05;
+constexpr double kLostTrackGrowth = 1.5;
+constexpr long kReinitEveryFrames = 30;
+constexpr double kFallbackHeight_m = 1.75;  // when the markers give no height estimate
+
+struct FrameRange {
+  long i0 = 0, i1 = 0;  ///< capture frame indices, inclusive
+  long count() const { return i1 - i0 + 1; }
+};
+
+FrameRange fitFrameRange(const c3d::Capture& capture, const FitOptions& opt) {
   const long first = opt.first_frame < 0 ? capture.first_frame : opt.first_frame;
   const long last = opt.last_frame < 0 ? capture.last_frame : opt.last_frame;
   const auto i0 = capture.frameIndex(first), i1 = capture.frameIndex(last);
   if (!i0 || !i1 || *i1 < *i0)
     throw UsageError(fmt::format("frames {}:{} are not inside the file's frames {}..{}", first, last, capture.first_frame, capture.last_frame));
+  return {*i0, *i1};
+}
 
+/// The body height: given, or estimated from marker distances and refined by the height search.
+void chooseHeight(const c3d::Capture& capture, const MarkerSet& set, const MappedMarkers& mapped, FrameRange range, const FitOptions& opt,
+                  FitResult& result) {
+  result.height_m = opt.height_m;
+  if (result.height_m <= 0) {
+    result.height_m = estimateHeight(capture, set);
+    result.height_estimated = result.height_m > 0;
+    if (result.height_m <= 0) result.height_m = kFallbackHeight_m;
+  }
+  result.height_estimate_m = result.height_m;
+  if (result.height_estimated && opt.search_height && opt.calibrate) {
+    result.height_m = searchHeight(capture, set, mapped, range.i0, range.i1, opt, result.height_m);
+    result.height_searched = true;
+  }
+}
+
+/// The final pass's sequential fit: the first frame without history, then each frame from the
+/// constant-velocity prediction of the previous one, with re-initialisation when track is lost.
+class SequentialFit {
+ public:
+  SequentialFit(FrameSolver& solver, const MappedMarkers& mapped, const RootAddresses& root, const FitOptions& opt,
+                std::pair<long, Eigen::VectorXd> calibrated_pose)
+      : solver_(solver), mapped_(mapped), root_(root), opt_(opt), calibrated_(std::move(calibrated_pose)) {
+    const int nq = solver.nq(), n = solver.markerCount();
+    q_ = Eigen::VectorXd::Zero(nq), q_try_.resize(nq), q_prev_.resize(nq), q_velocity_ = Eigen::VectorXd::Zero(nq);
+    err_m_.resize(n), err_try_.resize(n);
+  }
+
+  /// Fits capture frame f (row = f − i0) to the targets; afterwards q() and errors_m() hold the
+  /// solution and its marker distances.
+  FrameSolver::Result fit(long f, long row, const Eigen::Matrix3Xd& targets, const std::vector<char>& visible) {
+    FrameSolver::Result sr;
+    if (!started_) {
+      // The calibration's pose of this frame, when it fitted it, is one of the starts.
+      const Eigen::VectorXd* known = calibrated_.first == f ? &calibrated_.second : nullptr;
+      started_ = fitWithoutHistory(solver_, mapped_, root_, targets, visible, {Eigen::VectorXd::Zero(solver_.nq())}, known,
+                                   opt_.first_frame_iterations, q_, sr);
+      markerErrors(solver_, q_, targets, visible, err_m_);
+      return sr;
+    }
+    // Start from the constant-velocity prediction; the prior still pulls towards the previous frame.
+    q_prev_ = q_;
+    if (opt_.extrapolate) q_ += q_velocity_;
+    sr = solver_.solve(targets, visible, q_prev_, q_, opt_.max_iterations);
+    markerErrors(solver_, q_, targets, visible, err_m_);
+    const double rms_m = rmsOf(err_m_, visible);
+    if (rms_m > kLostTrackRms_m && (rms_m > kLostTrackGrowth * previous_rms_m_ || row - last_reinit_row_ >= kReinitEveryFrames)) {
+      last_reinit_row_ = row;
+      FrameSolver::Result s2;
+      if (fitWithoutHistory(solver_, mapped_, root_, targets, visible, {q_prev_}, nullptr, opt_.first_frame_iterations, q_try_, s2)) {
+        markerErrors(solver_, q_try_, targets, visible, err_try_);
+        if (rmsOf(err_try_, visible) < rms_m) q_ = q_try_, sr = s2, err_m_ = err_try_;
+      }
+    }
+    q_velocity_ = q_ - q_prev_;
+    return sr;
+  }
+
+  /// After a frame: remember its RMS for the lost-track test (frames with visible markers only).
+  void frameDone(int visible_count, const std::vector<char>& visible) {
+    if (visible_count) previous_rms_m_ = rmsOf(err_m_, visible);
+  }
+
+  const Eigen::VectorXd& q() const { return q_; }
+  const Eigen::VectorXd& errors_m() const { return err_m_; }
+
+ private:
+  FrameSolver& solver_;
+  const MappedMarkers& mapped_;
+  const RootAddresses& root_;
+  const FitOptions& opt_;
+  std::pair<long, Eigen::VectorXd> calibrated_;
+  bool started_ = false;
+  double previous_rms_m_ = 0.0;
+  long last_reinit_row_ = -1000;
+  Eigen::VectorXd q_, q_try_, q_prev_, q_velocity_, err_m_, err_try_;
+};
+
+/// Per-marker error sums of the final pass, for the per-marker summary.
+struct MarkerErrorTotals {
+  std::vector<double> sum_mm;
+  std::vector<int> count;
+};
+
+/// The frame's statistics: RMS, max and the three worst markers; adds to the per-marker totals.
+void recordFrameErrors(const MappedMarkers& mapped, const Eigen::VectorXd& err_m, const std::vector<char>& visible, FrameFit& ff,
+                       MarkerErrorTotals& totals) {
+  ff.rms_mm = rmsOf(err_m, visible) * 1e3;
+  ff.max_mm = ff.visible ? err_m.maxCoeff() * 1e3 : 0.0;
+  std::array<int, 3> worst{-1, -1, -1};
+  for (int k = 0; k < err_m.size(); ++k) {
+    if (!visible[static_cast<size_t>(k)]) continue;
+    totals.sum_mm[static_cast<size_t>(k)] += err_m[k] * 1e3;
+    ++totals.count[static_cast<size_t>(k)];
+    for (int w = 0; w < 3; ++w) {
+      if (worst[static_cast<size_t>(w)] < 0 || err_m[k] > err_m[worst[static_cast<size_t>(w)]]) {
+        for (int s = 2; s > w; --s) worst[static_cast<size_t>(s)] = worst[static_cast<size_t>(s - 1)];
+        worst[static_cast<size_t>(w)] = k;
+        break;
+      }
+    }
+  }
+  ff.worst.clear();
+  for (int w : worst)
+    if (w >= 0) ff.worst.push_back({mapped.markers[static_cast<size_t>(w)].label, err_m[w] * 1e3});
+}
+
+/// The result's summaries: RMS and max over the frames, and per marker.
+void summarise(const MappedMarkers& mapped, const std::vector<Eigen::Vector3d>& offset_m, const MarkerErrorTotals& totals, FitResult& result) {
+  std::vector<double> rms, mx;
+  for (const FrameFit& ff : result.frames)
+    if (ff.visible > 0) rms.push_back(ff.rms_mm), mx.push_back(ff.max_mm);
+  result.rms_mm = statsOf(rms);
+  result.max_mm = statsOf(mx);
+  for (size_t k = 0; k < mapped.markers.size(); ++k) {
+    MarkerSummary s;
+    s.label = mapped.markers[k].label;
+    s.site = mapped.markers[k].site;
+    s.calibration_offset_mm = offset_m[k] * 1e3;
+    s.seen_frames = totals.count[k];
+    s.mean_error_mm = s.seen_frames ? totals.sum_mm[k] / s.seen_frames : 0.0;
+    result.markers.push_back(s);
+  }
+}
+
+}  // namespace
+
+FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const FitOptions& opt) {
+  if (capture.frameCount() <= 0 || capture.pointCount() == 0) throw InputError(capture.source, 0, 0, "the file holds no marker frames");
+  const FrameRange range = fitFrameRange(capture, opt);
   FitResult result;
   const MappedMarkers mapped = detail::mapMarkers(capture, set);
   result.unmapped_labels = mapped.unmapped;
@@ -321,129 +469,54 @@ FitResult fitCapture(const c3d::Capture& capture, const MarkerSet& set, const Fi
   checkRequiredLabels(capture, set, mapped);
 
   const auto t_setup = Clock::now();
-  result.height_m = opt.height_m;
-  if (result.height_m <= 0) {
-    result.height_m = estimateHeight(capture, set);
-    result.height_estimated = result.height_m > 0;
-    if (result.height_m <= 0) result.height_m = 1.75;
-  }
-  result.height_estimate_m = result.height_m;
-  if (result.height_estimated && opt.search_height && opt.calibrate) {
-    result.height_m = searchHeight(capture, set, mapped, *i0, *i1, opt, result.height_m);
-    result.height_searched = true;
-  }
+  chooseHeight(capture, set, mapped, range, opt, result);
   result.solver = opt.solver;
   Fitter fitter = makeFitter(result.height_m, set, mapped, opt);
-  const sim::Model& model = fitter.model;
   FrameSolver& solver = *fitter.solver;
-  const RootAddresses root = fitter.root;
 
+  // Calibration: marker offsets from a few frames.
   std::vector<Eigen::Vector3d> offset_m(static_cast<size_t>(n), Eigen::Vector3d::Zero());
   const auto t_cal = Clock::now();
   const double cpu_cal = threadCpuSeconds();
   result.setup_seconds = seconds(t_setup, t_cal);
   std::pair<long, Eigen::VectorXd> calibrated_pose{-1, Eigen::VectorXd()};
   if (opt.calibrate) {
-    calibrated_pose = calibrate(solver, capture, mapped, root, *i0, *i1, opt, offset_m);
+    calibrated_pose = calibrate(solver, capture, mapped, fitter.root, range.i0, range.i1, opt, offset_m);
     result.calibrated = true;
   }
   result.calibration_seconds = seconds(t_cal, Clock::now());
   result.calibration_cpu_seconds = threadCpuSeconds() - cpu_cal;
 
-  // Final pass.
-  const long frames = *i1 - *i0 + 1;
-  const sim::QposMap qmap(mmmLayout(), model);
-  result.motion = Motion(mmmLayout(), static_cast<int>(frames));
-  result.frames.resize(static_cast<size_t>(frames));
+  // Final pass, frame by frame.
+  const sim::QposMap qmap(mmmLayout(), fitter.model);
+  result.motion = Motion(mmmLayout(), static_cast<int>(range.count()));
+  result.frames.resize(static_cast<size_t>(range.count()));
   Eigen::Matrix3Xd targets(3, n);
   std::vector<char> visible(static_cast<size_t>(n), 0);
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(solver.nq()), q_try(solver.nq()), err_m(n), err_try(n);
-  Eigen::VectorXd q_prev(solver.nq()), q_velocity = Eigen::VectorXd::Zero(solver.nq());  // per frame
   Eigen::VectorXd layout_vec(mmmLayout()->dof());
-  std::vector<double> err_sum(static_cast<size_t>(n), 0.0);
-  std::vector<int> err_count(static_cast<size_t>(n), 0);
-  bool started = false;
-  double previous_rms_mm = 0.0;
-  long last_reinit_row = -1000;
+  MarkerErrorTotals totals{std::vector<double>(static_cast<size_t>(n), 0.0), std::vector<int>(static_cast<size_t>(n), 0)};
+  SequentialFit sequential(solver, mapped, fitter.root, opt, std::move(calibrated_pose));
   const auto t_fit = Clock::now();
   const double cpu_fit = threadCpuSeconds();
-  for (long f = *i0; f <= *i1; ++f) {
-    const long row = f - *i0;
+  for (long f = range.i0; f <= range.i1; ++f) {
+    const long row = f - range.i0;
     FrameFit& ff = result.frames[static_cast<size_t>(row)];
     ff.frame_number = capture.first_frame + f;
-    ff.time_ms = static_cast<double>(f - *i0) * 1000.0 / (capture.rate_hz > 0 ? capture.rate_hz : 1.0);
+    ff.time_ms = static_cast<double>(row) * 1000.0 / (capture.rate_hz > 0 ? capture.rate_hz : 1.0);
     ff.visible = detail::framePositions(capture, mapped, f, targets, visible);
-    FrameSolver::Result sr;
-    if (!started) {
-      // The calibration's pose of this frame, when it fitted it, is one of the starts.
-      const Eigen::VectorXd* known = calibrated_pose.first == f ? &calibrated_pose.second : nullptr;
-      started = fitWithoutHistory(solver, mapped, root, targets, visible, {Eigen::VectorXd::Zero(solver.nq())}, known,
-                                  opt.first_frame_iterations, q, sr);
-      markerErrors(solver, q, targets, visible, err_m);
-    } else {
-      // Start from the constant-velocity prediction; the prior still pulls towards the previous frame.
-      q_prev = q;
-      if (opt.extrapolate) q += q_velocity;
-      sr = solver.solve(targets, visible, q_prev, q, opt.max_iterations);
-      markerErrors(solver, q, targets, visible, err_m);
-      // Lost track (RMS over 50 mm, and a jump to 1.5 times the previous frame's RMS, e.g. after a
-      // long gap, or 30 frames since the last attempt): re-initialise the root rigidly and keep
-      // the better fit.
-      const double rms_m = rmsOf(err_m, visible);
-      if (rms_m > 0.05 && (rms_m > 1.5e-3 * previous_rms_mm || row - last_reinit_row >= 30)) {
-        last_reinit_row = row;
-        FrameSolver::Result s2;
-        if (fitWithoutHistory(solver, mapped, root, targets, visible, {q_prev}, nullptr, opt.first_frame_iterations, q_try, s2)) {
-          markerErrors(solver, q_try, targets, visible, err_try);
-          if (rmsOf(err_try, visible) < rms_m) q = q_try, sr = s2, err_m = err_try;
-        }
-      }
-      q_velocity = q - q_prev;
-    }
+    const FrameSolver::Result sr = sequential.fit(f, row, targets, visible);
     ff.iterations = sr.iterations;
     ff.converged = sr.converged;
-    // err_m holds the errors at q (both branches above leave it so).
-    ff.rms_mm = rmsOf(err_m, visible) * 1e3;
-    if (ff.visible) previous_rms_mm = ff.rms_mm;
-    ff.max_mm = ff.visible ? err_m.maxCoeff() * 1e3 : 0.0;
-    std::array<int, 3> worst{-1, -1, -1};
-    for (int k = 0; k < n; ++k) {
-      if (!visible[static_cast<size_t>(k)]) continue;
-      err_sum[static_cast<size_t>(k)] += err_m[k] * 1e3;
-      ++err_count[static_cast<size_t>(k)];
-      for (int w = 0; w < 3; ++w) {
-        if (worst[static_cast<size_t>(w)] < 0 || err_m[k] > err_m[worst[static_cast<size_t>(w)]]) {
-          for (int s = 2; s > w; --s) worst[static_cast<size_t>(s)] = worst[static_cast<size_t>(s - 1)];
-          worst[static_cast<size_t>(w)] = k;
-          break;
-        }
-      }
-    }
-    ff.worst.clear();
-    for (int w : worst)
-      if (w >= 0) ff.worst.push_back({mapped.markers[static_cast<size_t>(w)].label, err_m[w] * 1e3});
-    qmap.fromQpos(q.data(), layout_vec.data());
+    recordFrameErrors(mapped, sequential.errors_m(), visible, ff, totals);
+    sequential.frameDone(ff.visible, visible);
+    qmap.fromQpos(sequential.q().data(), layout_vec.data());
     result.motion.frames.row(row) = layout_vec.transpose();
     result.motion.timestamps_ms[static_cast<size_t>(row)] = ff.time_ms;
-    if (opt.progress) opt.progress(row + 1, frames);
+    if (opt.progress) opt.progress(row + 1, range.count());
   }
   result.fit_seconds = seconds(t_fit, Clock::now());
   result.fit_cpu_seconds = threadCpuSeconds() - cpu_fit;
-
-  std::vector<double> rms, mx;
-  for (const FrameFit& ff : result.frames)
-    if (ff.visible > 0) rms.push_back(ff.rms_mm), mx.push_back(ff.max_mm);
-  result.rms_mm = statsOf(rms);
-  result.max_mm = statsOf(mx);
-  for (int k = 0; k < n; ++k) {
-    MarkerSummary s;
-    s.label = mapped.markers[static_cast<size_t>(k)].label;
-    s.site = mapped.markers[static_cast<size_t>(k)].site;
-    s.calibration_offset_mm = offset_m[static_cast<size_t>(k)] * 1e3;
-    s.seen_frames = err_count[static_cast<size_t>(k)];
-    s.mean_error_mm = s.seen_frames ? err_sum[static_cast<size_t>(k)] / s.seen_frames : 0.0;
-    result.markers.push_back(s);
-  }
+  summarise(mapped, offset_m, totals, result);
   return result;
 }
 

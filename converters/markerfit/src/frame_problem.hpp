@@ -10,8 +10,8 @@
 namespace mmmsim::markerfit::detail {
 
 struct FrameProblem {
-  mjModel* model = nullptr;  ///< the solver's private copy (calibration moves its sites)
-  mjData* data = nullptr;    ///< scratch state; holds some iterate's kinematics after a solve
+  mjModel* model = nullptr;  ///< the solver's private copy (owned by FrameSolver; calibration moves its sites)
+  mjData* data = nullptr;    ///< scratch state (owned with it); holds some iterate's kinematics after a solve
   std::vector<int> site_ids;    ///< one per fitted marker
   std::vector<double> sqrt_w;   ///< √weight per fitted marker
   double prior = 0.0;           ///< λ [m/rad]

@@ -9,20 +9,23 @@
 
 namespace mmmsim::markerfit::detail {
 
+namespace {
+// Only kinematics, mj_comPos and Jacobians run on the solver's copy: no contacts or constraint
+// rows, and a small stack (the compiled MMM asks for ~170 MB, which mj_makeData would allocate and
+// clear in ~0.2 s).
+void tuneForKinematics(mjModel& m) {
+  m.nconmax = 0;
+  m.njmax = 0;
+  m.nstack = 1 << 16;
+}
+}  // namespace
+
 FrameSolver::FrameSolver(const sim::Model& model, std::vector<int> site_ids, const std::vector<double>& weights,
                          double prior_weight, Solver kind)
-    : kind_(kind) {
+    : copy_(model, tuneForKinematics), kind_(kind) {
   problem_.site_ids = std::move(site_ids);
-  problem_.model = mj_copyModel(nullptr, model.get());
-  if (!problem_.model) throw std::runtime_error("markerfit: mj_copyModel failed");
-  // Only kinematics, mj_comPos and Jacobians run on this copy: no contacts or constraint rows,
-  // and a small stack (the compiled MMM asks for ~170 MB, which mj_makeData would allocate and
-  // clear in ~0.2 s).
-  problem_.model->nconmax = 0;
-  problem_.model->njmax = 0;
-  problem_.model->nstack = 1 << 16;
-  problem_.data = mj_makeData(problem_.model);
-  if (!problem_.data) throw std::runtime_error("markerfit: mj_makeData failed");
+  problem_.model = copy_.model();
+  problem_.data = copy_.data();
   const mjModel* m = problem_.model;
   nq_ = m->nq;
   if (m->nv != nq_) throw std::invalid_argument("markerfit: the model must have only hinge and slide joints (nq == nv)");
@@ -43,12 +46,7 @@ FrameSolver::FrameSolver(const sim::Model& model, std::vector<int> site_ids, con
     ceres_ = std::make_unique<CeresSolver>(problem_);
 }
 
-FrameSolver::~FrameSolver() {
-  lm_.reset();
-  ceres_.reset();
-  if (problem_.data) mj_deleteData(problem_.data);
-  if (problem_.model) mj_deleteModel(problem_.model);
-}
+FrameSolver::~FrameSolver() = default;
 
 void FrameSolver::clampToBounds(Eigen::VectorXd& q) const { q = q.cwiseMax(problem_.lower).cwiseMin(problem_.upper); }
 

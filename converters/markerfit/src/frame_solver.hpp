@@ -53,6 +53,7 @@ class FrameSolver {
   const Eigen::VectorXd& upper() const { return problem_.upper; }
 
  private:
+  sim::ModelCopy copy_;  // the solver's private model (calibration moves its sites) and state
   FrameProblem problem_;
   int nq_ = 0;
   Solver kind_;

@@ -86,6 +86,8 @@ class Data {
 class ModelCopy {
  public:
   explicit ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune = {});
+  /// The same from a bare compiled model (e.g. the one a check is given); `name` for messages.
+  ModelCopy(const mjModel& source, const std::string& name, const std::function<void(mjModel&)>& tune = {});
   ModelCopy(ModelCopy&&) noexcept = default;
   ModelCopy& operator=(ModelCopy&&) noexcept = default;
 

@@ -1,14 +1,16 @@
 #pragma once
-// Thresholds of the checks (SPEC §6 defaults). Angles in radians; for slide joints the same
-// numbers are read in metres (0.005 → 5 mm), the only way one threshold can serve both.
+// Thresholds of the checks (SPEC §6 defaults). Hinges in radians; slide joints (ARMAR-III's
+// platform) have their own thresholds in metres.
 #include <Eigen/Core>
 #include <optional>
 
 namespace mmmsim::validate {
 
 struct CheckOptions {
-  double limit_margin_rad = 0.005;     ///< JOINT_LIMIT: allowed range is [lo + margin, hi − margin]
-  double jump_rad = 0.5;               ///< JUMP: largest allowed |Δq| between consecutive frames
+  double limit_margin_rad = 0.005;     ///< JOINT_LIMIT, hinges: allowed range is [lo + margin, hi − margin]
+  double limit_margin_m = 0.005;       ///< JOINT_LIMIT, slides: the same in metres
+  double jump_rad = 0.5;               ///< JUMP, hinges: largest allowed |Δq| between consecutive frames
+  double jump_m = 0.5;                 ///< JUMP, slides: the same in metres
   double clearance_mm = 0.0;           ///< SELF_COLLISION: smallest allowed distance between checked geoms
   double collision_step_rad = 0.02;    ///< SELF_COLLISION: largest joint motion between checked states
   double start_tolerance_rad = 0.01;   ///< START_STATE: largest allowed |q₀ − q_current| per joint

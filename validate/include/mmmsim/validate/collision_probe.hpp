@@ -1,8 +1,8 @@
 #pragma once
 // Poses a model and lists its self-contacts closer than a clearance: the one place that runs
 // mj_kinematics + mj_collision for the checker (SelfCollisionCheck, the trajectory generator).
-// Owns a private copy of the model with contacts enabled and every geom margin raised to the
-// clearance (MuJoCo only reports pairs closer than their margin), and one mjData. Contacts
+// Owns a private copy of the model tuned by sim::tuneForContactQueries (contacts on, every margin
+// raised to the clearance: MuJoCo only reports pairs closer than their margin), and one mjData. Contacts
 // with a geom of the world body (floor, scenery) are not self-contacts and are skipped.
 // Not thread-safe; one probe per thread.
 #include <mujoco/mujoco.h>
@@ -10,6 +10,7 @@
 #include <memory>
 #include <vector>
 
+#include "mmmsim/sim/model.hpp"
 #include "mmmsim/validate/trajectory.hpp"
 
 namespace mmmsim::validate {
@@ -19,7 +20,6 @@ class CollisionProbe {
   /// `joints` says where each value of a state goes in qpos; joints of the model that are not
   /// listed stay at qpos0.
   CollisionProbe(const mjModel& model, const std::vector<JointBinding>& joints, double clearance_mm);
-  ~CollisionProbe();
   CollisionProbe(const CollisionProbe&) = delete;
   CollisionProbe& operator=(const CollisionProbe&) = delete;
 
@@ -38,13 +38,12 @@ class CollisionProbe {
   double minDistance() const;
   double clearance_m() const { return clearance_m_; }
   long long states() const { return states_; }
-  const mjModel& model() const { return *m_; }
-  const mjData& data() const { return *d_; }
+  const mjModel& model() const { return *copy_.model(); }
+  const mjData& data() const { return *copy_.data(); }
 
  private:
-  mjModel* m_ = nullptr;
-  mjData* d_ = nullptr;
   double clearance_m_;
+  sim::ModelCopy copy_;
   std::vector<int> qpos_adr_;
   std::vector<Close> close_;
   long long states_ = 0;

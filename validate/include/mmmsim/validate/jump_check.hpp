@@ -1,5 +1,5 @@
 #pragma once
-// JUMP: |q[k] − q[k−1]| above CheckOptions::jump_rad (for slides: metres), reported on frames
+// JUMP: |q[k] − q[k−1]| above CheckOptions::jump_rad (for slides: jump_m, metres), reported on frames
 // [k−1, k]. Independent of time: it catches discontinuities whatever the timestamps say.
 #include "mmmsim/validate/check.hpp"
 

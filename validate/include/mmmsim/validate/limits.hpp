@@ -19,7 +19,7 @@ struct JointLimit {
   double velocity = kUnlimited;              ///< max |dq/dt|
   double acceleration = kUnlimited;          ///< max |d²q/dt²|
   double torque = kUnlimited;                ///< max |inverse-dynamics force| (--dynamics only)
-  /// JOINT_LIMIT margin for this joint (e.g. from a robot profile); CheckOptions::limit_margin_rad when empty.
+  /// JOINT_LIMIT margin for this joint (e.g. from a robot profile); CheckOptions::limit_margin_rad (slides: limit_margin_m) when empty.
   std::optional<double> margin;
 };
 

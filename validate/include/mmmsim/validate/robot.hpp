@@ -1,8 +1,9 @@
 #pragma once
 // The robots `mmmsim check` knows, ready for checking: the compiled model (with its
-// allowed-collision list as <contact><exclude>), its joint layout, its default robot profile and
-// the converter that brings an MMM motion onto it (f2 for ARMAR-III). Also: limits from a
-// description or model plus a profile, and models given only as an MJCF file.
+// allowed-collision list as <contact><exclude>), its joint layout and its default robot profile.
+// Also: limits from a description or model plus a profile, and models given only as an MJCF file.
+// Bringing an MMM motion onto a robot is the caller's job (converters/robot_motion.hpp): the
+// safety gate does not depend on the converters it checks.
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -16,10 +17,6 @@
 #include "mmmsim/validate/limits.hpp"
 #include "mmmsim/validate/trajectory.hpp"
 
-namespace mmmsim::converters {
-class MmmToArmar;
-}
-
 namespace mmmsim::validate {
 
 struct Robot {
@@ -29,11 +26,10 @@ struct Robot {
   std::optional<models::ModelDescription> description;  ///< with the allowed-collision excludes (generated robots)
   std::optional<models::RobotProfile> default_profile;  ///< used when no --profile is given
   std::map<std::string, std::string> alias;             ///< MJCF joint name → original (e.g. Simox) name
-  std::shared_ptr<const converters::MmmToArmar> from_mmm;  ///< MMM → this robot, when there is one
 };
 
-/// ARMAR-III: buildArmar3() with its allowed-collision list (seeded, memoised by models), the
-/// shipped profile models/profiles/armar3.json, f2. Thread-safe; the same object every call.
+/// ARMAR-III: buildArmar3() with its allowed-collision list (seeded, memoised by models) and the
+/// shipped profile models/profiles/armar3.json. Thread-safe; the same object every call.
 std::shared_ptr<const Robot> armar3Robot();
 
 /// A robot by name ("armar3"); throws UsageError for any other name.
@@ -48,9 +44,5 @@ std::shared_ptr<const Robot> robotFromMjcfFile(const std::filesystem::path& path
 /// (when given: `profile`, else the robot's default), joint by joint (MJCF name or alias).
 /// Throws InputError naming the profile file when it names a joint the robot does not have.
 Limits robotLimits(const Robot& robot, const Trajectory& trajectory, const models::RobotProfile* profile = nullptr);
-
-/// The motion on the robot: unchanged when it is in the robot's layout; MMM → robot through the
-/// robot's converter when it is an MMM motion. Throws InputError for any other layout.
-Motion motionForRobot(const Robot& robot, const Motion& motion);
 
 }  // namespace mmmsim::validate

@@ -1,12 +1,12 @@
 #pragma once
-// A picture of the worst frame for the HTML report: the robot posed at the state of the worst
-// violation (between frames too), the offending geoms in red (for a joint finding: the geoms of
-// the bodies that joint moves), everything else pale; a front and a three-quarter view side by
-// side, PNG-encoded. Needs the offscreen renderer (mmmsim_render) and an OpenGL context (a
-// GLFW window under X/Xvfb, or EGL surfaceless): when either is missing it returns no picture
-// and says why. Never affects the verdict.
+// What the HTML report's picture of the worst frame shows: the robot's state at the worst
+// violation (between frames too), the offending geoms (for a joint finding: the geoms of the
+// bodies that joint moves) and a caption. Pure data: the caller renders it (the CLI with
+// render::renderPosesPng), so the safety gate itself needs no OpenGL. Never affects the verdict.
+#include <Eigen/Core>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "mmmsim/validate/run_checks.hpp"
 
@@ -17,14 +17,21 @@ struct WorstFramePicture {
   std::string caption;             ///< what is shown, or why there is no picture
 };
 
+struct WorstFrameScene {
+  Eigen::VectorXd qpos;         ///< the model's whole qpos at the worst state (MuJoCo units)
+  std::vector<int> hot_geoms;   ///< the offending geoms
+  std::string caption;          ///< what and when, e.g. "Hand_R_col / Head_col: distance −21.7 mm at frame 400"
+};
+
 /// The violation the picture shows: the deepest SELF_COLLISION, else the worst finding about a
 /// joint; nullptr when there is none (a pass, or only timestamp / non-finite findings).
 const Violation* violationToPicture(const CheckResult& result);
 
-/// True when this build has the renderer (mmmsim_render was available at build time).
-bool worstFrameRenderingBuilt();
+/// The scene of violationToPicture(result); nullopt (and `why_not`, when given) when there is no
+/// pose to show.
+std::optional<WorstFrameScene> worstFrameScene(const CheckResult& result, const CheckInput& input, std::string* why_not = nullptr);
 
-/// Renders the picture; `width` × `height` per view.
-WorstFramePicture renderWorstFrame(const CheckResult& result, const CheckInput& input, int width = 640, int height = 480);
+/// Geoms of `body` and of every body below it.
+std::vector<int> geomsBelow(const mjModel& model, int body);
 
 }  // namespace mmmsim::validate

@@ -1,5 +1,5 @@
 #pragma once
-// Minimal SVG building blocks for the HTML report (internal to validate): a plot area mapping
+// Minimal SVG building blocks for the HTML reports (check and adapt): a plot area mapping
 // data to pixels, polylines thinned to at most two points per pixel column (min and max, so
 // peaks survive), rectangles, lines and text. Output is plain SVG 1.1 markup.
 #include <string>
@@ -9,6 +9,8 @@ namespace mmmsim::validate::svg {
 
 /// Escapes &, <, >, " for HTML/SVG text and attributes.
 std::string escape(const std::string& text);
+/// Standard base64 (with padding), for images embedded in a report as data: URLs.
+std::string base64(const std::string& bytes);
 
 struct Plot {
   double x_min = 0, x_max = 1, y_min = 0, y_max = 1;  ///< data range

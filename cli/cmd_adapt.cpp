@@ -1,0 +1,103 @@
+// mmmsim adapt MOTION --out TRAJ [--robot armar3] [--report R.json] [--html R.html]
+//               [--timing stretch|keep] [--filter-hz F] [--clearance MM] [--profile P] [thresholds …]
+// From a human MMM motion to a robot trajectory that passes `mmmsim check` with the same profile
+// and thresholds (validate/adapt/adapt.hpp): filter, constrained retargeting, timing, re-check.
+// TRAJ is written only when the output passes; otherwise exit 1 and the report says what could
+// not be satisfied where. Exit 2 (nothing written) for anything `check` rejects as input.
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "check_args.hpp"
+#include "command.hpp"
+#include "mmmsim/core/atomic_file.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/core/motion_text.hpp"
+#include "mmmsim/sim/qpos_map.hpp"
+#include "mmmsim/validate/adapt/adapt_report.hpp"
+#include "report_pictures.hpp"
+
+namespace mmmsim::cli {
+namespace {
+
+struct AdaptArgs {
+  std::string motion, out, robot = "armar3", report, html, timing = "stretch";
+  CheckArgs check;
+  double filter_hz = 6.0, buffer_mm = 2.0;
+  int filter_order = 2, max_rounds = 6;
+  bool no_retarget = false, no_picture = false;
+};
+
+/// f2 and adapted at the path frame with the largest deviation, side by side.
+validate::WorstFramePicture deviationPicture(const adapt::AdaptResult& r) {
+  if (r.frame_largest_deviation < 0) return {std::nullopt, "no frame deviates"};
+  const validate::Robot& robot = *r.output_check.robot;
+  const sim::QposMap map(robot.layout, robot.model);
+  const Eigen::VectorXd qpos0 = Eigen::Map<const Eigen::VectorXd>(robot.model->qpos0, robot.model.nq());
+  Eigen::VectorXd before = qpos0, after = qpos0;
+  map.toQpos(r.f2_raw.frames.row(r.frame_largest_deviation).data(), before.data());
+  map.toQpos(r.path.frames.row(r.frame_largest_deviation).data(), after.data());
+  return twoPosePicture(*robot.model.get(), before, after, {},
+                        fmt::format("frame {} ({:.2f}° largest segment deviation): left f2's output, right adapted", r.frame_largest_deviation,
+                                    r.largest_deviation_deg));
+}
+
+int runAdapt(const CLI::App& sub, const AdaptArgs& a) {
+  std::vector<std::filesystem::path> inputs = checkInputs(a.check);
+  inputs.push_back(a.motion);
+  for (const std::string& out : {a.out, a.report, a.html})
+    if (!out.empty()) ensureNotAnInput(out, inputs);
+  if (a.out == a.report || a.out == a.html || (!a.report.empty() && a.report == a.html)) throw UsageError("--out, --report and --html must name different files");
+  if (a.timing != "stretch" && a.timing != "keep") throw UsageError("--timing is stretch or keep, not '" + a.timing + "'");
+  if (!(a.filter_hz >= 0) || !std::isfinite(a.filter_hz)) throw UsageError("--filter-hz must be ≥ 0 (0: off)");
+  if (!(a.buffer_mm >= 0) || a.buffer_mm > 30) throw UsageError("--buffer must be within 0–30 mm");
+  const auto robot = validate::robotByName(a.robot);
+
+  std::string read_as;
+  const Motion mmm = readCheckInput(a.motion, "mmm", mmmLayout(), read_as);
+  adapt::AdaptOptions options;
+  options.filter.cutoff_hz = a.filter_hz;
+  options.filter.order = a.filter_order;
+  options.retarget = !a.no_retarget;
+  options.retarget_options.buffer_m = a.buffer_mm * 1e-3;
+  options.timing = a.timing == "keep" ? adapt::TimingMode::Keep : adapt::TimingMode::Stretch;
+  options.max_rounds = a.max_rounds;
+  options.check = checkSettings(sub, a.check, *robot);
+  const adapt::AdaptResult result = adapt::adaptMotion(mmm, robot, options);
+
+  const adapt::AdaptReportInfo info{robot->name, a.motion, a.out, a.check.profile, MMMSIM_VERSION};
+  std::string traj, json, html;
+  if (result.pass) traj = formatMotionText(result.output);
+  if (!a.report.empty()) json = adapt::adaptReportJson(result, options, info).dump(2) + "\n";
+  if (!a.html.empty())
+    html = adapt::adaptReportHtml(result, options, info, a.no_picture ? validate::WorstFramePicture{std::nullopt, "not rendered (--no-picture)"} : deviationPicture(result));
+  std::cout << adapt::adaptSummary(result, options, info);
+  writeFilesAtomically({{result.pass ? a.out : std::string(), traj}, {a.report, json}, {a.html, html}});
+  return result.pass ? 0 : 1;
+}
+
+}  // namespace
+
+void registerAdapt(CLI::App& app) {
+  auto a = std::make_shared<AdaptArgs>();
+  CLI::App* sub = app.add_subcommand("adapt", "Human MMM motion → a robot trajectory that passes `check` (exit 0 written, 1 not satisfiable, 2 input error)");
+  sub->add_option("MOTION", a->motion, "the human motion: MMM seed text, KIT MMM XML, BVH, or a scenario .json (a C3D: `mmmsim fit` first)")
+      ->required();
+  sub->add_option("--out", a->out, "write the robot trajectory here (seed text format, robot layout; only when it passes)")->required();
+  sub->add_option("--robot", a->robot, "robot: armar3")->capture_default_str();
+  sub->add_option("--report", a->report, "write the JSON report (docs/adapt_report_schema.md) here");
+  sub->add_option("--html", a->html, "write the self-contained HTML report here");
+  sub->add_option("--timing", a->timing, "stretch: re-time under the velocity/acceleration limits; keep: keep timestamps, smooth")->capture_default_str();
+  sub->add_option("--filter-hz", a->filter_hz, "capture-noise low-pass cutoff [Hz] (zero-phase Butterworth; 0: off)")->capture_default_str();
+  sub->add_option("--filter-order", a->filter_order, "Butterworth order of one pass")->capture_default_str();
+  sub->add_option("--buffer", a->buffer_mm, "planning buffer beyond the clearance [mm]")->capture_default_str();
+  sub->add_option("--max-rounds", a->max_rounds, "re-check rounds before giving up")->capture_default_str();
+  sub->add_flag("--no-retarget", a->no_retarget, "skip the constrained retargeting (f2's output, filtered and timed)");
+  sub->add_flag("--no-picture", a->no_picture, "HTML report without the rendered frame");
+  addCheckOptions(sub, a->check);
+  addCommand(app, sub, [sub, a] { return runAdapt(*sub, *a); });
+}
+
+}  // namespace mmmsim::cli

@@ -1,0 +1,37 @@
+#include "report_pictures.hpp"
+
+#include <exception>
+
+#include "mmmsim/render/pose_picture.hpp"
+
+namespace mmmsim::cli {
+
+validate::WorstFramePicture worstFramePicture(const validate::CheckResult& result, const validate::CheckInput& input) {
+  std::string why;
+  const auto scene = validate::worstFrameScene(result, input, &why);
+  if (!scene) return {std::nullopt, why};
+  try {
+    // −90° looks from in front of the robot (it faces +y), −130° from its front right.
+    std::vector<render::PoseView> views(2);
+    views[0] = {scene->qpos, scene->hot_geoms, -90.0};
+    views[1] = {scene->qpos, scene->hot_geoms, -130.0};
+    return {render::renderPosesPng(*input.model, views),
+            scene->caption + " (red: the offending geoms; left: front view, right: three-quarter view)"};
+  } catch (const std::exception& e) {
+    return {std::nullopt, std::string("rendering failed: ") + e.what()};
+  }
+}
+
+validate::WorstFramePicture twoPosePicture(const mjModel& model, const Eigen::VectorXd& qpos_left, const Eigen::VectorXd& qpos_right,
+                                           const std::vector<int>& hot_geoms, const std::string& caption) {
+  try {
+    std::vector<render::PoseView> views(2);
+    views[0] = {qpos_left, hot_geoms, -110.0};
+    views[1] = {qpos_right, hot_geoms, -110.0};
+    return {render::renderPosesPng(model, views), caption};
+  } catch (const std::exception& e) {
+    return {std::nullopt, std::string("rendering failed: ") + e.what()};
+  }
+}
+
+}  // namespace mmmsim::cli

@@ -1,0 +1,234 @@
+// Constrained retargeting of one frame (see constrained_retarget.hpp).
+#include "mmmsim/converters/adapt/constrained_retarget.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include "mmmsim/converters/solve/bounded_lm.hpp"
+#include "mmmsim/sim/contact_tuning.hpp"
+
+namespace mmmsim::adapt {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+using Lm = solve::BoundedLm<Eigen::Dynamic>;
+
+// Pairs are reported by the copy up to this far beyond the clearance: the largest buffer a
+// re-check round may ask for plus room to see a pair approach before its residual switches on.
+constexpr double kContactHorizon_m = 0.04;
+
+Vector3d rotationError(const Matrix3d& R, const Matrix3d& R_target) {
+  const Eigen::AngleAxisd aa(R * R_target.transpose());
+  return aa.angle() * aa.axis();
+}
+
+}  // namespace
+
+class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
+ public:
+  Problem(const RetargetSetup& setup, const RetargetOptions& options)
+      : setup_(setup),
+        options_(options),
+        copy_(*setup.model, [c = options.clearance_m](mjModel& m) { sim::tuneForContactQueries(m, c + kContactHorizon_m); }),
+        lm_(setup.lower, setup.upper, solveSettings()) {
+    const mjModel* m = copy_.model();
+    const int n = static_cast<int>(setup.qpos_adr.size());
+    if (n == 0 || setup.lower.size() != n || setup.upper.size() != n) throw std::invalid_argument("ConstrainedRetarget: bounds and variables differ in size");
+    for (int adr : setup.qpos_adr) {
+      int joint = -1;
+      for (int j = 0; j < m->njnt; ++j)
+        if (m->jnt_qposadr[j] == adr) joint = j;
+      if (joint < 0 || (m->jnt_type[joint] != mjJNT_HINGE && m->jnt_type[joint] != mjJNT_SLIDE))
+        throw std::invalid_argument("ConstrainedRetarget: a variable is not a hinge or slide of the model");
+      dof_adr_.push_back(m->jnt_dofadr[joint]);
+    }
+    for (const SegmentTarget& s : setup.segments)
+      if (s.body <= 0 || s.body >= m->nbody) throw std::invalid_argument("ConstrainedRetarget: bad segment body " + s.name);
+    for (const HandTarget& h : setup.hands)
+      if (h.body <= 0 || h.body >= m->nbody || !(h.arm_length_m > 0)) throw std::invalid_argument("ConstrainedRetarget: bad hand " + h.name);
+    R_target_.resize(setup.segments.size());
+    p_target_.resize(setup.hands.size());
+    jacp_.resize(3, m->nv);
+    jacr_.resize(3, m->nv);
+    jacp2_.resize(3, m->nv);
+    J_.resize(3, n);
+    Jd_.resize(n);
+    active_.reserve(static_cast<size_t>(m->nconmax));
+  }
+
+  int variables() const { return static_cast<int>(dof_adr_.size()); }
+  const RetargetOptions& options() const { return options_; }
+
+  FrameOutcome solve(const Eigen::VectorXd& q_ref, const Eigen::VectorXd* q_previous, double buffer_m, Eigen::VectorXd& q) {
+    FrameOutcome out;
+    out.solved = true;
+    // Targets: the segment frames and hand centres of the closed-form solution.
+    pose(q_ref);
+    const mjData* d = copy_.data();
+    for (size_t s = 0; s < setup_.segments.size(); ++s) R_target_[s] = Eigen::Map<const RowMat3>(d->xmat + 9 * setup_.segments[s].body);
+    for (size_t h = 0; h < setup_.hands.size(); ++h) p_target_[h] = Eigen::Map<const Vector3d>(d->xpos + 3 * setup_.hands[h].body);
+    q_ref_ = q_ref;
+    has_previous_ = q_previous != nullptr;
+    if (has_previous_) q_previous_ = *q_previous;
+    target_distance_m_ = options_.clearance_m + buffer_m;
+    const solve::LmResult r = lm_.solve(*this, q, options_.max_iterations);
+    out.iterations = r.iterations;
+    out.converged = r.converged;
+    out.min_distance_m = minDistance(q);
+    out.feasible = inBounds(q) && out.min_distance_m >= target_distance_m_ - 1e-5;
+    return out;
+  }
+
+  double minDistance(const Eigen::VectorXd& q) {
+    pose(q);
+    mj_collision(copy_.model(), copy_.data());
+    const mjModel* m = copy_.model();
+    const mjData* d = copy_.data();
+    double best = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < d->ncon; ++c)
+      if (sim::isSelfContact(*m, d->contact[c])) best = std::min(best, d->contact[c].dist);
+    return best;
+  }
+
+  bool inBounds(const Eigen::VectorXd& q) const {
+    for (int i = 0; i < q.size(); ++i)
+      if (!(q[i] >= setup_.lower[i] && q[i] <= setup_.upper[i])) return false;
+    return true;
+  }
+
+  double cost(const Eigen::VectorXd& x) override {
+    pose(x);
+    const mjModel* m = copy_.model();
+    mjData* d = copy_.data();
+    mj_collision(m, d);
+    double cost = 0;
+    for (size_t s = 0; s < setup_.segments.size(); ++s) {
+      const Matrix3d R = Eigen::Map<const RowMat3>(d->xmat + 9 * setup_.segments[s].body);
+      cost += setup_.segments[s].weight * rotationError(R, R_target_[s]).squaredNorm();
+    }
+    for (size_t h = 0; h < setup_.hands.size(); ++h) {
+      const HandTarget& hand = setup_.hands[h];
+      const Vector3d p = Eigen::Map<const Vector3d>(d->xpos + 3 * hand.body);
+      cost += hand.weight * ((p - p_target_[h]) / hand.arm_length_m).squaredNorm();
+    }
+    cost += options_.prior_weight * (x - q_ref_).squaredNorm();
+    if (has_previous_) cost += options_.previous_weight * (x - q_previous_).squaredNorm();
+    active_.clear();
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      if (!sim::isSelfContact(*m, con) || !(con.dist < target_distance_m_)) continue;
+      active_.push_back(c);
+      const double violation = target_distance_m_ - con.dist;
+      cost += options_.collision_weight * violation * violation;
+    }
+    return 0.5 * cost;
+  }
+
+  void normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H, Eigen::VectorXd& g) override {
+    const mjModel* m = copy_.model();
+    mjData* d = copy_.data();
+    mj_comPos(m, d);  // mj_jac needs cdof and the subtree centres
+    const int n = variables();
+    H.setZero(n, n);
+    g.setZero(n);
+    for (size_t s = 0; s < setup_.segments.size(); ++s) {
+      const SegmentTarget& seg = setup_.segments[s];
+      const Matrix3d R = Eigen::Map<const RowMat3>(d->xmat + 9 * seg.body);
+      const Vector3d e = rotationError(R, R_target_[s]);
+      mj_jacBody(m, d, nullptr, jacr_.data(), seg.body);
+      gather(jacr_);
+      accumulate(J_, e, seg.weight, H, g);
+    }
+    for (size_t h = 0; h < setup_.hands.size(); ++h) {
+      const HandTarget& hand = setup_.hands[h];
+      const Vector3d p = Eigen::Map<const Vector3d>(d->xpos + 3 * hand.body);
+      mj_jacBody(m, d, jacp_.data(), nullptr, hand.body);
+      gather(jacp_);
+      const double w = hand.weight / (hand.arm_length_m * hand.arm_length_m);
+      accumulate(J_, p - p_target_[h], w, H, g);
+    }
+    H.diagonal().array() += options_.prior_weight;
+    g += options_.prior_weight * (x - q_ref_);
+    if (has_previous_) {
+      H.diagonal().array() += options_.previous_weight;
+      g += options_.previous_weight * (x - q_previous_);
+    }
+    for (int c : active_) {
+      // d(dist)/dq = nᵀ(J(b2, p2) − J(b1, p1)), p1/p2 the witness points on geom1/geom2.
+      const mjContact& con = d->contact[c];
+      const Vector3d normal(con.frame[0], con.frame[1], con.frame[2]);  // from geom1 towards geom2
+      const Vector3d mid(con.pos[0], con.pos[1], con.pos[2]);
+      const Vector3d p1 = mid - 0.5 * con.dist * normal, p2 = mid + 0.5 * con.dist * normal;
+      mj_jac(m, d, jacp_.data(), nullptr, p1.data(), m->geom_bodyid[con.geom1]);
+      mj_jac(m, d, jacp2_.data(), nullptr, p2.data(), m->geom_bodyid[con.geom2]);
+      for (int i = 0; i < n; ++i) {
+        const int dof = dof_adr_[static_cast<size_t>(i)];
+        Jd_[i] = normal.dot(jacp2_.col(dof) - jacp_.col(dof));
+      }
+      const double violation = target_distance_m_ - con.dist;  // residual √w·violation, d(residual)/dq = −√w·Jd
+      H.noalias() += options_.collision_weight * Jd_ * Jd_.transpose();
+      g.noalias() -= options_.collision_weight * violation * Jd_;
+    }
+  }
+
+ private:
+  static solve::LmSettings solveSettings() {
+    solve::LmSettings s;
+    s.step_tolerance = 1e-7;
+    s.cost_tolerance = 1e-7;
+    return s;
+  }
+
+  void pose(const Eigen::VectorXd& q) {
+    copy_.setQposAt(setup_.qpos_adr, q.data());
+  }
+
+  // J_ = the variables' columns of a 3 × nv Jacobian.
+  void gather(const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>& jac) {
+    for (int i = 0; i < J_.cols(); ++i) J_.col(i) = jac.col(dof_adr_[static_cast<size_t>(i)]);
+  }
+
+  static void accumulate(const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Vector3d& e, double w, Eigen::MatrixXd& H, Eigen::VectorXd& g) {
+    H.noalias() += w * J.transpose() * J;
+    g.noalias() += w * J.transpose() * e;
+  }
+
+  const RetargetSetup setup_;
+  const RetargetOptions options_;
+  sim::ModelCopy copy_;
+  Lm lm_;
+  std::vector<int> dof_adr_;
+  std::vector<Matrix3d> R_target_;
+  std::vector<Vector3d> p_target_;
+  Eigen::VectorXd q_ref_, q_previous_;
+  bool has_previous_ = false;
+  double target_distance_m_ = 0;
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_, jacp2_;  // MuJoCo's 3 × nv, row-major
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
+  Eigen::VectorXd Jd_;
+  std::vector<int> active_;  // contacts of the last cost() closer than the target distance
+};
+
+ConstrainedRetarget::ConstrainedRetarget(const RetargetSetup& setup, const RetargetOptions& options)
+    : problem_(std::make_unique<Problem>(setup, options)) {}
+ConstrainedRetarget::~ConstrainedRetarget() = default;
+
+int ConstrainedRetarget::variables() const { return problem_->variables(); }
+const RetargetOptions& ConstrainedRetarget::options() const { return problem_->options(); }
+
+FrameOutcome ConstrainedRetarget::solveFrame(const Eigen::VectorXd& q_ref, const Eigen::VectorXd* q_previous, double buffer_m,
+                                             Eigen::VectorXd& q_out) {
+  return problem_->solve(q_ref, q_previous, buffer_m, q_out);
+}
+
+double ConstrainedRetarget::minDistance(const Eigen::VectorXd& q) { return problem_->minDistance(q); }
+
+bool ConstrainedRetarget::feasible(const Eigen::VectorXd& q, double buffer_m) {
+  return problem_->inBounds(q) && minDistance(q) >= problem_->options().clearance_m + buffer_m;
+}
+
+}  // namespace mmmsim::adapt
