@@ -1,8 +1,8 @@
 # adapt: the stages of `mmmsim adapt` (human capture → a trajectory the robot can run), each a
-# function of (motion, robot, options) → (motion, stage report): capture-noise filter, constrained
-# retargeting, timing. The pipeline with the re-check lives in validate/adapt (it needs the gate).
-add_library(mmmsim_adapt
-  src/constrained_retarget.cpp
-  src/retarget_path.cpp)
+# function of (motion, robot, options) → (motion, stage report): capture-noise filter (stage 1),
+# constrained retargeting (stage 2), timing (stage 3: stretch re-timing, keep-mode smoother). The
+# pipeline with the re-check lives in validate/adapt (it needs the gate).
+file(GLOB MMMSIM_ADAPT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(mmmsim_adapt ${MMMSIM_ADAPT_SOURCES})
 target_include_directories(mmmsim_adapt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mmmsim_adapt PUBLIC mmmsim_core mmmsim_sim mmmsim_solve Eigen3::Eigen mujoco::mujoco)
