@@ -1,0 +1,135 @@
+#include "butterworth.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <string>
+
+#include "mmmsim/converters/adapt/capture_filter.hpp"
+
+namespace mmmsim::adapt {
+namespace detail {
+namespace {
+
+void checkDesign(int order, double cutoff_hz, double rate_hz) {
+  if (order < 1 || order > 16) throw std::invalid_argument("Butterworth order " + std::to_string(order) + " is outside 1…16");
+  if (!std::isfinite(rate_hz) || rate_hz <= 0) throw std::invalid_argument("sample rate " + std::to_string(rate_hz) + " Hz is not positive");
+  if (!std::isfinite(cutoff_hz) || cutoff_hz <= 0 || cutoff_hz >= 0.5 * rate_hz)
+    throw std::invalid_argument("cutoff " + std::to_string(cutoff_hz) + " Hz is not inside (0, " +
+                                std::to_string(0.5 * rate_hz) + ") Hz, the Nyquist frequency of " +
+                                std::to_string(rate_hz) + " Hz");
+}
+
+// Sections of the analog prototype with cutoff W (pre-warped: W = tan(π f / rate)), mapped by
+// s = (1 − z⁻¹)/(1 + z⁻¹). Pairs: W² / (s² + d·W·s + W²), d = 2 sin(π(2k+1)/(2N)); odd order adds
+// W / (s + W). Every section has unit gain at DC (z = 1 ⇔ s = 0).
+SosFilter sectionsForWarpedCutoff(int order, double W) {
+  SosFilter f;
+  f.order = order;
+  const double W2 = W * W;
+  for (int k = 0; k < order / 2; ++k) {
+    const double d = 2.0 * std::sin(M_PI * (2 * k + 1) / (2.0 * order));
+    const double a0 = 1.0 + d * W + W2;
+    Biquad s;
+    s.b0 = W2 / a0;
+    s.b1 = 2.0 * W2 / a0;
+    s.b2 = W2 / a0;
+    s.a1 = 2.0 * (W2 - 1.0) / a0;
+    s.a2 = (1.0 - d * W + W2) / a0;
+    f.sections.push_back(s);
+  }
+  if (order % 2 == 1) {
+    const double a0 = 1.0 + W;
+    Biquad s;
+    s.b0 = W / a0;
+    s.b1 = W / a0;
+    s.a1 = (W - 1.0) / a0;
+    f.sections.push_back(s);
+  }
+  // Slowest pole: the largest root magnitude of z² + a1·z + a2 over the sections.
+  double r_max = 0;
+  for (const Biquad& s : f.sections) {
+    const std::complex<double> root = std::sqrt(std::complex<double>(s.a1 * s.a1 - 4.0 * s.a2, 0.0));
+    r_max = std::max({r_max, std::abs(0.5 * (-s.a1 + root)), std::abs(0.5 * (-s.a1 - root))});
+  }
+  const double settle = r_max > 0 ? std::log(1e4) / -std::log(r_max) : 0.0;
+  f.settle_samples = std::isfinite(settle) ? static_cast<int>(std::min(std::ceil(settle), 1e9)) : 1000000000;
+  return f;
+}
+
+// One pass of the cascade over x[0..n) in place, either direction, transposed direct form II,
+// starting from the steady state for a constant input equal to the first sample of the pass.
+void cascadePass(const SosFilter& filter, double* x, int n, bool backward) {
+  const int first = backward ? n - 1 : 0;
+  const int step = backward ? -1 : 1;
+  double input_level = x[first];  // the steady-state input seen by the current section
+  for (const Biquad& s : filter.sections) {
+    const double gain = (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2);
+    const double y_ss = gain * input_level;
+    double z1 = y_ss - s.b0 * input_level;
+    double z2 = s.b2 * input_level - s.a2 * y_ss;
+    const double b0 = s.b0, b1 = s.b1, b2 = s.b2, a1 = s.a1, a2 = s.a2;
+    double* p = x + first;
+    for (int i = 0; i < n; ++i, p += step) {
+      const double in = *p;
+      const double y = b0 * in + z1;
+      z1 = b1 * in - a1 * y + z2;
+      z2 = b2 * in - a2 * y;
+      *p = y;
+    }
+    input_level = y_ss;
+  }
+}
+
+}  // namespace
+
+SosFilter designButterworthLowpass(int order, double single_pass_cutoff_hz, double rate_hz) {
+  checkDesign(order, single_pass_cutoff_hz, rate_hz);
+  return sectionsForWarpedCutoff(order, std::tan(M_PI * single_pass_cutoff_hz / rate_hz));
+}
+
+SosFilter designZeroPhaseLowpass(int order, double zero_phase_cutoff_hz, double rate_hz) {
+  checkDesign(order, zero_phase_cutoff_hz, rate_hz);
+  // |H|² of the double pass = 1 / (1 + (Ω/W)^(2N)) = 1/√2  ⇔  Ω/W = (√2 − 1)^(1/(2N)).
+  const double correction = std::pow(std::sqrt(2.0) - 1.0, 1.0 / (2.0 * order));
+  return sectionsForWarpedCutoff(order, std::tan(M_PI * zero_phase_cutoff_hz / rate_hz) / correction);
+}
+
+double magnitudeAt(const SosFilter& filter, double f_hz, double rate_hz) {
+  const std::complex<double> z1 = std::polar(1.0, -2.0 * M_PI * f_hz / rate_hz);  // z⁻¹
+  const std::complex<double> z2 = z1 * z1;
+  double magnitude = 1.0;
+  for (const Biquad& s : filter.sections)
+    magnitude *= std::abs((s.b0 + s.b1 * z1 + s.b2 * z2) / (1.0 + s.a1 * z1 + s.a2 * z2));
+  return magnitude;
+}
+
+int SosFilter::padFor(int n) const { return std::max(minPad(), std::min(settle_samples, n - 1)); }
+
+void filtfiltInPlace(const SosFilter& filter, double* x, int n, std::vector<double>& scratch) {
+  const int pad = filter.padFor(n);
+  if (n < filter.minFrames())
+    throw std::invalid_argument("zero-phase filter of order " + std::to_string(filter.order) + " needs at least " +
+                                std::to_string(filter.minFrames()) + " samples, got " + std::to_string(n));
+  const int total = n + 2 * pad;
+  scratch.resize(static_cast<size_t>(total));
+  double* e = scratch.data();
+  for (int i = 0; i < pad; ++i) e[i] = 2.0 * x[0] - x[pad - i];
+  for (int i = 0; i < n; ++i) e[pad + i] = x[i];
+  for (int i = 0; i < pad; ++i) e[pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
+  cascadePass(filter, e, total, /*backward=*/false);
+  cascadePass(filter, e, total, /*backward=*/true);
+  for (int i = 0; i < n; ++i) x[i] = e[pad + i];
+}
+
+}  // namespace detail
+
+std::vector<double> filtfilt(const std::vector<double>& x, double rate_hz, double cutoff_hz, int order) {
+  const detail::SosFilter filter = detail::designZeroPhaseLowpass(order, cutoff_hz, rate_hz);
+  std::vector<double> y = x, scratch;
+  detail::filtfiltInPlace(filter, y.data(), static_cast<int>(y.size()), scratch);
+  return y;
+}
+
+}  // namespace mmmsim::adapt
