@@ -11,6 +11,7 @@
 #include <string>
 
 #include "mmmsim/converters/adapt/capture_filter.hpp"
+#include "mmmsim/converters/adapt/euler_quaternion.hpp"
 #include "mmmsim/converters/solution_choice.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/rotation.hpp"
@@ -360,6 +361,102 @@ TEST(AdaptFilter, StaysAccurateAtALowCutoffToRateRatio) {
   const auto [in_phase, quadrature] = fitSinCos(y, rate_hz, 0.2, n / 4, 3 * n / 4);
   EXPECT_NEAR(in_phase, documentedMagnitude(0.2, cutoff_hz, rate_hz, 4), 1e-4);
   EXPECT_NEAR(quadrature, 0.0, 1e-6);
+}
+
+// The batched X'Z'Y' kernels against core's composeEuler / decomposeEuler.
+TEST(AdaptFilter, QuaternionColumnsMatchCoresEulerFunctions) {
+  std::mt19937_64 rng(18);
+  std::uniform_real_distribution<double> wide(-7, 7), unit(0, 1);
+  const int n = 2000;
+  std::vector<double> a(n), b(n), c(n);
+  for (int i = 0; i < n; ++i) {
+    a[i] = wide(rng), b[i] = wide(rng), c[i] = wide(rng);
+    if (i % 10 == 0) b[i] = (i % 20 == 0 ? 1 : -1) * (M_PI / 2 - std::pow(10.0, -8 * unit(rng)));  // at and near lock
+  }
+  mmmsim::adapt::QuaternionColumns q;
+  std::vector<double> scratch, alpha(n), beta(n), gamma(n);
+  mmmsim::adapt::xzyToQuaternions(a.data(), b.data(), c.data(), n, q, scratch);
+  mmmsim::adapt::quaternionsToXzy(q, alpha.data(), beta.data(), gamma.data(), scratch);
+  int near_lock = 0;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Quaterniond qi(q.w[i], q.x[i], q.y[i], q.z[i]);
+    const Eigen::Matrix3d R = mmmsim::composeEuler(mmmsim::kXZY, Eigen::Vector3d(a[i], b[i], c[i]));
+    ASSERT_NEAR(qi.norm(), 1.0, 1e-14);
+    ASSERT_LT((qi.toRotationMatrix() - R).cwiseAbs().maxCoeff(), 1e-14) << i;
+    const mmmsim::EulerSolutions core = mmmsim::decomposeEuler(mmmsim::kXZY, R);
+    if (std::isnan(alpha[i])) {
+      ++near_lock;
+      EXPECT_LT(std::abs(std::cos(core.solution[0][1])), 1.01e-3) << "NaN only near gimbal lock";
+      continue;
+    }
+    const Eigen::Vector3d mine(alpha[i], beta[i], gamma[i]);
+    const Eigen::Vector3d other(alpha[i] + M_PI, M_PI - beta[i], gamma[i] + M_PI);
+    // γ = atan2(R02, R00) loses digits ∝ 1/cos β (hence the NaN below 1e-3); α and γ alone are
+    // ill-conditioned near lock in both implementations.
+    const double tolerance = 1e-13 + 1e-15 / std::cos(mine[1]);
+    EXPECT_LT(mmmsim::rotationDistance(mmmsim::composeEuler(mmmsim::kXZY, mine), R), tolerance) << i;
+    EXPECT_LT(mmmsim::rotationDistance(mmmsim::composeEuler(mmmsim::kXZY, other), R), tolerance) << i;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_NEAR(mmmsim::wrapAngle(mine[k] - core.solution[0][k]), 0.0, tolerance) << i << " angle " << k;
+      EXPECT_NEAR(mmmsim::wrapAngle(other[k] - core.solution[1][k]), 0.0, tolerance) << i << " angle " << k;
+    }
+  }
+  EXPECT_GE(near_lock, n / 10 / 2) << "the exact-lock frames at least";
+}
+
+// Near and at gimbal lock (β = π/2) the filter still returns the filtered rotation; a joint held
+// exactly at lock keeps its original angles (its rotation does not change).
+TEST(AdaptFilter, HandlesGimbalLock) {
+  const double rate_hz = 100.0;
+  const int n = 800;
+  Motion in = regularMmm(n, rate_hz);
+  const int ls = mmmsim::mmmLayout()->at("LS").offset, rs = mmmsim::mmmLayout()->at("RS").offset;
+  std::mt19937_64 rng(19);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  std::vector<Eigen::Matrix3d> R_clean(n);
+  for (int f = 0; f < n; ++f) {
+    const double t = f / rate_hz;
+    const Eigen::Vector3d clean(0.4 * std::sin(2 * M_PI * 0.3 * t), M_PI / 2 - 0.05 * std::cos(2 * M_PI * 0.2 * t), 0.3);
+    R_clean[f] = mmmsim::composeEuler(mmmsim::kXZY, clean);
+    for (int k = 0; k < 3; ++k) in.frames(f, ls + k) = clean[k] + noise(rng);
+    in.frames(f, rs) = 0.7, in.frames(f, rs + 1) = M_PI / 2, in.frames(f, rs + 2) = -0.2;  // exactly at lock, still
+  }
+  FilterReport report;
+  const Motion out = filterMmmMotion(in, FilterOptions{}, &report);
+  double worst = 0;
+  for (int f = 0; f < n; ++f) {
+    const Eigen::Vector3d angles(out.frames(f, ls), out.frames(f, ls + 1), out.frames(f, ls + 2));
+    ASSERT_TRUE(angles.allFinite()) << f;
+    worst = std::max(worst, mmmsim::rotationDistance(R_clean[f], mmmsim::composeEuler(mmmsim::kXZY, angles)));
+    for (int k = 0; k < 3; ++k) ASSERT_EQ(out.frames(f, rs + k), in.frames(f, rs + k)) << "RS held at lock, frame " << f;
+  }
+  EXPECT_LT(worst, 0.01) << "the noise (σ 0.002 rad per angle) filtered, the rotation kept";
+}
+
+// Layouts with other Euler sequences take core's per-frame path: a slow Z'X'Y' rotation through ±π.
+TEST(AdaptFilter, OtherEulerSequencesGoThroughCore) {
+  using mmmsim::JointSpec;
+  const auto layout = std::make_shared<const mmmsim::JointLayout>(
+      "zxy-test", std::vector<JointSpec>{JointSpec{"J", "j", mmmsim::JointKind::Rotation, mmmsim::kZXY, {true, true, true}, {"Jz", "Jx", "Jy"}}});
+  const double rate_hz = 100.0;
+  const int n = 1000;
+  Motion in(layout, n);
+  for (int f = 0; f < n; ++f) {
+    in.timestamps_ms[f] = 1000.0 * f / rate_hz;
+    const double t = f / rate_hz;
+    const Eigen::Vector3d angles(mmmsim::wrapAngle(M_PI + 1.2 * std::sin(2 * M_PI * 0.2 * t)), 0.3 * std::sin(2 * M_PI * 0.1 * t), 0.5);
+    for (int k = 0; k < 3; ++k) in.frames(f, k) = angles[k];
+  }
+  const Motion out = filterMmmMotion(in, FilterOptions{});
+  double worst = 0, worst_step = 0;
+  for (int f = 0; f < n; ++f) {
+    const Eigen::Vector3d a_in(in.frames(f, 0), in.frames(f, 1), in.frames(f, 2)), a_out(out.frames(f, 0), out.frames(f, 1), out.frames(f, 2));
+    worst = std::max(worst, mmmsim::rotationDistance(mmmsim::composeEuler(mmmsim::kZXY, a_in), mmmsim::composeEuler(mmmsim::kZXY, a_out)));
+    if (f > 0)
+      for (int k = 0; k < 3; ++k) worst_step = std::max(worst_step, std::abs(mmmsim::wrapAngle(out.frames(f, k) - out.frames(f - 1, k))));
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(worst_step, 0.1);
 }
 
 }  // namespace

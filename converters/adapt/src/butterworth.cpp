@@ -58,27 +58,35 @@ SosFilter sectionsForWarpedCutoff(int order, double W) {
   return f;
 }
 
-// One pass of the cascade over x[0..n) in place, either direction, transposed direct form II,
-// starting from the steady state for a constant input equal to the first sample of the pass.
-void cascadePass(const SosFilter& filter, double* x, int n, bool backward) {
+// One pass of the cascade over kLanes interleaved signals e[i·kLanes + lane], i < n, in place,
+// either direction, transposed direct form II, each lane starting from the steady state for a
+// constant input equal to its first sample of the pass. The lanes are independent recurrences the
+// compiler runs side by side (SIMD), which hides the latency of each.
+void cascadePass(const SosFilter& filter, double* e, int n, bool backward) {
   const int first = backward ? n - 1 : 0;
-  const int step = backward ? -1 : 1;
-  double input_level = x[first];  // the steady-state input seen by the current section
+  const int step = backward ? -kLanes : kLanes;
+  double level[kLanes];  // the steady-state input seen by the current section
+  for (int l = 0; l < kLanes; ++l) level[l] = e[first * kLanes + l];
   for (const Biquad& s : filter.sections) {
     const double gain = (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2);
-    const double y_ss = gain * input_level;
-    double z1 = y_ss - s.b0 * input_level;
-    double z2 = s.b2 * input_level - s.a2 * y_ss;
     const double b0 = s.b0, b1 = s.b1, b2 = s.b2, a1 = s.a1, a2 = s.a2;
-    double* p = x + first;
-    for (int i = 0; i < n; ++i, p += step) {
-      const double in = *p;
-      const double y = b0 * in + z1;
-      z1 = b1 * in - a1 * y + z2;
-      z2 = b2 * in - a2 * y;
-      *p = y;
+    double z1[kLanes], z2[kLanes];
+    for (int l = 0; l < kLanes; ++l) {
+      const double y_ss = gain * level[l];
+      z1[l] = y_ss - b0 * level[l];
+      z2[l] = b2 * level[l] - a2 * y_ss;
+      level[l] = y_ss;
     }
-    input_level = y_ss;
+    double* p = e + first * kLanes;
+    for (int i = 0; i < n; ++i, p += step) {
+      for (int l = 0; l < kLanes; ++l) {
+        const double in = p[l];
+        const double y = b0 * in + z1[l];
+        z1[l] = b1 * in - a1 * y + z2[l];
+        z2[l] = b2 * in - a2 * y;
+        p[l] = y;
+      }
+    }
   }
 }
 
@@ -107,20 +115,25 @@ double magnitudeAt(const SosFilter& filter, double f_hz, double rate_hz) {
 
 int SosFilter::padFor(int n) const { return std::max(minPad(), std::min(settle_samples, n - 1)); }
 
-void filtfiltInPlace(const SosFilter& filter, double* x, int n, std::vector<double>& scratch) {
+void filtfiltInPlace(const SosFilter& filter, double* const* x, int count, int n, std::vector<double>& scratch) {
+  if (count < 1 || count > kLanes) throw std::invalid_argument("filtfiltInPlace: 1…4 signals at a time");
   const int pad = filter.padFor(n);
   if (n < filter.minFrames())
     throw std::invalid_argument("zero-phase filter of order " + std::to_string(filter.order) + " needs at least " +
                                 std::to_string(filter.minFrames()) + " samples, got " + std::to_string(n));
   const int total = n + 2 * pad;
-  scratch.resize(static_cast<size_t>(total));
+  scratch.resize(static_cast<size_t>(total) * kLanes);
   double* e = scratch.data();
-  for (int i = 0; i < pad; ++i) e[i] = 2.0 * x[0] - x[pad - i];
-  for (int i = 0; i < n; ++i) e[pad + i] = x[i];
-  for (int i = 0; i < pad; ++i) e[pad + n + i] = 2.0 * x[n - 1] - x[n - 2 - i];
+  for (int l = 0; l < kLanes; ++l) {
+    const double* v = x[std::min(l, count - 1)];  // unused lanes repeat the last signal
+    for (int i = 0; i < pad; ++i) e[i * kLanes + l] = 2.0 * v[0] - v[pad - i];
+    for (int i = 0; i < n; ++i) e[(pad + i) * kLanes + l] = v[i];
+    for (int i = 0; i < pad; ++i) e[(pad + n + i) * kLanes + l] = 2.0 * v[n - 1] - v[n - 2 - i];
+  }
   cascadePass(filter, e, total, /*backward=*/false);
   cascadePass(filter, e, total, /*backward=*/true);
-  for (int i = 0; i < n; ++i) x[i] = e[pad + i];
+  for (int l = 0; l < count; ++l)
+    for (int i = 0; i < n; ++i) x[l][i] = e[(pad + i) * kLanes + l];
 }
 
 }  // namespace detail
@@ -128,7 +141,8 @@ void filtfiltInPlace(const SosFilter& filter, double* x, int n, std::vector<doub
 std::vector<double> filtfilt(const std::vector<double>& x, double rate_hz, double cutoff_hz, int order) {
   const detail::SosFilter filter = detail::designZeroPhaseLowpass(order, cutoff_hz, rate_hz);
   std::vector<double> y = x, scratch;
-  detail::filtfiltInPlace(filter, y.data(), static_cast<int>(y.size()), scratch);
+  double* signal = y.data();
+  detail::filtfiltInPlace(filter, &signal, 1, static_cast<int>(y.size()), scratch);
   return y;
 }
 

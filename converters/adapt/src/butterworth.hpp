@@ -42,10 +42,15 @@ SosFilter designZeroPhaseLowpass(int order, double zero_phase_cutoff_hz, double 
 /// |H(e^{iω})| of one pass at frequency f_hz.
 double magnitudeAt(const SosFilter& filter, double f_hz, double rate_hz);
 
-/// Zero-phase filtering of x[0..n) in place (scipy.signal.sosfiltfilt, padtype 'odd', with
-/// padlen = padFor(n)): odd reflection padding at both ends, steady-state initial conditions scaled
-/// by the first sample of each pass, forward pass, backward pass. Throws std::invalid_argument when
-/// n < minFrames(). `scratch` is resized to n + 2·padFor(n) and reused between calls.
-void filtfiltInPlace(const SosFilter& filter, double* x, int n, std::vector<double>& scratch);
+/// Signals filtered side by side by filtfiltInPlace (interleaved, so the compiler runs the
+/// recurrences in SIMD lanes).
+inline constexpr int kLanes = 4;
+
+/// Zero-phase filtering in place of `count` (1…kLanes) signals x[0][0..n), …, each as
+/// scipy.signal.sosfiltfilt(padtype='odd', padlen = padFor(n)): odd reflection padding at both
+/// ends, steady-state initial conditions scaled by the first sample of each pass, forward pass,
+/// backward pass. Throws std::invalid_argument when n < minFrames(). `scratch` is resized to
+/// kLanes·(n + 2·padFor(n)) and reused between calls.
+void filtfiltInPlace(const SosFilter& filter, double* const* x, int count, int n, std::vector<double>& scratch);
 
 }  // namespace mmmsim::adapt::detail

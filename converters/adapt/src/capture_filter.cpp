@@ -44,12 +44,14 @@ double checkTiming(const Motion& mmm, int order) {
 }
 
 void checkFinite(const Motion& mmm) {
-  if (mmm.frames.allFinite()) return;
-  for (int f = 0; f < mmm.frameCount(); ++f)
-    for (int i = 0; i < mmm.dof(); ++i)
-      if (!std::isfinite(mmm.frames(f, i)))
-        throw InputError(fmt::format("capture filter: frame {} (t = {} ms), {}: value {} is not finite", f,
-                                     mmm.timestamps_ms[f], mmm.layout->componentName(i), mmm.frames(f, i)));
+  const double* v = mmm.frames.data();  // row-major: frame f, component i at f·dof + i
+  const Eigen::Index size = mmm.frames.size();
+  for (Eigen::Index k = 0; k < size; ++k) {
+    if (std::isfinite(v[k])) continue;
+    const int f = static_cast<int>(k / mmm.dof()), i = static_cast<int>(k % mmm.dof());
+    throw InputError(fmt::format("capture filter: frame {} (t = {} ms), {}: value {} is not finite", f, mmm.timestamps_ms[f],
+                                 mmm.layout->componentName(i), v[k]));
+  }
 }
 
 }  // namespace
@@ -75,11 +77,14 @@ Motion filterMmmMotion(const Motion& mmm, const FilterOptions& options, FilterRe
   const detail::SosFilter filter = detail::designZeroPhaseLowpass(options.order, options.cutoff_hz, rate_hz);
 
   const int n = mmm.frameCount();
+  detail::ChannelSet channels(*mmm.layout, n);
+  channels.load(mmm);
+  channels.filter(filter);
   Motion out = mmm;
-  detail::JointFilterWorkspace ws(n);
-  for (const JointSpec& spec : mmm.layout->joints())
-    rep.max_change_per_joint.emplace_back(spec.name, detail::filterJoint(spec, filter, mmm, out, ws));
-  for (std::uint8_t c : ws.changed) rep.frames_changed += c;
+  std::vector<std::uint8_t> changed;
+  const std::vector<double> max_change = channels.store(mmm, out, changed);
+  for (size_t j = 0; j < max_change.size(); ++j) rep.max_change_per_joint.emplace_back(mmm.layout->joints()[j].name, max_change[j]);
+  for (std::uint8_t c : changed) rep.frames_changed += c;
   rep.applied = true;
   rep.sample_rate_hz = rate_hz;
   rep.pad_frames = filter.padFor(n);

@@ -55,7 +55,7 @@ void quaternionsToXzy(const QuaternionColumns& q, double* alpha, double* beta, d
   converters::atan2Batch(ya, xa, alpha, n);
   converters::atan2Batch(yb, xb, beta, n);
   converters::atan2Batch(yc, xc, gamma, n);
-  constexpr double kNearLock = 1e-4;
+  constexpr double kNearLock = 1e-3;  // cos β: below it γ's formula would lose > 3 digits
   for (int i = 0; i < n; ++i)
     if (xb[i] < kNearLock) alpha[i] = beta[i] = gamma[i] = std::numeric_limits<double>::quiet_NaN();
 }

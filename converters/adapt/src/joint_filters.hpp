@@ -1,14 +1,18 @@
 #pragma once
-// The per-joint work of the capture filter: translations as they are, 1-/2-DoF angles unwrapped,
-// 3-DoF rotations as sign-continuous quaternions (capture_filter.hpp states the rules). Private
-// to mmmsim_adapt.
+// The channels of the capture filter: how each joint of a layout becomes whole columns to filter,
+// and how the filtered columns become joint values again (capture_filter.hpp states the rules:
+// translations as they are, 1-/2-DoF angles unwrapped, 3-DoF rotations as sign-continuous
+// quaternions). Private to mmmsim_adapt.
 //
-// Memory: only the channels of the joint at hand are held as whole columns (≤ 4 × frames doubles);
-// everything else runs in chunks of kChunkFrames, so a 60,000-frame motion needs ~3 MB besides the
-// output (allocating, i.e. page-faulting, whole-motion copies cost more than the filtering).
-#include <array>
+// Three stages: load() converts the motion into channels, filter() runs the zero-phase filter on
+// every channel column, store() converts back into the output. load() and store() walk the frames
+// in chunks of kChunkFrames and do every joint of a chunk together, so each frame row is read
+// while it is in cache and the trigonometry runs in batches; the channels are one column-major
+// matrix (frames × channels: 65 for the MMM).
 #include <cstdint>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "butterworth.hpp"
 #include "mmmsim/converters/adapt/euler_quaternion.hpp"
@@ -18,25 +22,47 @@ namespace mmmsim::adapt::detail {
 
 inline constexpr double kChangedThreshold = 1e-9;    ///< rad or mm: a frame counts as changed above this
 inline constexpr double kUnchangedRotation = 1e-12;  ///< rad: below this the original Euler angles are kept
-inline constexpr int kChunkFrames = 512;
+inline constexpr int kChunkFrames = 256;
 
-/// Buffers of one filterMmmMotion call, reused for every joint (nothing is allocated per frame).
-struct JointFilterWorkspace {
-  explicit JointFilterWorkspace(int frames);
+class ChannelSet {
+ public:
+  ChannelSet(const JointLayout& layout, int frames);
 
-  int n;
-  std::array<std::vector<double>, 4> column;  ///< whole columns: the joint's filtered channels
-  std::vector<double> filter_scratch;
-  std::vector<std::uint8_t> changed;          ///< per frame: some joint moved by > kChangedThreshold
+  int channelCount() const { return static_cast<int>(columns_.cols()); }
+  /// Stage 1: the joints of `in` as channels.
+  void load(const Motion& in);
+  /// Stage 2: the zero-phase filter on every channel.
+  void filter(const SosFilter& filter);
+  /// Stage 3: the channels into `out`, which must hold a copy of `in`. Returns each joint's largest
+  /// change [rad; mm for translations] in layout order; `changed` (one per frame) is set where some
+  /// joint changed by more than kChangedThreshold.
+  std::vector<double> store(const Motion& in, Motion& out, std::vector<std::uint8_t>& changed);
+
+ private:
+  enum class Kind { Translation, Angles, Quaternion };
+  struct Joint {
+    const JointSpec* spec;
+    Kind kind;
+    int first_channel;
+  };
+  void loadChunk(const Motion& in, int f0, int len);
+  /// The joint's rotation over frames [f0, f0 + len) of m as quaternions in q (free angles from m,
+  /// zeros for the fixed ones; the angle triple is left in triple_).
+  void quaternionsOf(const Joint& joint, const Motion& m, int f0, int len, QuaternionColumns& q);
+  /// change_[i] = angle of a[i]ᵀ·b[i] [rad].
+  void quaternionChanges(const QuaternionColumns& a, const QuaternionColumns& b);
+  void storeBall(const Joint& joint, const Motion& in, Motion& out, int f0, int len);
+
+  int frames_;
+  std::vector<Joint> joints_;
+  Eigen::MatrixXd columns_;         ///< frames × channels, column-major: one channel per column
+  std::vector<double> carry_;       ///< per channel: the previous frame's value (unwrapping, sign continuity)
+  std::vector<double> turns_;       ///< per angle channel: 2π turns added so far (unwrapping)
+  std::vector<double> filter_scratch_;
   // Chunk buffers (kChunkFrames each).
-  std::array<std::vector<double>, 3> chunk_in, chunk_out;  ///< Euler triples (zeros for fixed angles)
-  QuaternionColumns q_in, q_out;
-  std::vector<double> dist_y, dist_x, change, conversion_scratch;
+  std::array<std::vector<double>, 3> triple_, result_;
+  QuaternionColumns q_a_, q_b_;
+  std::vector<double> dist_y_, dist_x_, change_, conversion_scratch_;
 };
-
-/// Filters one joint of `in` into `out` (which holds a copy of `in`; only this joint's components
-/// are written), marks ws.changed and returns the joint's largest change over the frames [rad, or mm
-/// for translations].
-double filterJoint(const JointSpec& spec, const SosFilter& filter, const Motion& in, Motion& out, JointFilterWorkspace& ws);
 
 }  // namespace mmmsim::adapt::detail

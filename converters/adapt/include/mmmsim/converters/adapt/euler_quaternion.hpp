@@ -20,9 +20,10 @@ void xzyToQuaternions(const double* alpha, const double* beta, const double* gam
                       std::vector<double>& scratch);
 
 /// The X'Z'Y' angles of the unit quaternions q (β ∈ [−π/2, π/2], α, γ ∈ [−π, π]): decomposeEuler's
-/// solution[0]; its solution[1] is (α + π, π − β, γ + π) wrapped. Near gimbal lock (cos β < 1e-4,
-/// where the direct formula for γ loses digits) all three are NaN: use core's decomposeEuler there.
-/// Accuracy elsewhere: ≤ 1e-12 rad. The output arrays hold q.size() values.
+/// solution[0]; its solution[1] is (α + π, π − β, γ + π) wrapped. Near gimbal lock (cos β < 1e-3,
+/// where the direct formula γ = atan2(R02, R00) loses digits) all three are NaN: use core's
+/// decomposeEuler there. Elsewhere the angles recompose to q and match core's within
+/// 1e-13 + 1e-15 / cos β rad (≤ 1.1e-12; α and γ alone are ill-conditioned near lock anyway). The output arrays hold q.size() values.
 void quaternionsToXzy(const QuaternionColumns& q, double* alpha, double* beta, double* gamma, std::vector<double>& scratch);
 
 }  // namespace mmmsim::adapt
