@@ -86,7 +86,9 @@ TEST(AdaptPipeline, FailingScenariosPassInBothTimingModes) {
       // Not a frozen pose: the output moves as much as the human motion (within the robot's limits).
       const Eigen::VectorXd range_out = r.output.frames.colwise().maxCoeff() - r.output.frames.colwise().minCoeff();
       const Eigen::VectorXd range_f2 = r.f2_raw.frames.colwise().maxCoeff() - r.f2_raw.frames.colwise().minCoeff();
-      if (timing == adapt::TimingMode::Stretch) EXPECT_GT(range_out.sum(), 0.5 * range_f2.sum()) << name;
+      if (timing == adapt::TimingMode::Stretch) {
+        EXPECT_GT(range_out.sum(), 0.5 * range_f2.sum()) << name;
+      }
     }
   }
 }

@@ -20,6 +20,9 @@ using Lm = solve::BoundedLm<Eigen::Dynamic>;
 // Pairs are reported by the copy up to this far beyond the clearance: the largest buffer a
 // re-check round may ask for plus room to see a pair approach before its residual switches on.
 constexpr double kContactHorizon_m = 0.04;
+// Outer rounds of the shifted penalty, and how close to clearance + buffer counts as reached.
+constexpr int kPenaltyRounds = 6;
+constexpr double kDistanceTolerance_m = 1e-5;
 
 Vector3d rotationError(const Matrix3d& R, const Matrix3d& R_target) {
   const Eigen::AngleAxisd aa(R * R_target.transpose());
@@ -74,12 +77,21 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
     q_ref_ = q_ref;
     has_previous_ = q_previous != nullptr;
     if (has_previous_) q_previous_ = *q_previous;
-    target_distance_m_ = options_.clearance_m + buffer_m;
-    const solve::LmResult r = lm_.solve(*this, q, options_.max_iterations);
-    out.iterations = r.iterations;
-    out.converged = r.converged;
-    out.min_distance_m = minDistance(q);
-    out.feasible = inBounds(q) && out.min_distance_m >= target_distance_m_ - 1e-5;
+    // The penalty's optimum lies a little inside its target (where the segments' pull balances
+    // it); moving the target out by the deficit and solving again (the shifted-penalty form of the
+    // augmented Lagrangian method) converges to the constraint itself in a few rounds.
+    const double wanted_m = options_.clearance_m + buffer_m;
+    double shift_m = 0;
+    for (int round = 0; round < kPenaltyRounds; ++round) {
+      target_distance_m_ = wanted_m + shift_m;
+      const solve::LmResult r = lm_.solve(*this, q, options_.max_iterations);
+      out.iterations += r.iterations;
+      out.converged = r.converged;
+      out.min_distance_m = minDistance(q);
+      if (out.min_distance_m >= wanted_m - kDistanceTolerance_m) break;
+      shift_m += wanted_m - out.min_distance_m + kDistanceTolerance_m;
+    }
+    out.feasible = inBounds(q) && out.min_distance_m >= wanted_m - kDistanceTolerance_m;
     return out;
   }
 
@@ -228,7 +240,7 @@ FrameOutcome ConstrainedRetarget::solveFrame(const Eigen::VectorXd& q_ref, const
 double ConstrainedRetarget::minDistance(const Eigen::VectorXd& q) { return problem_->minDistance(q); }
 
 bool ConstrainedRetarget::feasible(const Eigen::VectorXd& q, double buffer_m) {
-  return problem_->inBounds(q) && minDistance(q) >= problem_->options().clearance_m + buffer_m;
+  return problem_->inBounds(q) && minDistance(q) >= problem_->options().clearance_m + buffer_m;  // as given: no tolerance
 }
 
 }  // namespace mmmsim::adapt

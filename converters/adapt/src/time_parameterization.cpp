@@ -240,7 +240,9 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
     rep.output_frames = n;
     rep.output_duration_s = rep.input_duration_s;
     rep.segment_stretch.assign(segmentCount(), 1.0);
-    return TimedPath{q, timestamps_ms};
+    std::vector<double> identity(static_cast<size_t>(n));
+    for (int k = 0; k < n; ++k) identity[static_cast<size_t>(k)] = k;
+    return TimedPath{q, timestamps_ms, identity};
   }
 
   const double h_ms = medianStepMs(timestamps_ms);
@@ -291,6 +293,7 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
     const double scale = (frames_out - 1) * h_s / plan_s;
     out.q.resize(frames_out, nj);
     out.timestamps_ms.resize(frames_out);
+    out.path_s.resize(frames_out);
     int i = 0;
     for (int f = 0; f < frames_out; ++f) {
       out.timestamps_ms[f] = timestamps_ms.front() + f * h_ms;
@@ -305,6 +308,7 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
                        grid.s(i + 1));
       }
       path.evaluate(s, out.q.data() + static_cast<long>(f) * nj);
+      out.path_s[static_cast<size_t>(f)] = s;
     }
     rep.attempts = attempt;
     if (!meetsRateLimits(out.q, out.timestamps_ms, limits, 1.0, options.max_step)) continue;

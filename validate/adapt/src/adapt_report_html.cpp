@@ -11,6 +11,7 @@
 namespace mmmsim::adapt {
 namespace {
 
+namespace svg = validate::svg;
 using svg::escape;
 
 std::vector<double> secondsFromStart(const std::vector<double>& t_ms) {

@@ -12,8 +12,9 @@
 // d_pair is MuJoCo's signed distance of a checked geom pair (mj_collision on a private copy with
 // margins, the checker's tuning), linearised with the contact normal and mj_jac at both witness
 // points, as mink's collision-avoidance limit does; c is the checker's clearance, b a planning
-// buffer. With a stiff w_c the optimum lies at d ≥ c + b − (a few µm), which the re-check
-// confirms. A frame that is feasible with the buffer (in bounds, every pair ≥ c + b apart) is
+// buffer. The penalty's target is shifted out by the remaining deficit and the frame solved again
+// (the shifted-penalty form of the augmented Lagrangian method) until d ≥ c + b − 10 µm; the
+// re-check confirms. A frame that is feasible with the buffer (in bounds, every pair ≥ c + b apart) is
 // left exactly as it is.
 #include <Eigen/Core>
 #include <string>
@@ -58,7 +59,7 @@ struct FrameOutcome {
   int iterations = 0;
   bool converged = false;
   double min_distance_m = 0;   ///< smallest self-distance of the output (+∞ when no pair is within the margin)
-  bool feasible = false;       ///< output in bounds and every pair ≥ clearance + buffer − 1e-5 m
+  bool feasible = false;       ///< output in bounds and every pair ≥ clearance + buffer − 10 µm
 };
 
 class ConstrainedRetarget {

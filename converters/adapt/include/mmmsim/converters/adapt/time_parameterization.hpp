@@ -31,6 +31,7 @@ struct RetimeReport {
 struct TimedPath {
   PathMatrix q;                       ///< frames × joints, MuJoCo units
   std::vector<double> timestamps_ms;  ///< one per frame
+  std::vector<double> path_s;         ///< per frame: where on the input path it lies (input frame index, fractional)
 };
 
 /// Stretch mode. If the input already meets the limits with the checker's definitions (strict, at
