@@ -58,28 +58,29 @@ SosFilter sectionsForWarpedCutoff(int order, double W) {
   return f;
 }
 
-// One pass of the cascade over kLanes interleaved signals e[i·kLanes + lane], i < n, in place,
+// One pass of the cascade over L interleaved signals e[i·L + lane], i < n, in place,
 // either direction, transposed direct form II, each lane starting from the steady state for a
 // constant input equal to its first sample of the pass. The lanes are independent recurrences the
 // compiler runs side by side (SIMD), which hides the latency of each.
+template <int L>
 void cascadePass(const SosFilter& filter, double* e, int n, bool backward) {
   const int first = backward ? n - 1 : 0;
-  const int step = backward ? -kLanes : kLanes;
-  double level[kLanes];  // the steady-state input seen by the current section
-  for (int l = 0; l < kLanes; ++l) level[l] = e[first * kLanes + l];
+  const int step = backward ? -L : L;
+  double level[L];  // the steady-state input seen by the current section
+  for (int l = 0; l < L; ++l) level[l] = e[first * L + l];
   for (const Biquad& s : filter.sections) {
     const double gain = (s.b0 + s.b1 + s.b2) / (1.0 + s.a1 + s.a2);
     const double b0 = s.b0, b1 = s.b1, b2 = s.b2, a1 = s.a1, a2 = s.a2;
-    double z1[kLanes], z2[kLanes];
-    for (int l = 0; l < kLanes; ++l) {
+    double z1[L], z2[L];
+    for (int l = 0; l < L; ++l) {
       const double y_ss = gain * level[l];
       z1[l] = y_ss - b0 * level[l];
       z2[l] = b2 * level[l] - a2 * y_ss;
       level[l] = y_ss;
     }
-    double* p = e + first * kLanes;
+    double* p = e + first * L;
     for (int i = 0; i < n; ++i, p += step) {
-      for (int l = 0; l < kLanes; ++l) {
+      for (int l = 0; l < L; ++l) {
         const double in = p[l];
         const double y = b0 * in + z1[l];
         z1[l] = b1 * in - a1 * y + z2[l];
@@ -115,25 +116,35 @@ double magnitudeAt(const SosFilter& filter, double f_hz, double rate_hz) {
 
 int SosFilter::padFor(int n) const { return std::max(minPad(), std::min(settle_samples, n - 1)); }
 
+namespace {
+
+template <int L>
+void filtfiltLanes(const SosFilter& filter, double* const* x, int count, int n, std::vector<double>& scratch) {
+  const int pad = filter.padFor(n);
+  const int total = n + 2 * pad;
+  scratch.resize(static_cast<size_t>(total) * L);
+  double* e = scratch.data();
+  for (int l = 0; l < L; ++l) {
+    const double* v = x[std::min(l, count - 1)];  // unused lanes repeat the last signal
+    for (int i = 0; i < pad; ++i) e[i * L + l] = 2.0 * v[0] - v[pad - i];
+    for (int i = 0; i < n; ++i) e[(pad + i) * L + l] = v[i];
+    for (int i = 0; i < pad; ++i) e[(pad + n + i) * L + l] = 2.0 * v[n - 1] - v[n - 2 - i];
+  }
+  cascadePass<L>(filter, e, total, /*backward=*/false);
+  cascadePass<L>(filter, e, total, /*backward=*/true);
+  for (int l = 0; l < count; ++l)
+    for (int i = 0; i < n; ++i) x[l][i] = e[(pad + i) * L + l];
+}
+
+}  // namespace
+
 void filtfiltInPlace(const SosFilter& filter, double* const* x, int count, int n, std::vector<double>& scratch) {
   if (count < 1 || count > kLanes) throw std::invalid_argument("filtfiltInPlace: 1…4 signals at a time");
-  const int pad = filter.padFor(n);
   if (n < filter.minFrames())
     throw std::invalid_argument("zero-phase filter of order " + std::to_string(filter.order) + " needs at least " +
                                 std::to_string(filter.minFrames()) + " samples, got " + std::to_string(n));
-  const int total = n + 2 * pad;
-  scratch.resize(static_cast<size_t>(total) * kLanes);
-  double* e = scratch.data();
-  for (int l = 0; l < kLanes; ++l) {
-    const double* v = x[std::min(l, count - 1)];  // unused lanes repeat the last signal
-    for (int i = 0; i < pad; ++i) e[i * kLanes + l] = 2.0 * v[0] - v[pad - i];
-    for (int i = 0; i < n; ++i) e[(pad + i) * kLanes + l] = v[i];
-    for (int i = 0; i < pad; ++i) e[(pad + n + i) * kLanes + l] = 2.0 * v[n - 1] - v[n - 2 - i];
-  }
-  cascadePass(filter, e, total, /*backward=*/false);
-  cascadePass(filter, e, total, /*backward=*/true);
-  for (int l = 0; l < count; ++l)
-    for (int i = 0; i < n; ++i) x[l][i] = e[(pad + i) * kLanes + l];
+  if (count == 1) return filtfiltLanes<1>(filter, x, count, n, scratch);
+  filtfiltLanes<kLanes>(filter, x, count, n, scratch);
 }
 
 }  // namespace detail
