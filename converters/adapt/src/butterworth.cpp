@@ -93,25 +93,11 @@ void cascadePass(const SosFilter& filter, double* e, int n, bool backward) {
 
 }  // namespace
 
-SosFilter designButterworthLowpass(int order, double single_pass_cutoff_hz, double rate_hz) {
-  checkDesign(order, single_pass_cutoff_hz, rate_hz);
-  return sectionsForWarpedCutoff(order, std::tan(M_PI * single_pass_cutoff_hz / rate_hz));
-}
-
 SosFilter designZeroPhaseLowpass(int order, double zero_phase_cutoff_hz, double rate_hz) {
   checkDesign(order, zero_phase_cutoff_hz, rate_hz);
   // |H|² of the double pass = 1 / (1 + (Ω/W)^(2N)) = 1/√2  ⇔  Ω/W = (√2 − 1)^(1/(2N)).
   const double correction = std::pow(std::sqrt(2.0) - 1.0, 1.0 / (2.0 * order));
   return sectionsForWarpedCutoff(order, std::tan(M_PI * zero_phase_cutoff_hz / rate_hz) / correction);
-}
-
-double magnitudeAt(const SosFilter& filter, double f_hz, double rate_hz) {
-  const std::complex<double> z1 = std::polar(1.0, -2.0 * M_PI * f_hz / rate_hz);  // z⁻¹
-  const std::complex<double> z2 = z1 * z1;
-  double magnitude = 1.0;
-  for (const Biquad& s : filter.sections)
-    magnitude *= std::abs((s.b0 + s.b1 * z1 + s.b2 * z2) / (1.0 + s.a1 * z1 + s.a2 * z2));
-  return magnitude;
 }
 
 int SosFilter::padFor(int n) const { return std::max(minPad(), std::min(settle_samples, n - 1)); }

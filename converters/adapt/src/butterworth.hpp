@@ -29,18 +29,13 @@ struct SosFilter {
   int padFor(int n) const;
 };
 
-/// Butterworth low-pass of `order` (1…16) whose single pass has its −3 dB point at
-/// `single_pass_cutoff_hz` (0 < f < rate_hz / 2). Throws std::invalid_argument otherwise.
-SosFilter designButterworthLowpass(int order, double single_pass_cutoff_hz, double rate_hz);
-
-/// Butterworth low-pass whose FORWARD–BACKWARD response |H|² has its −3 dB point (1/√2) at
+/// Butterworth low-pass (order 1…16) whose FORWARD–BACKWARD response (|H_pass|², the zero-phase
+/// magnitude) has its −3 dB point (1/√2) at
 /// `zero_phase_cutoff_hz`: the single-pass analog cutoff is raised by (√2 − 1)^(−1/(2·order))
 /// after pre-warping (Winter's correction for the double pass), so the response at the cutoff
-/// is exactly 1/√2 after the bilinear transform.
+/// is exactly 1/√2 after the bilinear transform. Throws std::invalid_argument for an order outside
+/// 1…16 or a cutoff outside (0, rate_hz / 2).
 SosFilter designZeroPhaseLowpass(int order, double zero_phase_cutoff_hz, double rate_hz);
-
-/// |H(e^{iω})| of one pass at frequency f_hz.
-double magnitudeAt(const SosFilter& filter, double f_hz, double rate_hz);
 
 /// Signals filtered side by side by filtfiltInPlace (interleaved, so the compiler runs the
 /// recurrences in SIMD lanes).

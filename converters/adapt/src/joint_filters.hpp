@@ -9,6 +9,7 @@
 // in chunks of kChunkFrames and do every joint of a chunk together, so each frame row is read
 // while it is in cache and the trigonometry runs in batches; the channels are one column-major
 // matrix (frames × channels: 65 for the MMM).
+#include <array>
 #include <cstdint>
 #include <vector>
 
