@@ -90,11 +90,17 @@ void ChannelSet::quaternionsOf(const Joint& joint, const Motion& m, int f0, int 
 
 void ChannelSet::quaternionChanges(const QuaternionColumns& a, const QuaternionColumns& b) {
   const int len = a.size();
+  const double *__restrict aw = a.w.data(), *__restrict ax = a.x.data(), *__restrict ay = a.y.data(), *__restrict az = a.z.data();
+  const double *__restrict bw = b.w.data(), *__restrict bx = b.x.data(), *__restrict by = b.y.data(), *__restrict bz = b.z.data();
+  double *__restrict dy = dist_y_.data(), *__restrict dx = dist_x_.data();
   for (int i = 0; i < len; ++i) {
-    const Eigen::Quaterniond d = Eigen::Quaterniond(a.w[i], a.x[i], a.y[i], a.z[i]).conjugate() *
-                                 Eigen::Quaterniond(b.w[i], b.x[i], b.y[i], b.z[i]);
-    dist_y_[i] = d.vec().norm();
-    dist_x_[i] = std::abs(d.w());
+    // d = conj(a)·b: w = a_w b_w + a_v·b_v, v = a_w b_v − b_w a_v − a_v × b_v
+    const double w = aw[i] * bw[i] + ax[i] * bx[i] + ay[i] * by[i] + az[i] * bz[i];
+    const double x = aw[i] * bx[i] - bw[i] * ax[i] - (ay[i] * bz[i] - az[i] * by[i]);
+    const double y = aw[i] * by[i] - bw[i] * ay[i] - (az[i] * bx[i] - ax[i] * bz[i]);
+    const double z = aw[i] * bz[i] - bw[i] * az[i] - (ax[i] * by[i] - ay[i] * bx[i]);
+    dy[i] = std::sqrt(x * x + y * y + z * z);
+    dx[i] = std::abs(w);
   }
   converters::atan2Batch(dist_y_.data(), dist_x_.data(), change_.data(), len);
   for (int i = 0; i < len; ++i) change_[i] *= 2.0;
@@ -155,10 +161,14 @@ void ChannelSet::storeBall(const Joint& joint, const Motion& in, Motion& out, in
   const int c0 = joint.first_channel;
   QuaternionColumns& qf = q_b_;
   qf.resize(len);
-  const double* q[4] = {&columns_(f0, c0), &columns_(f0, c0 + 1), &columns_(f0, c0 + 2), &columns_(f0, c0 + 3)};
-  for (int i = 0; i < len; ++i) {
-    const double inv = 1.0 / std::sqrt(q[0][i] * q[0][i] + q[1][i] * q[1][i] + q[2][i] * q[2][i] + q[3][i] * q[3][i]);
-    qf.w[i] = q[0][i] * inv, qf.x[i] = q[1][i] * inv, qf.y[i] = q[2][i] * inv, qf.z[i] = q[3][i] * inv;
+  {
+    const double *__restrict w = &columns_(f0, c0), *__restrict x = &columns_(f0, c0 + 1), *__restrict y = &columns_(f0, c0 + 2),
+                             *__restrict z = &columns_(f0, c0 + 3);
+    double *__restrict ow = qf.w.data(), *__restrict ox = qf.x.data(), *__restrict oy = qf.y.data(), *__restrict oz = qf.z.data();
+    for (int i = 0; i < len; ++i) {
+      const double inv = 1.0 / std::sqrt(w[i] * w[i] + x[i] * x[i] + y[i] * y[i] + z[i] * z[i]);
+      ow[i] = w[i] * inv, ox[i] = x[i] * inv, oy[i] = y[i] * inv, oz[i] = z[i] * inv;
+    }
   }
   quaternionsOf(joint, in, f0, len, q_a_);  // leaves the original angles in triple_
   quaternionChanges(q_a_, qf);
