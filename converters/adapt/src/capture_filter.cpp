@@ -71,7 +71,7 @@ Motion filterMmmMotion(const Motion& mmm, const FilterOptions& options, FilterRe
   }
   const double rate_hz = checkTiming(mmm, options.order);
   if (options.cutoff_hz >= 0.5 * rate_hz)
-    throw UsageError(fmt::format("capture filter: cutoff {} Hz is at or above the Nyquist frequency {} Hz of this {} Hz motion",
+    throw UsageError(fmt::format("capture filter: cutoff {:.6g} Hz is at or above the Nyquist frequency {:.6g} Hz of this {:.6g} Hz motion",
                                  options.cutoff_hz, 0.5 * rate_hz, rate_hz));
   checkFinite(mmm);
   const detail::SosFilter filter = detail::designZeroPhaseLowpass(options.order, options.cutoff_hz, rate_hz);

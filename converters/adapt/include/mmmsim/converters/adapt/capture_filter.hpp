@@ -13,7 +13,8 @@
 // - translations (mm): filtered as they are;
 // - 3-DoF rotations (root, SB, VC7, P, VT6, LSC, LS, RSC, RS, LH, LA, RH, RA: X'Z'Y'): composed
 //   to unit quaternions, made sign-continuous (q ≡ −q), the four components filtered, normalised,
-//   decomposed back with core's decomposeEuler, and of the two Euler solutions (and their 2π
+//   decomposed back (X'Z'Y': the batched kernel of euler_quaternion.hpp; near gimbal lock and for
+//   other sequences core's decomposeEuler), and of the two Euler solutions (and their 2π
 //   representatives) the one nearest the ORIGINAL frame's angles taken — the output never jumps
 //   by 2π where the input did not. Where the rotation changed by < 1e-12 rad the original angles
 //   are kept; at exact gimbal lock the original's first angle is kept and the rest moved to the last;
@@ -23,8 +24,8 @@
 // Edges: odd reflection padding (the end value and slope carry on) and steady-state initial
 // conditions, as scipy.signal.sosfiltfilt(padtype='odd'), but padlen = the samples in which the
 // filter's slowest transient decays to 1e-4 (9.2 time constants; 28 frames for 6 Hz at 100 Hz,
-// order 2) instead of scipy's 3·(order + 1), bounded by frames − 1: a ramp then passes unchanged
-// up to the ends. A motion needs at least 3·(order + 1) + 1 frames (scipy's minimum).
+// order 2) instead of scipy's 3·(order + 1), bounded by frames − 1: a ramp then passes to within
+// 1e-4 of its start-up lag up to the ends (scipy's default: the whole lag at the ends). A motion needs at least 3·(order + 1) + 1 frames (scipy's minimum).
 #include <string>
 #include <utility>
 #include <vector>
