@@ -216,7 +216,11 @@ TEST(AdaptFilter, AShoulderTurningThroughPiStaysContinuousAndUnchanged) {
     ASSERT_EQ(report.max_change_per_joint.size(), mmmsim::mmmLayout()->joints().size());
     for (const auto& [name, change] : report.max_change_per_joint) {
       const bool moved = name == "LS";
-      EXPECT_EQ(change > 1e-12, moved) << name << ": " << change;
+      if (moved) {
+        EXPECT_GT(change, 1e-12);
+      } else {
+        EXPECT_EQ(change, 0.0) << name << " kept its original angles";
+      }
       if (moved) {
         EXPECT_NEAR(change, worst_error, 1e-9);
       }

@@ -175,7 +175,10 @@ void ChannelSet::storeBall(const Joint& joint, const Motion& in, Motion& out, in
   const bool fast = spec.sequence == kXZY;
   if (fast) quaternionsToXzy(qf, result_[0].data(), result_[1].data(), result_[2].data(), conversion_scratch_);
   for (int i = 0; i < len; ++i) {
-    if (change_[i] < kUnchangedRotation) continue;  // out still holds the original angles
+    if (change_[i] < kUnchangedRotation) {
+      change_[i] = 0.0;  // out still holds the original angles
+      continue;
+    }
     const Eigen::Vector3d original(triple_[0][i], triple_[1][i], triple_[2][i]);
     Eigen::Vector3d angles;
     if (fast && !std::isnan(result_[0][i])) {
