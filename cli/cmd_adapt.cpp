@@ -26,7 +26,7 @@ struct AdaptArgs {
   std::string motion, out, robot = "armar3", report, html, timing = "stretch";
   CheckArgs check;
   double filter_hz = 6.0, buffer_mm = 2.0;
-  int filter_order = 2, max_rounds = 6;
+  int filter_order = 4, max_rounds = 6;
   bool no_retarget = false, no_picture = false;
 };
 

@@ -23,6 +23,7 @@ constexpr double kContactHorizon_m = 0.04;
 // Outer rounds of the shifted penalty, and how close to clearance + buffer counts as reached.
 constexpr int kPenaltyRounds = 6;
 constexpr double kDistanceTolerance_m = 1e-5;
+constexpr int kFirstFrameIterationFactor = 10;
 
 Vector3d rotationError(const Matrix3d& R, const Matrix3d& R_target) {
   const Eigen::AngleAxisd aa(R * R_target.transpose());
@@ -66,7 +67,8 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
   int variables() const { return static_cast<int>(dof_adr_.size()); }
   const RetargetOptions& options() const { return options_; }
 
-  FrameOutcome solve(const Eigen::VectorXd& q_ref, const Eigen::VectorXd* q_previous, double buffer_m, Eigen::VectorXd& q) {
+  FrameOutcome solve(const Eigen::VectorXd& q_ref, const Eigen::VectorXd* q_previous, double buffer_m, Eigen::VectorXd& q,
+                     int max_iterations) {
     FrameOutcome out;
     out.solved = true;
     // Targets: the segment frames and hand centres of the closed-form solution.
@@ -81,16 +83,19 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
     // it); moving the target out by the deficit and solving again (the shifted-penalty form of the
     // augmented Lagrangian method) converges to the constraint itself in a few rounds.
     const double wanted_m = options_.clearance_m + buffer_m;
-    double shift_m = 0;
+    // Start from the shift the previous frame ended with: consecutive frames need about the same,
+    // and starting from 0 would let each frame sink in and climb out again.
+    double shift_m = q_previous ? carried_shift_m_ : 0.0;
     for (int round = 0; round < kPenaltyRounds; ++round) {
       target_distance_m_ = wanted_m + shift_m;
-      const solve::LmResult r = lm_.solve(*this, q, options_.max_iterations);
+      const solve::LmResult r = lm_.solve(*this, q, max_iterations);
       out.iterations += r.iterations;
       out.converged = r.converged;
       out.min_distance_m = minDistance(q);
       if (out.min_distance_m >= wanted_m - kDistanceTolerance_m) break;
       shift_m += wanted_m - out.min_distance_m + kDistanceTolerance_m;
     }
+    carried_shift_m_ = shift_m;
     out.feasible = inBounds(q) && out.min_distance_m >= wanted_m - kDistanceTolerance_m;
     return out;
   }
@@ -219,6 +224,7 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
   Eigen::VectorXd q_ref_, q_previous_;
   bool has_previous_ = false;
   double target_distance_m_ = 0;
+  double carried_shift_m_ = 0;
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_, jacp2_;  // MuJoCo's 3 × nv, row-major
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
   Eigen::VectorXd Jd_;
@@ -234,7 +240,10 @@ const RetargetOptions& ConstrainedRetarget::options() const { return problem_->o
 
 FrameOutcome ConstrainedRetarget::solveFrame(const Eigen::VectorXd& q_ref, const Eigen::VectorXd* q_previous, double buffer_m,
                                              Eigen::VectorXd& q_out) {
-  return problem_->solve(q_ref, q_previous, buffer_m, q_out);
+  // The first frame of a run has no previous solution to start near: give it the time to settle,
+  // or the following frames keep moving towards its optimum (jumps between frames).
+  const int iterations = q_previous ? problem_->options().max_iterations : kFirstFrameIterationFactor * problem_->options().max_iterations;
+  return problem_->solve(q_ref, q_previous, buffer_m, q_out, iterations);
 }
 
 double ConstrainedRetarget::minDistance(const Eigen::VectorXd& q) { return problem_->minDistance(q); }

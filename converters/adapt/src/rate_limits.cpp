@@ -30,6 +30,28 @@ bool jointMeetsRateLimits(const double* values, int stride, const std::vector<do
   return true;
 }
 
+std::vector<int> framesOverRateLimits(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
+                                      double max_step) {
+  std::vector<int> frames;
+  const int n = static_cast<int>(timestamps_ms.size());
+  for (int j = 0; j < q.cols(); ++j) {
+    double previous_velocity = 0, previous_dt_s = 0;
+    for (int k = 1; k < n; ++k) {
+      const double dt_s = (timestamps_ms[k] - timestamps_ms[k - 1]) * 1e-3;
+      const double step = q(k, j) - q(k - 1, j);
+      const double velocity = step / dt_s;
+      bool over = !(dt_s > 0) || std::abs(step) > max_step || std::abs(velocity) > limits.velocity[j];
+      if (k >= 2) over = over || std::abs(velocity - previous_velocity) / (0.5 * (previous_dt_s + dt_s)) > limits.acceleration[j];
+      if (over) frames.push_back(k);
+      previous_velocity = velocity;
+      previous_dt_s = dt_s;
+    }
+  }
+  std::sort(frames.begin(), frames.end());
+  frames.erase(std::unique(frames.begin(), frames.end()), frames.end());
+  return frames;
+}
+
 bool meetsRateLimits(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
                      double fraction, double max_step) {
   for (int j = 0; j < q.cols(); ++j)

@@ -7,6 +7,32 @@
 #include "mmmsim/converters/adapt/constrained_retarget.hpp"
 
 namespace mmmsim::adapt {
+namespace {
+
+// A frame whose solution moves some joint this much more than its target moved [rad or m] left
+// the branch of the previous frame (the penalty pushed it out of an obstacle on the other side);
+// so does one whose straight path from the previous frame is not clear. Such a frame is solved
+// again by continuation.
+constexpr double kBranchJump = 0.05;
+constexpr double kSegmentStep = 0.02;  // sub-sampling of the straight path between frames, as the checker's
+constexpr int kMaxContinuationSteps = 24;
+
+/// Largest joint change beyond what the targets changed.
+double excessStep(const Eigen::VectorXd& q, const Eigen::VectorXd& previous, const Eigen::VectorXd& ref, const Eigen::VectorXd& previous_ref) {
+  return ((q - previous).cwiseAbs() - (ref - previous_ref).cwiseAbs()).maxCoeff();
+}
+
+/// True when every sub-sampled state strictly between a and b keeps `clear_m`.
+bool segmentClear(ConstrainedRetarget& r, const Eigen::VectorXd& a, const Eigen::VectorXd& b, double clear_m, Eigen::VectorXd& scratch) {
+  const int steps = static_cast<int>(std::ceil((b - a).cwiseAbs().maxCoeff() / kSegmentStep));
+  for (int i = 1; i < steps; ++i) {
+    scratch = a + (b - a) * (static_cast<double>(i) / steps);
+    if (r.minDistance(scratch) < clear_m) return false;
+  }
+  return true;
+}
+
+}  // namespace
 
 FrameMatrix retargetPath(ConstrainedRetarget& retarget, const FrameMatrix& q_ref, const std::vector<double>& buffer_m,
                          const std::vector<char>& force, RetargetPathReport* report) {
@@ -19,16 +45,43 @@ FrameMatrix retargetPath(ConstrainedRetarget& retarget, const FrameMatrix& q_ref
   r.solved.assign(static_cast<size_t>(frames), 0);
   r.min_distance_in_m = r.min_distance_out_m = std::numeric_limits<double>::infinity();
   FrameMatrix out = q_ref;
-  Eigen::VectorXd ref(n), q(n), previous(n), previous_ref(n);
+  Eigen::VectorXd ref(n), q(n), previous(n), previous_ref(n), sub_ref(n), sub_previous(n), scratch(n);
+  const double clearance = retarget.options().clearance_m;
   for (int k = 0; k < frames; ++k) {
+    const double buffer = buffer_m[static_cast<size_t>(k)];
     ref = q_ref.row(k).transpose();
     const double d_in = retarget.minDistance(ref);
     r.min_distance_in_m = std::min(r.min_distance_in_m, d_in);
-    const bool keep = !force[static_cast<size_t>(k)] && retarget.feasible(ref, buffer_m[static_cast<size_t>(k)]);
+    const bool keep = !force[static_cast<size_t>(k)] && retarget.feasible(ref, buffer);
+    q = ref;
+    FrameOutcome o;
+    o.min_distance_m = d_in;
+    o.feasible = true;
     if (!keep) {
-      q = ref;
       if (k > 0) q += previous - previous_ref;  // carry the last correction over: a warm start
-      const FrameOutcome o = retarget.solveFrame(ref, k > 0 ? &previous : nullptr, buffer_m[static_cast<size_t>(k)], q);
+      const bool run_continues = k > 0 && r.solved[static_cast<size_t>(k - 1)];
+      o = retarget.solveFrame(ref, run_continues ? &previous : nullptr, buffer, q);
+    }
+    // Stay on the previous frame's branch: follow the targets from the previous frame in small
+    // steps, each solve starting from the last.
+    const bool left_branch = k > 0 && r.solved[static_cast<size_t>(k - 1)] &&
+                             (excessStep(q, previous, ref, previous_ref) > kBranchJump ||
+                              !segmentClear(retarget, previous, q, clearance + 0.5 * buffer, scratch));
+    if (left_branch) {
+      const int steps = std::clamp(static_cast<int>(std::ceil((q - previous).cwiseAbs().maxCoeff() / kSegmentStep)), 2, kMaxContinuationSteps);
+      Eigen::VectorXd follow = previous;
+      FrameOutcome step_outcome;
+      int iterations = 0;
+      for (int i = 1; i <= steps; ++i) {
+        sub_ref = previous_ref + (ref - previous_ref) * (static_cast<double>(i) / steps);
+        sub_previous = follow;
+        step_outcome = retarget.solveFrame(sub_ref, &sub_previous, buffer, follow);
+        iterations += step_outcome.iterations;
+      }
+      step_outcome.iterations = iterations;
+      if (step_outcome.feasible || !o.feasible) q = follow, o = step_outcome;
+    }
+    if (!keep || left_branch) {
       out.row(k) = q.transpose();
       r.solved[static_cast<size_t>(k)] = 1;
       ++r.frames_solved;
@@ -37,10 +90,8 @@ FrameMatrix retargetPath(ConstrainedRetarget& retarget, const FrameMatrix& q_ref
         ++r.frames_infeasible;
         r.infeasible_frames.push_back(k);
       }
-      r.min_distance_out_m = std::min(r.min_distance_out_m, o.min_distance_m);
-    } else {
-      r.min_distance_out_m = std::min(r.min_distance_out_m, d_in);
     }
+    r.min_distance_out_m = std::min(r.min_distance_out_m, o.min_distance_m);
     previous = out.row(k).transpose();
     previous_ref = ref;
   }

@@ -267,7 +267,9 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
   Grid grid;
   Plan plan;
   TimedPath out;
-  for (int attempt = 1; attempt <= options.max_attempts; ++attempt, fraction *= 0.9) {
+  // Each failed attempt refines the grid where samples exceeded a limit; every second one also
+  // plans against a smaller fraction of the limits.
+  for (int attempt = 1; attempt <= options.max_attempts; fraction *= attempt % 2 == 0 ? 0.9 : 1.0, ++attempt) {
     ConstraintBuilder builder(path, limits, input_dt_s, fraction, options.max_step / h_s);
     for (int round = 0; round < 3; ++round) {
       grid.build(steps);
@@ -311,7 +313,16 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
       out.path_s[static_cast<size_t>(f)] = s;
     }
     rep.attempts = attempt;
-    if (!meetsRateLimits(out.q, out.timestamps_ms, limits, 1.0, options.max_step)) continue;
+    const std::vector<int> failing = framesOverRateLimits(out.q, out.timestamps_ms, limits, options.max_step);
+    if (!failing.empty()) {
+      // Where a sample exceeds a limit the path bends faster than the grid resolves (pchip's q''
+      // changes within an interval): refine the input intervals around it before the next plan.
+      for (int f : failing) {
+        const int k = std::clamp(static_cast<int>(out.path_s[static_cast<size_t>(f)]), 0, n - 2);
+        for (int kk = std::max(0, k - 1); kk <= std::min(n - 2, k + 1); ++kk) steps[kk] = std::min(100000, 4 * steps[kk]);
+      }
+      continue;
+    }
 
     rep.retimed = true;
     rep.limit_fraction_used = fraction;

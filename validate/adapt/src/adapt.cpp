@@ -86,6 +86,32 @@ std::vector<double> clearanceTimeline(const validate::Robot& robot, const valida
   return out;
 }
 
+struct TimedOutput {
+  FrameMatrix q;
+  std::vector<double> t_ms;
+  std::vector<double> path_s;  ///< per output frame: where on the path it lies
+};
+
+/// Stage 3 in the chosen mode, planned against `limit_fraction` of the limits.
+TimedOutput timePath(const FrameMatrix& path, const validate::Trajectory& reference, const PlanningBounds& bounds, const AdaptOptions& options,
+                     double limit_fraction, AdaptResult& out) {
+  TimedOutput timed;
+  if (options.timing == TimingMode::Stretch) {
+    RetimeOptions ro = options.retime;
+    ro.limit_fraction = limit_fraction;
+    TimedPath t = retimeStretch(path, reference.timestamps_ms, bounds.rates, ro, &out.retime);
+    out.retimed = out.retime.retimed;
+    return {std::move(t.q), std::move(t.timestamps_ms), std::move(t.path_s)};
+  }
+  SmoothOptions so = options.smooth;
+  so.limit_fraction = limit_fraction;
+  timed.q = smoothKeep(path, reference.timestamps_ms, bounds.rates, bounds.lower, bounds.upper, so, &out.smooth);
+  timed.t_ms = reference.timestamps_ms;
+  timed.path_s.resize(static_cast<size_t>(path.rows()));
+  for (int k = 0; k < path.rows(); ++k) timed.path_s[static_cast<size_t>(k)] = k;
+  return timed;
+}
+
 }  // namespace
 
 AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate::Robot>& robot, const AdaptOptions& options) {
@@ -123,6 +149,7 @@ AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate:
   FrameMatrix path = reference.q;
   std::vector<double> path_s;
 
+  std::string timing_failure;
   for (int round = 0; round < std::max(1, options.max_rounds); ++round) {
     // 2. Retargeting.
     const auto t_retarget = Clock::now();
@@ -136,32 +163,23 @@ AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate:
 
     // 3. Timing.
     const auto t_timing = Clock::now();
-    FrameMatrix timed_q;
-    std::vector<double> timed_t;
-    if (options.timing == TimingMode::Stretch) {
-      RetimeOptions ro = options.retime;
-      ro.limit_fraction = limit_fraction;
-      TimedPath timed = retimeStretch(path, reference.timestamps_ms, bounds.rates, ro, &out.retime);
-      timed_q = std::move(timed.q);
-      timed_t = std::move(timed.timestamps_ms);
-      path_s = std::move(timed.path_s);
-      out.retimed = out.retime.retimed;
-    } else {
-      SmoothOptions so = options.smooth;
-      so.limit_fraction = limit_fraction;
-      timed_q = smoothKeep(path, reference.timestamps_ms, bounds.rates, bounds.lower, bounds.upper, so, &out.smooth);
-      timed_t = reference.timestamps_ms;
-      path_s.resize(static_cast<size_t>(frames));
-      for (int k = 0; k < frames; ++k) path_s[static_cast<size_t>(k)] = k;
+    TimedOutput timed;
+    try {
+      timed = timePath(path, reference, bounds, options, limit_fraction, out);
+    } catch (const std::runtime_error& e) {  // no plan meets the limits: reported, nothing written
+      out.seconds_timing += secondsSince(t_timing);
+      timing_failure = e.what();
+      break;
     }
+    path_s = std::move(timed.path_s);
     out.seconds_timing += secondsSince(t_timing);
 
     // 4. Re-check with the same settings.
     const auto t_recheck = Clock::now();
-    out.output = toMotion(reference, robot->layout, timed_q, timed_t);
+    out.output = toMotion(reference, robot->layout, timed.q, timed.t_ms);
     out.output_check = validate::checkOnRobot(robot, out.output, options.check);
     out.seconds_check += secondsSince(t_recheck);
-    if (options.timing == TimingMode::Keep) path = timed_q;
+    if (options.timing == TimingMode::Keep) path = timed.q;
 
     AdaptRound r;
     r.pass = out.output_check.result.pass;
@@ -192,9 +210,15 @@ AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate:
     out.rounds.push_back(r);
     if (!options.retarget && !timing_missed) break;
   }
-  out.pass = out.output_check.result.pass;
+  out.pass = timing_failure.empty() && out.output_check.result.pass;
   out.path = toMotion(reference, robot->layout, path, reference.timestamps_ms);
-  if (!out.pass) {
+  if (!timing_failure.empty()) {
+    Unresolved u;
+    u.code = validate::codeName(options.timing == TimingMode::Stretch ? validate::ReasonCode::AccelerationLimit : validate::ReasonCode::VelocityLimit);
+    u.subject = "timing";
+    u.message = "timing (" + std::string(options.timing == TimingMode::Stretch ? "stretch" : "keep") + "): " + timing_failure;
+    out.unresolved.push_back(u);
+  } else if (!out.pass) {
     const validate::CheckInput in = out.output_check.input();
     for (const validate::Violation& v : out.output_check.result.violations) out.unresolved.push_back(describe(v, in, infeasible, path_s));
   }

@@ -12,6 +12,17 @@ namespace {
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 constexpr double kBoundSlack = 1e-6;  // plan strictly inside the checker's allowed range
+
+// Segment weights [per rad²]: what the robot should give up last. The base and the torso carry
+// every other segment (turning them to clear a hand would move the whole robot away from the
+// human), the head is watched by people; the arms give way first, the hands most.
+double segmentWeight(const std::string& segment) {
+  if (segment == "root" || segment == "torso") return 4.0;
+  if (segment == "head") return 2.0;
+  if (segment.rfind("hand", 0) == 0) return 0.5;
+  return 1.0;  // neck, upper arms, forearms
+}
+constexpr double kHandPositionWeight = 2.0;  // per (fraction of the arm length)²: 5 % of the arm ~ 0.07 rad of segment error
 constexpr double kUnlimitedRate = 1e9;
 
 void setQpos(sim::Data& data, const validate::Trajectory& t, const double* row) {
@@ -65,8 +76,8 @@ RetargetSetup retargetSetup(const RobotSetup& setup, const validate::Trajectory&
   for (const validate::JointBinding& j : t.joints) r.qpos_adr.push_back(j.qpos_adr);
   r.lower = bounds.lower;
   r.upper = bounds.upper;
-  for (const RobotSetup::Segment& s : setup.segments) r.segments.push_back({s.name, s.body, 1.0});
-  for (const RobotSetup::Hand& h : setup.hands) r.hands.push_back({h.name, h.body, h.arm_length_m, 1.0});
+  for (const RobotSetup::Segment& s : setup.segments) r.segments.push_back({s.name, s.body, segmentWeight(s.name)});
+  for (const RobotSetup::Hand& h : setup.hands) r.hands.push_back({h.name, h.body, h.arm_length_m, kHandPositionWeight});
   return r;
 }
 

@@ -36,7 +36,7 @@ namespace mmmsim::adapt {
 
 struct FilterOptions {
   double cutoff_hz = 6.0;  ///< −3 dB point of the zero-phase response; 0 = off (output == input, bit for bit)
-  int order = 2;           ///< Butterworth order of one pass, 1…16 (forward–backward doubles the attenuation)
+  int order = 4;           ///< Butterworth order of one pass, 1…16 (forward–backward doubles the attenuation)
 };
 
 struct FilterReport {

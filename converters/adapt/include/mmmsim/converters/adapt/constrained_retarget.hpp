@@ -49,8 +49,10 @@ struct RetargetOptions {
   double clearance_m = 0.0;         ///< the checker's SELF_COLLISION clearance
   double buffer_m = 0.002;          ///< planned beyond the clearance (room for sampling between frames)
   double collision_weight = 1e6;    ///< w_c per m²: 1 mm inside costs as much as 1 rad of segment error
-  double prior_weight = 1e-3;       ///< w_prior per rad² (keeps joints no residual sees, e.g. the eyes)
-  double previous_weight = 1e-2;    ///< w_prev per rad²
+  double prior_weight = 1e-2;       ///< w_prior per rad² (keeps joints no residual sees, e.g. the eyes, and the base)
+  /// w_prev per rad²: a tie-break only. Larger values make the solution lag behind its targets and
+  /// jump back where a frame turns feasible again (hysteresis).
+  double previous_weight = 1e-4;
   int max_iterations = 40;          ///< LM linear solves per frame
 };
 

@@ -25,6 +25,11 @@ struct RateLimits {
 bool meetsRateLimits(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
                      double fraction = 1.0, double max_step = 0.5);
 
+/// The frames (k ≥ 1) where some joint's step, velocity or acceleration (at frame k, from frames
+/// k−1, k, k+1's neighbours as above) exceeds the full limits, sorted, each once.
+std::vector<int> framesOverRateLimits(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
+                                      double max_step = 0.5);
+
 /// The same test for one joint: `values` has one entry per frame (stride `stride` apart).
 bool jointMeetsRateLimits(const double* values, int stride, const std::vector<double>& timestamps_ms,
                           double velocity_limit, double acceleration_limit, double fraction = 1.0,

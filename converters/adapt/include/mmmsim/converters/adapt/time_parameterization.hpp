@@ -14,7 +14,7 @@ struct RetimeOptions {
   double limit_fraction = 0.95;  ///< plan against this fraction of each limit (room for sampling), in (0, 1]
   double segment_s = 1.0;        ///< length of the input-time segments the stretch is reported for [s], > 0
   double max_step = 0.5;         ///< JUMP: largest |Δq| between output frames [rad or m]
-  int max_attempts = 6;          ///< plans tried, the fraction ×0.9 after each one that fails the verification
+  int max_attempts = 10;         ///< plans tried; after one that fails the verification the grid is refined where it failed, every second time the fraction ×0.9
 };
 
 struct RetimeReport {
