@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <random>
 #include <stdexcept>
 
@@ -283,6 +282,7 @@ TEST(AdaptSmooth, RandomViolatingPathsMeetEveryLimitWithinBounds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     EXPECT_TRUE(report.changed);
     EXPECT_EQ(countViolations(out, t, armarLimits(joints)), 0);
+    ASSERT_TRUE(out.allFinite());
     for (int j = 0; j < joints; ++j) {
       EXPECT_GE(out.col(j).minCoeff(), lower[j]);
       EXPECT_LE(out.col(j).maxCoeff(), upper[j]);
@@ -294,9 +294,6 @@ TEST(AdaptSmooth, RandomViolatingPathsMeetEveryLimitWithinBounds) {
         EXPECT_TRUE(out.col(j) == q.col(j)) << "joint " << j;
       }
     }
-    std::printf("DEBUG seed %d iterations", seed);
-    for (int j = 0; j < joints; ++j) std::printf(" %d", report.joint_iterations[j]);
-    std::printf(" converged %d\n", report.converged);
   }
 }
 
@@ -345,7 +342,7 @@ TEST(AdaptSmooth, SmallCaseMatchesAnIndependentProjection) {
   for (int k = 0; k < n; ++k) path(k, 0) = q[k];
   const std::vector<double> t = regularTimes(n, 10.0);
   SmoothOptions options;
-  options.tolerance = 1e-7;
+  options.tolerance = 1e-8;
   SmoothReport report;
   const PathMatrix out = smoothKeep(path, t, armarLimits(1), constant(1, -1), constant(1, 0.045), options, &report);
   ASSERT_TRUE(report.changed);

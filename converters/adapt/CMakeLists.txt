@@ -4,6 +4,7 @@ add_library(mmmsim_adapt
   src/rate_limits.cpp
   src/pchip_path.cpp
   src/time_parameterization.cpp
+  src/window_projection.cpp
   src/limit_smoother.cpp)
 target_include_directories(mmmsim_adapt PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mmmsim_adapt PUBLIC mmmsim_core Eigen3::Eigen)

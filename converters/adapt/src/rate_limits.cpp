@@ -17,12 +17,12 @@ bool jointMeetsRateLimits(const double* values, int stride, const std::vector<do
     const double dt_s = (timestamps_ms[k] - timestamps_ms[k - 1]) * 1e-3;
     if (!(dt_s > 0)) return false;
     const double step = values[static_cast<long>(k) * stride] - values[static_cast<long>(k - 1) * stride];
-    if (std::abs(step) > max_step) return false;
+    if (!(std::abs(step) <= max_step)) return false;  // NaN fails
     const double velocity = step / dt_s;
-    if (std::abs(velocity) > v_max) return false;
+    if (!(std::abs(velocity) <= v_max)) return false;
     if (k >= 2) {
       const double accel = std::abs(velocity - previous_velocity) / (0.5 * (previous_dt_s + dt_s));
-      if (accel > a_max) return false;
+      if (!(accel <= a_max)) return false;
     }
     previous_velocity = velocity;
     previous_dt_s = dt_s;
