@@ -101,9 +101,11 @@ PathMatrix smoothKeep(const PathMatrix& q, const std::vector<double>& timestamps
     jr.q = column.data();
     jr.lo = lower[j];
     jr.hi = upper[j];
-    // Initial margin around the violations: twice the time to brake from v at a, in frames.
+    // Initial margin around the violations: 8 × the time to brake from v at a, in frames (on the
+    // benchmark's everywhere-too-fast path 2× left most windows infeasible at first, 16× merged
+    // them into one slow whole-trajectory solve; 8× was the fastest of 2, 4, 8, 16, 32).
     const double dt_median = medianStepMs(timestamps_ms) * 1e-3;
-    const int margin = 5 + static_cast<int>(std::ceil(2 * v / a / dt_median));
+    const int margin = 5 + static_cast<int>(std::ceil(8 * v / a / dt_median));
     double fraction = options.limit_fraction;
     bool accepted = false;
     for (int attempt = 0; attempt < options.max_attempts && !accepted; ++attempt, fraction *= 0.9) {
@@ -132,6 +134,10 @@ PathMatrix smoothKeep(const PathMatrix& q, const std::vector<double>& timestamps
           if ((!grow_left && !grow_right) || whole || round >= 40) {
             if (!r.converged) all_converged = false;
             break;
+          }
+          if (r.infeasible) {  // more room on both sides at once
+            win.grow_left *= 2;
+            win.grow_right *= 2;
           }
           if (grow_left) {
             win.first = std::max(0, win.first - win.grow_left);

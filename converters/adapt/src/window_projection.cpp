@@ -104,6 +104,7 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
     inequalities += has_lo[r] + has_hi[r];
   }
   double best_merit = std::numeric_limits<double>::infinity();
+  double primal_history[6] = {0, 0, 0, 0, 0, 0}, mu_start = 0;
   best_e_ = e_;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     result.iterations = iteration + 1;
@@ -141,6 +142,15 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
       best_e_ = e_;
     }
     if (merit <= tolerance || mu < 1e-16) break;
+    // Infeasible (the frames held outside leave the window too little room): the primal residual
+    // stalls while the duals diverge. Give up early; the caller grows the window.
+    primal_history[iteration % 6] = primal;
+    if (iteration >= 6 && primal > 1e-3 && primal > 0.8 * primal_history[(iteration + 1) % 6] &&
+        mu > 10 * mu_start) {
+      result.infeasible = true;
+      break;
+    }
+    if (iteration == 0) mu_start = mu;
     // Newton matrix I + Σ (W_lo + W_hi) c cᵀ, pentadiagonal over the window's frames.
     d0_.assign(m_ + 2 * kPad, 1.0);
     d1_.assign(m_ + 2 * kPad, 0.0);

@@ -25,6 +25,7 @@ struct JointRows {
 
 struct WindowResult {
   bool converged = false;
+  bool infeasible = false;  ///< stopped early: no trajectory in the window meets the rows with the outside held
   int iterations = 0;
   bool left_active = false, right_active = false;  ///< a row reaching outside the window is at a bound
 };
