@@ -97,7 +97,7 @@ mmmsim_test(test_tracker_diagnostics LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_sequence LIBS mmmsim_tracker mmmsim_render DISPLAY)
 mmmsim_test(test_cli_check LIBS mmmsim_validate GL)  # the HTML report renders the worst frame
 mmmsim_test(test_cli_view LIBS opencv_core opencv_imgcodecs opencv_videoio DISPLAY)
-mmmsim_test(test_adapt_timing LIBS mmmsim_adapt)
+mmmsim_test(test_adapt_timing LIBS mmmsim_adapt mmmsim_scenarios)
 
 # A short libFuzzer run of every parser of others' formats (ASan/UBSan, clang-14 in build-fuzz/;
 # scripts/fuzz.sh runs longer ones). Serialised: they share build-fuzz/.

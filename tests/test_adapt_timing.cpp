@@ -9,6 +9,8 @@
 
 #include "mmmsim/converters/adapt/limit_smoother.hpp"
 #include "mmmsim/converters/adapt/time_parameterization.hpp"
+#include "mmmsim/scenarios/scenario.hpp"
+#include "mmmsim/validate/robot.hpp"
 
 namespace {
 
@@ -367,6 +369,45 @@ TEST(AdaptSmooth, BadArgumentsThrowInvalidArgument) {
   EXPECT_THROW(smoothKeep(q, t, armarLimits(3), constant(3, 1), constant(3, -1), {}), std::invalid_argument);
   EXPECT_THROW(smoothKeep(q, regularTimes(11, 10.0), armarLimits(3), constant(3, -1), constant(3, 1), {}),
                std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The checker's four passing ARMAR-III scenarios (scenarios/data): both modes return them as they are.
+
+TEST(AdaptTiming, PassingScenariosComeBackIdenticalWithStretchOne) {
+  const auto robot = mmmsim::validate::robotByName("armar3");
+  for (const char* name : {"wave", "reach_forward", "point", "bow"}) {
+    SCOPED_TRACE(name);
+    const auto path = std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/" + name + ".json";
+    const mmmsim::scenarios::Scenario scenario = mmmsim::scenarios::loadScenario(path, mmmsim::mmmLayout());
+    ASSERT_TRUE(scenario.expect.pass);
+    const mmmsim::Motion motion =
+        mmmsim::validate::motionForRobot(*robot, mmmsim::scenarios::scenarioMotion(scenario, mmmsim::mmmLayout()));
+    const mmmsim::validate::Trajectory trajectory = mmmsim::validate::bindTrajectory(robot->model, motion);
+    const mmmsim::validate::Limits limits = mmmsim::validate::robotLimits(*robot, trajectory);
+    const int joints = trajectory.jointCount();
+    RateLimits rates{Eigen::VectorXd(joints), Eigen::VectorXd(joints)};
+    Eigen::VectorXd lower(joints), upper(joints);
+    for (int j = 0; j < joints; ++j) {
+      const mmmsim::validate::JointLimit& l = limits.joint[j];
+      rates.velocity[j] = l.velocity;
+      rates.acceleration[j] = l.acceleration;
+      const double margin = l.margin.value_or(scenario.options.limit_margin_rad);
+      lower[j] = l.lo + margin;
+      upper[j] = l.hi - margin;
+    }
+    const PathMatrix q = trajectory.q;
+    RetimeReport retime;
+    const TimedPath stretched = retimeStretch(q, trajectory.timestamps_ms, rates, RetimeOptions{}, &retime);
+    EXPECT_FALSE(retime.retimed);
+    EXPECT_EQ(retime.stretch, 1.0);
+    EXPECT_TRUE(stretched.q == q);
+    EXPECT_EQ(stretched.timestamps_ms, trajectory.timestamps_ms);
+    SmoothReport smooth;
+    const PathMatrix kept = smoothKeep(q, trajectory.timestamps_ms, rates, lower, upper, SmoothOptions{}, &smooth);
+    EXPECT_FALSE(smooth.changed);
+    EXPECT_TRUE(kept == q);
+  }
 }
 
 }  // namespace
