@@ -100,7 +100,8 @@ class ConstraintBuilder {
  public:
   ConstraintBuilder(const detail::PchipPath& path, const RateLimits& limits, const std::vector<double>& input_dt_s,
                     double fraction, double max_velocity_from_jump)
-      : path_(path), input_dt_s_(input_dt_s), d1_(path.joints()), d2_(path.joints()), d2_left_(path.joints()) {
+      : path_(path), input_dt_s_(input_dt_s), d1_(path.joints()), d2_(path.joints()), d1_end_(path.joints()),
+        d2_end_(path.joints()) {
     const int nj = path.joints();
     v_.resize(nj);
     a_.resize(nj);
@@ -110,17 +111,16 @@ class ConstraintBuilder {
     }
   }
 
+  /// The constraints on (x_i, u_i) at point i: the input's speed and the velocity limits at s_i,
+  /// the acceleration limits at both ends of the interval [s_i, s_i+1] (at the end x_i+1 = x_i + 2Δu_i,
+  /// so |p u + c x| ≤ a there reads |(p + 2Δc) u + c x_i| ≤ a: a row of the same form).
   void build(const Grid& grid, int i, PointConstraints& out) {
     const int nj = path_.joints();
     const int k = grid.interval[i];
     const bool last = i + 1 == grid.size();
-    const bool at_sample = grid.u[i] == 0.0 && k > 0;
     path_.derivatives(k, last ? 1.0 : grid.u[i], d1_.data(), d2_.data());
     double dt = input_dt_s_[k];
-    if (at_sample) {
-      path_.derivatives(k - 1, 1.0, d1_.data() /*same q' (C1)*/, d2_left_.data());
-      dt = std::max(dt, input_dt_s_[k - 1]);
-    }
+    if (grid.u[i] == 0.0 && k > 0) dt = std::max(dt, input_dt_s_[k - 1]);
     out.x_cap = 1.0 / (dt * dt);  // never faster along the path than the input
     out.rows = 0;
     if (static_cast<int>(out.r.size()) < 2 * nj) {
@@ -128,17 +128,27 @@ class ConstraintBuilder {
       out.kappa.resize(2 * nj);
     }
     for (int j = 0; j < nj; ++j) {
-      const double p = d1_[j];
-      const double ap = std::abs(p);
+      const double ap = std::abs(d1_[j]);
       if (ap > kStillSlope && std::isfinite(v_[j])) out.x_cap = std::min(out.x_cap, (v_[j] / ap) * (v_[j] / ap));
+    }
+    if (last) {
+      for (int j = 0; j < nj; ++j)
+        if (std::isfinite(a_[j]) && d2_[j] != 0) out.x_cap = std::min(out.x_cap, a_[j] / std::abs(d2_[j]));
+      return;
+    }
+    const double two_delta = 2 * grid.delta[i];
+    const double u_end = grid.interval[i + 1] == k ? grid.u[i + 1] : 1.0;
+    path_.derivatives(k, u_end, d1_end_.data(), d2_end_.data());
+    for (int j = 0; j < nj; ++j) {
       if (!std::isfinite(a_[j])) continue;
-      for (int side = 0; side < (at_sample ? 2 : 1); ++side) {
-        const double c = side == 0 ? d2_[j] : d2_left_[j];
-        if (ap <= kStillSlope) {
+      for (int end = 0; end < 2; ++end) {
+        const double c = end ? d2_end_[j] : d2_[j];
+        const double p = end ? d1_end_[j] + two_delta * d2_end_[j] : d1_[j];
+        if (std::abs(p) <= kStillSlope) {
           if (c != 0) out.x_cap = std::min(out.x_cap, a_[j] / std::abs(c));
           continue;
         }
-        out.r[out.rows] = a_[j] / ap;
+        out.r[out.rows] = a_[j] / std::abs(p);
         out.kappa[out.rows] = -c / p;
         ++out.rows;
       }
@@ -149,7 +159,7 @@ class ConstraintBuilder {
   const detail::PchipPath& path_;
   const std::vector<double>& input_dt_s_;
   std::vector<double> v_, a_;
-  std::vector<double> d1_, d2_, d2_left_;
+  std::vector<double> d1_, d2_, d1_end_, d2_end_;
 };
 
 /// One time-optimal plan on a grid: x_i = ṡ², u_i = s̈ on [s_i, s_i+1], t_i [s] at the points.
@@ -218,6 +228,8 @@ void validateOptions(const RetimeOptions& o) {
   if (!(o.segment_s > 0)) throw std::invalid_argument("retimeStretch: segment_s must be > 0");
   if (!(o.max_step > 0)) throw std::invalid_argument("retimeStretch: max_step must be > 0");
   if (o.max_attempts < 1) throw std::invalid_argument("retimeStretch: max_attempts must be ≥ 1");
+  if (!(o.grid_steps_per_frame >= 1 && o.grid_steps_per_frame <= 64))
+    throw std::invalid_argument("retimeStretch: grid_steps_per_frame must be in [1, 64]");
 }
 
 }  // namespace
@@ -270,13 +282,13 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
     for (int round = 0; round < 3; ++round) {
       grid.build(steps);
       planOnGrid(grid, builder, plan);
-      // Refine: at most one output frame period of plan time per grid step.
+      // Refine: at most 1/grid_steps_per_frame of an output frame period of plan time per grid step.
       bool refined = false;
       int i = 0;
       for (int k = 0; k + 1 < n; ++k) {
         const double tau = plan.t[i + steps[k]] - plan.t[i];
         i += steps[k];
-        const int wanted = std::min(100000, static_cast<int>(std::ceil(tau / h_s - 1e-9)));
+        const int wanted = std::min(100000, static_cast<int>(std::ceil(tau / h_s * options.grid_steps_per_frame - 1e-9)));
         if (wanted > steps[k] + steps[k] / 4) {
           steps[k] = wanted;
           refined = true;

@@ -15,6 +15,10 @@ struct RetimeOptions {
   double segment_s = 1.0;        ///< length of the input-time segments the stretch is reported for [s], > 0
   double max_step = 0.5;         ///< JUMP: largest |Δq| between output frames [rad or m]
   int max_attempts = 6;          ///< plans tried, the fraction ×0.9 after each one that fails the verification
+  /// Grid steps per output frame period of plan time (the s grid is refined until no step takes
+  /// longer): the plan's distance from the time optimum shrinks about linearly with it (3.4 % at 2,
+  /// 2 % at 4, 1.3 % at 8 on the closed-form single-joint cases), its cost grows linearly.
+  double grid_steps_per_frame = 2;
 };
 
 struct RetimeReport {
