@@ -261,8 +261,8 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
   for (int k = 0; k + 1 < n; ++k) input_dt_s[k] = (timestamps_ms[k + 1] - timestamps_ms[k]) * 1e-3;
   const detail::PchipPath path(q);
 
-  // Initial subdivision: an interval takes at least max_j |Δq_j| / v_j; give it a grid step per
-  // output frame of that. Refined below from the plan's own times.
+  // Initial subdivision: an interval takes at least max_j |Δq_j| / v_j and at least its input
+  // time; grid_steps_per_frame steps per output frame of that. Refined below from the plan's times.
   std::vector<int> steps(n - 1, 1);
   for (int k = 0; k + 1 < n; ++k) {
     double t_min = 0;
@@ -270,7 +270,8 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
       const double v = std::min(limits.velocity[j], options.max_step / h_s);
       t_min = std::max(t_min, std::abs(q(k + 1, j) - q(k, j)) / v);
     }
-    steps[k] = std::clamp(static_cast<int>(std::ceil(t_min / h_s)), 1, 100000);
+    t_min = std::max(t_min, input_dt_s[k]);  // never faster than the input
+    steps[k] = std::clamp(static_cast<int>(std::ceil(t_min / h_s * options.grid_steps_per_frame - 1e-9)), 1, 100000);
   }
 
   double fraction = options.limit_fraction;
