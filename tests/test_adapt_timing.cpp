@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
@@ -360,6 +361,23 @@ TEST(AdaptSmooth, SmallCaseMatchesAnIndependentProjection) {
   EXPECT_LT(max_difference, 1e-3 * report.max_deviation[0]) << "loss " << loss << " reference " << loss_reference;
   EXPECT_NEAR(loss, loss_reference, 1e-3 * loss_reference);
   EXPECT_EQ(countViolations(out, t, armarLimits(1)), 0);
+}
+
+TEST(AdaptSmooth, UnboundedJointsAndOneSidedBounds) {
+  std::mt19937_64 rng(31);
+  const int joints = 4, frames = 600;
+  const PathMatrix q = randomSmoothPath(rng, frames, joints, 10.0, 2.5);
+  const std::vector<double> t = regularTimes(frames, 10.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd lower(joints), upper(joints);
+  lower << -inf, -inf, -0.2, -inf;
+  upper << inf, 0.3, inf, inf;
+  SmoothReport report;
+  const PathMatrix out = smoothKeep(q, t, armarLimits(joints), lower, upper, {}, &report);
+  EXPECT_EQ(countViolations(out, t, armarLimits(joints)), 0);
+  EXPECT_LE(out.col(1).maxCoeff(), 0.3);
+  EXPECT_GE(out.col(2).minCoeff(), -0.2);
+  EXPECT_TRUE(report.converged);
 }
 
 TEST(AdaptSmooth, BadArgumentsThrowInvalidArgument) {

@@ -54,8 +54,8 @@ void WindowProjection::newtonSolve(const std::vector<double>& rc_lo, const std::
   // −r_d = −e + Σ (z_lo − z_hi) c, folded into the same row loop.
   for (int r = 0; r < rows; ++r) {
     const Row& row = rows_[r];
-    const double g = (z_lo_[r] - z_hi_[r]) + (rc_lo[r] / s_lo_[r] - w_lo_[r] * r_lo_[r]) -
-                     (rc_hi[r] / s_hi_[r] - w_hi_[r] * r_hi_[r]);
+    const double g = (z_lo_[r] - z_hi_[r]) + (rc_lo[r] * inv_s_lo_[r] - w_lo_[r] * r_lo_[r]) -
+                     (rc_hi[r] * inv_s_hi_[r] - w_hi_[r] * r_hi_[r]);
     const int i = row.frame - first_ + kPad;
     rhs_[i] += row.c[0] * g;
     rhs_[i + 1] += row.c[1] * g;
@@ -69,10 +69,10 @@ void WindowProjection::newtonSolve(const std::vector<double>& rc_lo, const std::
     const Row& row = rows_[r];
     const int i = row.frame - first_ + kPad;
     const double dv = row.c[0] * rhs_[i] + row.c[1] * rhs_[i + 1] + row.c[2] * rhs_[i + 2];
-    ds_lo_[r] = dv + r_lo_[r];
-    dz_lo_[r] = rc_lo[r] / s_lo_[r] - w_lo_[r] * ds_lo_[r];
-    ds_hi_[r] = -dv + r_hi_[r];
-    dz_hi_[r] = rc_hi[r] / s_hi_[r] - w_hi_[r] * ds_hi_[r];
+    ds_lo_[r] = mask_lo_[r] * (dv + r_lo_[r]);  // a missing side keeps s = 1, z = 0
+    dz_lo_[r] = rc_lo[r] * inv_s_lo_[r] - w_lo_[r] * ds_lo_[r];
+    ds_hi_[r] = mask_hi_[r] * (-dv + r_hi_[r]);
+    dz_hi_[r] = rc_hi[r] * inv_s_hi_[r] - w_hi_[r] * ds_hi_[r];
   }
 }
 
@@ -83,8 +83,8 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
   m_ = last - first;
   buildRows(jr, first, last);
   const int rows = static_cast<int>(rows_.size());
-  for (std::vector<double>* v : {&value_, &s_lo_, &s_hi_, &z_lo_, &z_hi_, &r_lo_, &r_hi_, &w_lo_, &w_hi_, &ds_lo_,
-                                 &ds_hi_, &dz_lo_, &dz_hi_, &rc_lo_, &rc_hi_})
+  for (std::vector<double>* v : {&s_lo_, &s_hi_, &z_lo_, &z_hi_, &r_lo_, &r_hi_, &w_lo_, &w_hi_, &ds_lo_,
+                                 &ds_hi_, &dz_lo_, &dz_hi_, &rc_lo_, &rc_hi_, &inv_s_lo_, &inv_s_hi_, &inv_z_lo_, &inv_z_hi_, &mask_lo_, &mask_hi_})
     v->assign(rows, 0.0);
   e_.assign(m_ + 2 * kPad, 0.0);
   rhs_.assign(m_ + 2 * kPad, 0.0);
@@ -101,6 +101,8 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
     s_hi_[r] = has_hi[r] ? std::max(row.hi - row.offset, 1.0) : 1.0;
     z_lo_[r] = has_lo[r] ? 1.0 : 0.0;
     z_hi_[r] = has_hi[r] ? 1.0 : 0.0;
+    mask_lo_[r] = has_lo[r] ? 1.0 : 0.0;
+    mask_hi_[r] = has_hi[r] ? 1.0 : 0.0;
     inequalities += has_lo[r] + has_hi[r];
   }
   double best_merit = std::numeric_limits<double>::infinity();
@@ -108,30 +110,42 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
   best_e_ = e_;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     result.iterations = iteration + 1;
-    // Residuals and the weights of the Newton matrix.
+    // One pass over the rows: residuals, the weights W = z/s, the stationarity sum Σ (z_lo − z_hi) c
+    // (into rhs_) and the Newton matrix I + Σ (W_lo + W_hi) c cᵀ (pentadiagonal, into d0_, d1_, d2_).
     double primal = 0, complementarity = 0;
+    std::fill(rhs_.begin(), rhs_.end(), 0.0);
+    d0_.assign(m_ + 2 * kPad, 1.0);
+    d1_.assign(m_ + 2 * kPad, 0.0);
+    d2_.assign(m_ + 2 * kPad, 0.0);
     for (int r = 0; r < rows; ++r) {
       const Row& row = rows_[r];
       const int i = row.frame - first_ + kPad;
-      value_[r] = row.offset + row.c[0] * e_[i] + row.c[1] * e_[i + 1] + row.c[2] * e_[i + 2];
-      r_lo_[r] = has_lo[r] ? value_[r] - row.lo - s_lo_[r] : 0.0;
-      r_hi_[r] = has_hi[r] ? row.hi - value_[r] - s_hi_[r] : 0.0;
-      w_lo_[r] = z_lo_[r] / s_lo_[r];
-      w_hi_[r] = z_hi_[r] / s_hi_[r];
-      primal = std::max({primal, std::abs(r_lo_[r]), std::abs(r_hi_[r])});
+      const double* c = row.c;
+      const double value = row.offset + c[0] * e_[i] + c[1] * e_[i + 1] + c[2] * e_[i + 2];
+      r_lo_[r] = has_lo[r] ? value - row.lo - s_lo_[r] : 0.0;
+      r_hi_[r] = has_hi[r] ? row.hi - value - s_hi_[r] : 0.0;
+      // The only divisions of an iteration: 1/s and 1/z (0 for a missing side, which never limits a step).
+      inv_s_lo_[r] = 1.0 / s_lo_[r];
+      inv_s_hi_[r] = 1.0 / s_hi_[r];
+      inv_z_lo_[r] = has_lo[r] ? 1.0 / z_lo_[r] : 0.0;
+      inv_z_hi_[r] = has_hi[r] ? 1.0 / z_hi_[r] : 0.0;
+      w_lo_[r] = z_lo_[r] * inv_s_lo_[r];
+      w_hi_[r] = z_hi_[r] * inv_s_hi_[r];
+      primal = std::max(primal, std::max(std::abs(r_lo_[r]), std::abs(r_hi_[r])));
       complementarity += s_lo_[r] * z_lo_[r] + s_hi_[r] * z_hi_[r];
+      const double g = z_lo_[r] - z_hi_[r];
+      rhs_[i] += c[0] * g;
+      rhs_[i + 1] += c[1] * g;
+      rhs_[i + 2] += c[2] * g;
+      const double w = w_lo_[r] + w_hi_[r];
+      d0_[i] += w * c[0] * c[0];
+      d0_[i + 1] += w * c[1] * c[1];
+      d0_[i + 2] += w * c[2] * c[2];
+      d1_[i] += w * c[0] * c[1];
+      d1_[i + 1] += w * c[1] * c[2];
+      d2_[i] += w * c[0] * c[2];
     }
     const double mu = inequalities > 0 ? complementarity / inequalities : 0.0;
-    // Stationarity e − Σ (z_lo − z_hi) c.
-    std::fill(rhs_.begin(), rhs_.end(), 0.0);
-    for (int r = 0; r < rows; ++r) {
-      const Row& row = rows_[r];
-      const int i = row.frame - first_ + kPad;
-      const double g = z_lo_[r] - z_hi_[r];
-      rhs_[i] += row.c[0] * g;
-      rhs_[i + 1] += row.c[1] * g;
-      rhs_[i + 2] += row.c[2] * g;
-    }
     double dual = 0;
     for (int k = 0; k < m_; ++k) dual = std::max(dual, std::abs(e_[k + kPad] - rhs_[k + kPad]));
     // Keep the best iterate: near the end the Newton systems grow ill-conditioned (weights z/s
@@ -151,22 +165,6 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
       break;
     }
     if (iteration == 0) mu_start = mu;
-    // Newton matrix I + Σ (W_lo + W_hi) c cᵀ, pentadiagonal over the window's frames.
-    d0_.assign(m_ + 2 * kPad, 1.0);
-    d1_.assign(m_ + 2 * kPad, 0.0);
-    d2_.assign(m_ + 2 * kPad, 0.0);
-    for (int r = 0; r < rows; ++r) {
-      const Row& row = rows_[r];
-      const int i = row.frame - first_ + kPad;
-      const double w = w_lo_[r] + w_hi_[r];
-      const double* c = row.c;
-      d0_[i] += w * c[0] * c[0];
-      d0_[i + 1] += w * c[1] * c[1];
-      d0_[i + 2] += w * c[2] * c[2];
-      d1_[i] += w * c[0] * c[1];
-      d1_[i + 1] += w * c[1] * c[2];
-      d2_[i] += w * c[0] * c[2];
-    }
     f0_.assign(d0_.begin() + kPad, d0_.begin() + kPad + m_);
     f1_.assign(d1_.begin() + kPad, d1_.begin() + kPad + m_);
     f2_.assign(d2_.begin() + kPad, d2_.begin() + kPad + m_);
@@ -177,45 +175,34 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
       rc_hi_[r] = -s_hi_[r] * z_hi_[r];
     }
     newtonSolve(rc_lo_, rc_hi_);
-    const auto stepLength = [&] {
-      double alpha = 1.0;
+    const auto stepLength = [&] {  // the largest α ≤ 1 keeping s and z ≥ 0: 1 / max(1, −Δs/s, −Δz/z)
+      double inverse = 1.0;
       for (int r = 0; r < rows; ++r) {
-        if (has_lo[r]) {
-          if (ds_lo_[r] < 0) alpha = std::min(alpha, -s_lo_[r] / ds_lo_[r]);
-          if (dz_lo_[r] < 0) alpha = std::min(alpha, -z_lo_[r] / dz_lo_[r]);
-        }
-        if (has_hi[r]) {
-          if (ds_hi_[r] < 0) alpha = std::min(alpha, -s_hi_[r] / ds_hi_[r]);
-          if (dz_hi_[r] < 0) alpha = std::min(alpha, -z_hi_[r] / dz_hi_[r]);
-        }
+        inverse = std::max(inverse, std::max(-ds_lo_[r] * inv_s_lo_[r], -dz_lo_[r] * inv_z_lo_[r]));
+        inverse = std::max(inverse, std::max(-ds_hi_[r] * inv_s_hi_[r], -dz_hi_[r] * inv_z_hi_[r]));
       }
-      return alpha;
+      return 1.0 / inverse;
     };
     const double alpha_aff = stepLength();
     double mu_aff = 0;
-    for (int r = 0; r < rows; ++r) {
-      if (has_lo[r]) mu_aff += (s_lo_[r] + alpha_aff * ds_lo_[r]) * (z_lo_[r] + alpha_aff * dz_lo_[r]);
-      if (has_hi[r]) mu_aff += (s_hi_[r] + alpha_aff * ds_hi_[r]) * (z_hi_[r] + alpha_aff * dz_hi_[r]);
-    }
+    for (int r = 0; r < rows; ++r)
+      mu_aff += (s_lo_[r] + alpha_aff * ds_lo_[r]) * (z_lo_[r] + alpha_aff * dz_lo_[r]) +
+                (s_hi_[r] + alpha_aff * ds_hi_[r]) * (z_hi_[r] + alpha_aff * dz_hi_[r]);
     mu_aff = inequalities > 0 ? mu_aff / inequalities : 0.0;
     const double sigma = mu > 0 ? std::pow(mu_aff / mu, 3) : 0.0;
     // Corrector: centring plus the second-order term of the predictor.
     for (int r = 0; r < rows; ++r) {
-      rc_lo_[r] = has_lo[r] ? -s_lo_[r] * z_lo_[r] + sigma * mu - ds_lo_[r] * dz_lo_[r] : 0.0;
-      rc_hi_[r] = has_hi[r] ? -s_hi_[r] * z_hi_[r] + sigma * mu - ds_hi_[r] * dz_hi_[r] : 0.0;
+      rc_lo_[r] = mask_lo_[r] * (-s_lo_[r] * z_lo_[r] + sigma * mu - ds_lo_[r] * dz_lo_[r]);
+      rc_hi_[r] = mask_hi_[r] * (-s_hi_[r] * z_hi_[r] + sigma * mu - ds_hi_[r] * dz_hi_[r]);
     }
     newtonSolve(rc_lo_, rc_hi_);
     const double alpha = std::min(1.0, 0.995 * stepLength());
     for (int k = 0; k < m_; ++k) e_[k + kPad] += alpha * rhs_[k + kPad];
     for (int r = 0; r < rows; ++r) {
-      if (has_lo[r]) {
-        s_lo_[r] += alpha * ds_lo_[r];
-        z_lo_[r] += alpha * dz_lo_[r];
-      }
-      if (has_hi[r]) {
-        s_hi_[r] += alpha * ds_hi_[r];
-        z_hi_[r] += alpha * dz_hi_[r];
-      }
+      s_lo_[r] += alpha * ds_lo_[r];
+      z_lo_[r] += alpha * dz_lo_[r];
+      s_hi_[r] += alpha * ds_hi_[r];
+      z_hi_[r] += alpha * dz_hi_[r];
     }
   }
   result.converged = best_merit <= tolerance;

@@ -50,7 +50,8 @@ class WindowProjection {
 
   std::vector<Row> rows_;
   int first_ = 0, m_ = 0;
-  std::vector<double> e_, best_e_, value_, s_lo_, s_hi_, z_lo_, z_hi_, r_lo_, r_hi_, w_lo_, w_hi_;
+  std::vector<double> inv_s_lo_, inv_s_hi_, inv_z_lo_, inv_z_hi_, mask_lo_, mask_hi_;
+  std::vector<double> e_, best_e_, s_lo_, s_hi_, z_lo_, z_hi_, r_lo_, r_hi_, w_lo_, w_hi_;
   std::vector<double> de_, ds_lo_, ds_hi_, dz_lo_, dz_hi_, rc_lo_, rc_hi_, rhs_, d0_, d1_, d2_, f0_, f1_, f2_;
   PentadiagonalLdlt ldlt_;
 };
