@@ -380,6 +380,19 @@ TEST(AdaptSmooth, UnboundedJointsAndOneSidedBounds) {
   EXPECT_TRUE(report.converged);
 }
 
+TEST(AdaptSmooth, HugeJumpsAreAbsorbed) {
+  // A jump of D rad in the middle of 0.5 s: the least-squares answer holds about D/2 throughout.
+  for (double distance : {3.0, 30.0, 100.0}) {
+    PathMatrix q = PathMatrix::Zero(50, 1);
+    for (int k = 25; k < 50; ++k) q(k, 0) = distance;
+    const std::vector<double> t = regularTimes(50, 10.0);
+    SmoothReport report;
+    const PathMatrix out = smoothKeep(q, t, armarLimits(1), constant(1, -200), constant(1, 200), {}, &report);
+    EXPECT_EQ(countViolations(out, t, armarLimits(1)), 0) << distance;
+    EXPECT_NEAR(report.max_deviation[0], 0.5 * distance, 0.5) << distance;
+  }
+}
+
 TEST(AdaptSmooth, BadArgumentsThrowInvalidArgument) {
   const PathMatrix q = PathMatrix::Zero(10, 3);
   const std::vector<double> t = regularTimes(10, 10.0);

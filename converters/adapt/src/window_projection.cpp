@@ -93,12 +93,20 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
   // is an inequality that is never there: slack 1, dual 0, residual 0 throughout.
   std::vector<char> has_lo(rows), has_hi(rows);
   int inequalities = 0;
+  // Slacks start at least at √(worst violation) (≥ 1): with a jump of many radians the rows are
+  // violated by 1e5 of their bounds, and slacks of 1 there made the steps tiny (and tripped the
+  // infeasibility test); the square root took fewer iterations than the violation itself.
+  double worst_violation = 1;
+  for (const Row& row : rows_)
+    worst_violation = std::max({worst_violation, std::isfinite(row.lo) ? row.lo - row.offset : 0.0,
+                                std::isfinite(row.hi) ? row.offset - row.hi : 0.0});
+  worst_violation = std::sqrt(worst_violation);
   for (int r = 0; r < rows; ++r) {
     const Row& row = rows_[r];
     has_lo[r] = std::isfinite(row.lo);
     has_hi[r] = std::isfinite(row.hi);
-    s_lo_[r] = has_lo[r] ? std::max(row.offset - row.lo, 1.0) : 1.0;
-    s_hi_[r] = has_hi[r] ? std::max(row.hi - row.offset, 1.0) : 1.0;
+    s_lo_[r] = has_lo[r] ? std::max(row.offset - row.lo, worst_violation) : 1.0;
+    s_hi_[r] = has_hi[r] ? std::max(row.hi - row.offset, worst_violation) : 1.0;
     z_lo_[r] = has_lo[r] ? 1.0 : 0.0;
     z_hi_[r] = has_hi[r] ? 1.0 : 0.0;
     mask_lo_[r] = has_lo[r] ? 1.0 : 0.0;
@@ -106,6 +114,8 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
     inequalities += has_lo[r] + has_hi[r];
   }
   double best_merit = std::numeric_limits<double>::infinity();
+  double offset_size = 1;
+  for (const Row& row : rows_) offset_size = std::max(offset_size, std::abs(row.offset));
   double primal_history[6] = {0, 0, 0, 0, 0, 0}, mu_start = 0;
   best_e_ = e_;
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
@@ -150,7 +160,11 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
     for (int k = 0; k < m_; ++k) dual = std::max(dual, std::abs(e_[k + kPad] - rhs_[k + kPad]));
     // Keep the best iterate: near the end the Newton systems grow ill-conditioned (weights z/s
     // of 1e±20) and the stationarity residual can grow again once μ is tiny.
-    const double merit = std::max({primal, dual, mu});
+    // Relative to the problem's size (OSQP-style): rows' values and the variables can reach 1e5
+    // (a jump of many radians), where 1e-6 absolute is below double precision.
+    double e_size = 1;
+    for (int k = 0; k < m_; ++k) e_size = std::max(e_size, std::abs(e_[k + kPad]));
+    const double merit = std::max({primal / offset_size, dual / e_size, mu});
     if (merit < best_merit) {
       best_merit = merit;
       best_e_ = e_;
@@ -160,7 +174,7 @@ WindowResult WindowProjection::solve(const JointRows& jr, int first, int last, d
     // stalls while the duals diverge. Give up early; the caller grows the window.
     primal_history[iteration % 6] = primal;
     if (iteration >= 6 && primal > 1e-3 && primal > 0.8 * primal_history[(iteration + 1) % 6] &&
-        mu > 10 * mu_start) {
+        mu > 1e3 * mu_start) {
       result.infeasible = true;
       break;
     }
