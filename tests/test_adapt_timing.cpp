@@ -3,6 +3,7 @@
 // checker's finite-difference definitions (re-implemented here, independently of the library).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -95,6 +96,28 @@ int firstRowOffPath(const PathMatrix& in, const PathMatrix& out, double toleranc
     if (!found) return r;
   }
   return -1;
+}
+
+/// Largest distance (Euclidean, joint space) from an output row to the input's polyline, searching
+/// forward from the previous row's segment (a window of segments, the path never goes back).
+double maxDistanceToPolyline(const PathMatrix& in, const PathMatrix& out) {
+  double worst = 0;
+  int k_start = 0;
+  for (int r = 0; r < out.rows(); ++r) {
+    double best = 1e300;
+    int best_k = k_start;
+    for (int k = k_start; k + 1 < in.rows() && k < k_start + 50; ++k) {
+      const Eigen::VectorXd a = in.row(k).transpose(), b = in.row(k + 1).transpose(), p = out.row(r).transpose();
+      const Eigen::VectorXd ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double w = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const double d = (a + w * ab - p).norm();
+      if (d < best) best = d, best_k = k;
+    }
+    worst = std::max(worst, best);
+    k_start = best_k;
+  }
+  return worst;
 }
 
 /// Closed-form rest-to-rest time of a straight move of D under v and a.
@@ -196,6 +219,9 @@ TEST(AdaptRetime, RandomPathsMeetEveryLimitOnThePathNeverFaster) {
     for (size_t k = 0; k < out.timestamps_ms.size(); ++k)
       ASSERT_DOUBLE_EQ(out.timestamps_ms[k], 40.0 + k * step_ms);
     EXPECT_EQ(firstRowOffPath(q, out.q), -1);
+    // Off the straight chords between frames by no more than a smooth curve sags over one frame
+    // (measured 0.2–0.7 mrad over 5–27 joints stepping up to ~0.03 rad per frame).
+    EXPECT_LT(maxDistanceToPolyline(q, out.q), 1e-3);
     EXPECT_TRUE(out.q.row(0) == q.row(0));
     EXPECT_TRUE(out.q.row(out.q.rows() - 1) == q.row(frames - 1));
     EXPECT_GE(report.output_duration_s, report.input_duration_s);
