@@ -3,6 +3,7 @@
 add_library(mmmsim_adapt
   src/rate_limits.cpp
   src/pchip_path.cpp
+  src/path_plan.cpp
   src/time_parameterization.cpp
   src/window_projection.cpp
   src/limit_smoother.cpp)
