@@ -406,6 +406,32 @@ TEST(AdaptSmooth, UnboundedJointsAndOneSidedBounds) {
   EXPECT_TRUE(report.converged);
 }
 
+TEST(AdaptSmooth, RandomSmallCasesMatchAnIndependentProjection) {
+  for (int seed = 1; seed <= 2; ++seed) {
+    std::mt19937_64 rng(300 + seed);
+    std::normal_distribution<double> step(0, 0.012);
+    const int n = 16;
+    std::vector<double> q(n);
+    PathMatrix path(n, 1);
+    for (int k = 0; k < n; ++k) {
+      q[k] = k == 0 ? 0.0 : q[k - 1] + step(rng);
+      path(k, 0) = q[k];
+    }
+    const std::vector<double> t = regularTimes(n, 10.0);
+    SmoothOptions options;
+    options.tolerance = 1e-8;
+    SmoothReport report;
+    const PathMatrix out = smoothKeep(path, t, armarLimits(1), constant(1, -0.02), constant(1, 0.02), options, &report);
+    ASSERT_TRUE(report.changed) << seed;
+    const double f = options.limit_fraction;
+    const std::vector<double> reference = dykstraProjection(q, f * 0.01, f * 0.001, -0.02, 0.02);
+    double max_difference = 0;
+    for (int k = 0; k < n; ++k) max_difference = std::max(max_difference, std::abs(out(k, 0) - reference[k]));
+    EXPECT_LT(max_difference, 1e-3 * report.max_deviation[0]) << "seed " << seed;
+    EXPECT_EQ(countViolations(out, t, armarLimits(1)), 0);
+  }
+}
+
 TEST(AdaptSmooth, HugeJumpsAreAbsorbed) {
   // A jump of D rad in the middle of 0.5 s: the least-squares answer holds about D/2 throughout.
   for (double distance : {3.0, 30.0, 100.0}) {
