@@ -11,7 +11,9 @@
 
 #include "mmmsim/converters/adapt/limit_smoother.hpp"
 #include "mmmsim/converters/adapt/time_parameterization.hpp"
+#include "mmmsim/converters/robot_motion.hpp"
 #include "mmmsim/scenarios/scenario.hpp"
+#include "mmmsim/validate/check_on_robot.hpp"
 #include "mmmsim/validate/robot.hpp"
 
 namespace {
@@ -464,10 +466,15 @@ TEST(AdaptTiming, PassingScenariosComeBackIdenticalWithStretchOne) {
     const auto path = std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/" + name + ".json";
     const mmmsim::scenarios::Scenario scenario = mmmsim::scenarios::loadScenario(path, mmmsim::mmmLayout());
     ASSERT_TRUE(scenario.expect.pass);
-    const mmmsim::Motion motion =
-        mmmsim::validate::motionForRobot(*robot, mmmsim::scenarios::scenarioMotion(scenario, mmmsim::mmmLayout()));
-    const mmmsim::validate::Trajectory trajectory = mmmsim::validate::bindTrajectory(robot->model, motion);
-    const mmmsim::validate::Limits limits = mmmsim::validate::robotLimits(*robot, trajectory);
+    const mmmsim::Motion motion = mmmsim::converters::motionOnRobot(
+        mmmsim::scenarios::scenarioMotion(scenario, mmmsim::mmmLayout()), robot->layout,
+        robot->description ? &*robot->description : nullptr, robot->name);
+    mmmsim::validate::RobotCheckSettings settings;
+    settings.options = scenario.options;
+    const mmmsim::validate::RobotCheck checked = mmmsim::validate::checkOnRobot(robot, motion, settings);
+    ASSERT_TRUE(checked.result.pass);
+    const mmmsim::validate::Trajectory& trajectory = checked.trajectory;
+    const mmmsim::validate::Limits& limits = checked.limits;
     const int joints = trajectory.jointCount();
     RateLimits rates{Eigen::VectorXd(joints), Eigen::VectorXd(joints)};
     Eigen::VectorXd lower(joints), upper(joints);
@@ -475,7 +482,7 @@ TEST(AdaptTiming, PassingScenariosComeBackIdenticalWithStretchOne) {
       const mmmsim::validate::JointLimit& l = limits.joint[j];
       rates.velocity[j] = l.velocity;
       rates.acceleration[j] = l.acceleration;
-      const double margin = l.margin.value_or(scenario.options.limit_margin_rad);
+      const double margin = l.margin.value_or(checked.options.limit_margin_rad);
       lower[j] = l.lo + margin;
       upper[j] = l.hi - margin;
     }
