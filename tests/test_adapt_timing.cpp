@@ -145,6 +145,7 @@ TEST(AdaptRetime, PathWithinLimitsComesBackUnchanged) {
     EXPECT_TRUE(out.q == q);
     EXPECT_EQ(out.timestamps_ms, t);
     for (double s : report.segment_stretch) EXPECT_EQ(s, 1.0);
+    for (size_t k = 0; k < out.path_s.size(); ++k) EXPECT_EQ(out.path_s[k], static_cast<double>(k));
   }
 }
 
@@ -221,6 +222,11 @@ TEST(AdaptRetime, RandomPathsMeetEveryLimitOnThePathNeverFaster) {
     for (size_t k = 0; k < out.timestamps_ms.size(); ++k)
       ASSERT_DOUBLE_EQ(out.timestamps_ms[k], 40.0 + k * step_ms);
     EXPECT_EQ(firstRowOffPath(q, out.q), -1);
+    // path_s: where on the input path each output frame lies, from 0 to N − 1, never going back.
+    ASSERT_EQ(out.path_s.size(), out.timestamps_ms.size());
+    EXPECT_EQ(out.path_s.front(), 0.0);
+    EXPECT_EQ(out.path_s.back(), frames - 1.0);
+    for (size_t k = 1; k < out.path_s.size(); ++k) ASSERT_GE(out.path_s[k], out.path_s[k - 1]);
     // Off the straight chords between frames by no more than a smooth curve sags over one frame
     // (measured 0.2–0.7 mrad over 5–27 joints stepping up to ~0.03 rad per frame).
     EXPECT_LT(maxDistanceToPolyline(q, out.q), 1e-3);
