@@ -3,13 +3,18 @@
 // checker's finite-difference definitions (re-implemented here, independently of the library).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <limits>
 #include <random>
 #include <stdexcept>
 
 #include "mmmsim/converters/adapt/limit_smoother.hpp"
 #include "mmmsim/converters/adapt/time_parameterization.hpp"
+#include "mmmsim/converters/robot_motion.hpp"
+#include "mmmsim/scenarios/scenario.hpp"
+#include "mmmsim/validate/check_on_robot.hpp"
+#include "mmmsim/validate/robot.hpp"
 
 namespace {
 
@@ -95,6 +100,28 @@ int firstRowOffPath(const PathMatrix& in, const PathMatrix& out, double toleranc
   return -1;
 }
 
+/// Largest distance (Euclidean, joint space) from an output row to the input's polyline, searching
+/// forward from the previous row's segment (a window of segments, the path never goes back).
+double maxDistanceToPolyline(const PathMatrix& in, const PathMatrix& out) {
+  double worst = 0;
+  int k_start = 0;
+  for (int r = 0; r < out.rows(); ++r) {
+    double best = 1e300;
+    int best_k = k_start;
+    for (int k = k_start; k + 1 < in.rows() && k < k_start + 50; ++k) {
+      const Eigen::VectorXd a = in.row(k).transpose(), b = in.row(k + 1).transpose(), p = out.row(r).transpose();
+      const Eigen::VectorXd ab = b - a;
+      const double len2 = ab.squaredNorm();
+      const double w = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+      const double d = (a + w * ab - p).norm();
+      if (d < best) best = d, best_k = k;
+    }
+    worst = std::max(worst, best);
+    k_start = best_k;
+  }
+  return worst;
+}
+
 /// Closed-form rest-to-rest time of a straight move of D under v and a.
 double restToRestTime(double distance, double v, double a) {
   return distance <= v * v / a ? 2 * std::sqrt(distance / a) : distance / v + v / a;
@@ -118,6 +145,7 @@ TEST(AdaptRetime, PathWithinLimitsComesBackUnchanged) {
     EXPECT_TRUE(out.q == q);
     EXPECT_EQ(out.timestamps_ms, t);
     for (double s : report.segment_stretch) EXPECT_EQ(s, 1.0);
+    for (size_t k = 0; k < out.path_s.size(); ++k) EXPECT_EQ(out.path_s[k], static_cast<double>(k));
   }
 }
 
@@ -194,6 +222,14 @@ TEST(AdaptRetime, RandomPathsMeetEveryLimitOnThePathNeverFaster) {
     for (size_t k = 0; k < out.timestamps_ms.size(); ++k)
       ASSERT_DOUBLE_EQ(out.timestamps_ms[k], 40.0 + k * step_ms);
     EXPECT_EQ(firstRowOffPath(q, out.q), -1);
+    // path_s: where on the input path each output frame lies, from 0 to N − 1, never going back.
+    ASSERT_EQ(out.path_s.size(), out.timestamps_ms.size());
+    EXPECT_EQ(out.path_s.front(), 0.0);
+    EXPECT_EQ(out.path_s.back(), frames - 1.0);
+    for (size_t k = 1; k < out.path_s.size(); ++k) ASSERT_GE(out.path_s[k], out.path_s[k - 1]);
+    // Off the straight chords between frames by no more than a smooth curve sags over one frame
+    // (measured 0.2–0.7 mrad over 5–27 joints stepping up to ~0.03 rad per frame).
+    EXPECT_LT(maxDistanceToPolyline(q, out.q), 1e-3);
     EXPECT_TRUE(out.q.row(0) == q.row(0));
     EXPECT_TRUE(out.q.row(out.q.rows() - 1) == q.row(frames - 1));
     EXPECT_GE(report.output_duration_s, report.input_duration_s);
@@ -283,6 +319,7 @@ TEST(AdaptSmooth, RandomViolatingPathsMeetEveryLimitWithinBounds) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     EXPECT_TRUE(report.changed);
     EXPECT_EQ(countViolations(out, t, armarLimits(joints)), 0);
+    ASSERT_TRUE(out.allFinite());
     for (int j = 0; j < joints; ++j) {
       EXPECT_GE(out.col(j).minCoeff(), lower[j]);
       EXPECT_LE(out.col(j).maxCoeff(), upper[j]);
@@ -294,9 +331,6 @@ TEST(AdaptSmooth, RandomViolatingPathsMeetEveryLimitWithinBounds) {
         EXPECT_TRUE(out.col(j) == q.col(j)) << "joint " << j;
       }
     }
-    std::printf("DEBUG seed %d iterations", seed);
-    for (int j = 0; j < joints; ++j) std::printf(" %d", report.joint_iterations[j]);
-    std::printf(" converged %d\n", report.converged);
   }
 }
 
@@ -345,7 +379,7 @@ TEST(AdaptSmooth, SmallCaseMatchesAnIndependentProjection) {
   for (int k = 0; k < n; ++k) path(k, 0) = q[k];
   const std::vector<double> t = regularTimes(n, 10.0);
   SmoothOptions options;
-  options.tolerance = 1e-7;
+  options.tolerance = 1e-8;
   SmoothReport report;
   const PathMatrix out = smoothKeep(path, t, armarLimits(1), constant(1, -1), constant(1, 0.045), options, &report);
   ASSERT_TRUE(report.changed);
@@ -363,6 +397,62 @@ TEST(AdaptSmooth, SmallCaseMatchesAnIndependentProjection) {
   EXPECT_EQ(countViolations(out, t, armarLimits(1)), 0);
 }
 
+TEST(AdaptSmooth, UnboundedJointsAndOneSidedBounds) {
+  std::mt19937_64 rng(31);
+  const int joints = 4, frames = 600;
+  const PathMatrix q = randomSmoothPath(rng, frames, joints, 10.0, 2.5);
+  const std::vector<double> t = regularTimes(frames, 10.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  Eigen::VectorXd lower(joints), upper(joints);
+  lower << -inf, -inf, -0.2, -inf;
+  upper << inf, 0.3, inf, inf;
+  SmoothReport report;
+  const PathMatrix out = smoothKeep(q, t, armarLimits(joints), lower, upper, {}, &report);
+  EXPECT_EQ(countViolations(out, t, armarLimits(joints)), 0);
+  EXPECT_LE(out.col(1).maxCoeff(), 0.3);
+  EXPECT_GE(out.col(2).minCoeff(), -0.2);
+  EXPECT_TRUE(report.converged);
+}
+
+TEST(AdaptSmooth, RandomSmallCasesMatchAnIndependentProjection) {
+  for (int seed = 1; seed <= 2; ++seed) {
+    std::mt19937_64 rng(300 + seed);
+    std::normal_distribution<double> step(0, 0.012);
+    const int n = 16;
+    std::vector<double> q(n);
+    PathMatrix path(n, 1);
+    for (int k = 0; k < n; ++k) {
+      q[k] = k == 0 ? 0.0 : q[k - 1] + step(rng);
+      path(k, 0) = q[k];
+    }
+    const std::vector<double> t = regularTimes(n, 10.0);
+    SmoothOptions options;
+    options.tolerance = 1e-8;
+    SmoothReport report;
+    const PathMatrix out = smoothKeep(path, t, armarLimits(1), constant(1, -0.02), constant(1, 0.02), options, &report);
+    ASSERT_TRUE(report.changed) << seed;
+    const double f = options.limit_fraction;
+    const std::vector<double> reference = dykstraProjection(q, f * 0.01, f * 0.001, -0.02, 0.02);
+    double max_difference = 0;
+    for (int k = 0; k < n; ++k) max_difference = std::max(max_difference, std::abs(out(k, 0) - reference[k]));
+    EXPECT_LT(max_difference, 1e-3 * report.max_deviation[0]) << "seed " << seed;
+    EXPECT_EQ(countViolations(out, t, armarLimits(1)), 0);
+  }
+}
+
+TEST(AdaptSmooth, HugeJumpsAreAbsorbed) {
+  // A jump of D rad in the middle of 0.5 s: the least-squares answer holds about D/2 throughout.
+  for (double distance : {3.0, 30.0, 100.0}) {
+    PathMatrix q = PathMatrix::Zero(50, 1);
+    for (int k = 25; k < 50; ++k) q(k, 0) = distance;
+    const std::vector<double> t = regularTimes(50, 10.0);
+    SmoothReport report;
+    const PathMatrix out = smoothKeep(q, t, armarLimits(1), constant(1, -200), constant(1, 200), {}, &report);
+    EXPECT_EQ(countViolations(out, t, armarLimits(1)), 0) << distance;
+    EXPECT_NEAR(report.max_deviation[0], 0.5 * distance, 0.5) << distance;
+  }
+}
+
 TEST(AdaptSmooth, BadArgumentsThrowInvalidArgument) {
   const PathMatrix q = PathMatrix::Zero(10, 3);
   const std::vector<double> t = regularTimes(10, 10.0);
@@ -370,6 +460,50 @@ TEST(AdaptSmooth, BadArgumentsThrowInvalidArgument) {
   EXPECT_THROW(smoothKeep(q, t, armarLimits(3), constant(3, 1), constant(3, -1), {}), std::invalid_argument);
   EXPECT_THROW(smoothKeep(q, regularTimes(11, 10.0), armarLimits(3), constant(3, -1), constant(3, 1), {}),
                std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The checker's four passing ARMAR-III scenarios (scenarios/data): both modes return them as they are.
+
+TEST(AdaptTiming, PassingScenariosComeBackIdenticalWithStretchOne) {
+  const auto robot = mmmsim::validate::robotByName("armar3");
+  for (const char* name : {"wave", "reach_forward", "point", "bow"}) {
+    SCOPED_TRACE(name);
+    const auto path = std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/" + name + ".json";
+    const mmmsim::scenarios::Scenario scenario = mmmsim::scenarios::loadScenario(path, mmmsim::mmmLayout());
+    ASSERT_TRUE(scenario.expect.pass);
+    const mmmsim::Motion motion = mmmsim::converters::motionOnRobot(
+        mmmsim::scenarios::scenarioMotion(scenario, mmmsim::mmmLayout()), robot->layout,
+        robot->description ? &*robot->description : nullptr, robot->name);
+    mmmsim::validate::RobotCheckSettings settings;
+    settings.options = scenario.options;
+    const mmmsim::validate::RobotCheck checked = mmmsim::validate::checkOnRobot(robot, motion, settings);
+    ASSERT_TRUE(checked.result.pass);
+    const mmmsim::validate::Trajectory& trajectory = checked.trajectory;
+    const mmmsim::validate::Limits& limits = checked.limits;
+    const int joints = trajectory.jointCount();
+    RateLimits rates{Eigen::VectorXd(joints), Eigen::VectorXd(joints)};
+    Eigen::VectorXd lower(joints), upper(joints);
+    for (int j = 0; j < joints; ++j) {
+      const mmmsim::validate::JointLimit& l = limits.joint[j];
+      rates.velocity[j] = l.velocity;
+      rates.acceleration[j] = l.acceleration;
+      const double margin = l.margin.value_or(checked.options.limit_margin_rad);
+      lower[j] = l.lo + margin;
+      upper[j] = l.hi - margin;
+    }
+    const PathMatrix q = trajectory.q;
+    RetimeReport retime;
+    const TimedPath stretched = retimeStretch(q, trajectory.timestamps_ms, rates, RetimeOptions{}, &retime);
+    EXPECT_FALSE(retime.retimed);
+    EXPECT_EQ(retime.stretch, 1.0);
+    EXPECT_TRUE(stretched.q == q);
+    EXPECT_EQ(stretched.timestamps_ms, trajectory.timestamps_ms);
+    SmoothReport smooth;
+    const PathMatrix kept = smoothKeep(q, trajectory.timestamps_ms, rates, lower, upper, SmoothOptions{}, &smooth);
+    EXPECT_FALSE(smooth.changed);
+    EXPECT_TRUE(kept == q);
+  }
 }
 
 }  // namespace
