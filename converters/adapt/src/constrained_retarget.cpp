@@ -24,6 +24,7 @@ constexpr double kContactHorizon_m = 0.04;
 constexpr int kPenaltyRounds = 6;
 constexpr double kDistanceTolerance_m = 1e-5;
 constexpr int kFirstFrameIterationFactor = 10;
+constexpr double kStepAllowance = 0.03;  // [rad or m] beyond the target's own change, per frame
 
 Vector3d rotationError(const Matrix3d& R, const Matrix3d& R_target) {
   const Eigen::AngleAxisd aa(R * R_target.transpose());
@@ -86,6 +87,35 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
     // Start from the shift the previous frame ended with: consecutive frames need about the same,
     // and starting from 0 would let each frame sink in and climb out again.
     double shift_m = q_previous ? carried_shift_m_ : 0.0;
+    // Within a run, each joint may move at most as much as its target moved plus kStepAllowance
+    // from the previous frame: the solution follows its branch instead of jumping to another local
+    // optimum (the arm to the other side of an obstacle). Without a feasible solution there, the
+    // whole range is tried.
+    const bool boxed = q_previous && last_ref_.size() == q_ref.size();
+    if (boxed) {
+      const Eigen::VectorXd reach = (q_ref - last_ref_).cwiseAbs().array() + kStepAllowance;
+      lm_.setBounds((*q_previous - reach).cwiseMax(setup_.lower), (*q_previous + reach).cwiseMin(setup_.upper));
+      q = q.cwiseMax(lm_.lower()).cwiseMin(lm_.upper());
+    }
+    last_ref_ = q_ref;
+    const Eigen::VectorXd start = q;
+    for (int attempt = 0; attempt < (boxed ? 2 : 1); ++attempt) {
+      if (attempt == 1) {
+        if (out.min_distance_m >= wanted_m - kDistanceTolerance_m) break;
+        lm_.setBounds(setup_.lower, setup_.upper);
+        q = start;
+        shift_m = carried_shift_m_;
+      }
+      solveWithPenaltyRounds(wanted_m, shift_m, q, max_iterations, out);
+    }
+    if (boxed) lm_.setBounds(setup_.lower, setup_.upper);
+    carried_shift_m_ = shift_m;
+    out.feasible = inBounds(q) && out.min_distance_m >= wanted_m - kDistanceTolerance_m;
+    return out;
+  }
+
+  /// The shifted-penalty rounds of one frame at the solver's current bounds.
+  void solveWithPenaltyRounds(double wanted_m, double& shift_m, Eigen::VectorXd& q, int max_iterations, FrameOutcome& out) {
     for (int round = 0; round < kPenaltyRounds; ++round) {
       target_distance_m_ = wanted_m + shift_m;
       const solve::LmResult r = lm_.solve(*this, q, max_iterations);
@@ -95,9 +125,6 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
       if (out.min_distance_m >= wanted_m - kDistanceTolerance_m) break;
       shift_m += wanted_m - out.min_distance_m + kDistanceTolerance_m;
     }
-    carried_shift_m_ = shift_m;
-    out.feasible = inBounds(q) && out.min_distance_m >= wanted_m - kDistanceTolerance_m;
-    return out;
   }
 
   double minDistance(const Eigen::VectorXd& q) {
@@ -225,6 +252,7 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
   bool has_previous_ = false;
   double target_distance_m_ = 0;
   double carried_shift_m_ = 0;
+  Eigen::VectorXd last_ref_;  // the targets of the last frame solved (for the step box)
   Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_, jacp2_;  // MuJoCo's 3 × nv, row-major
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
   Eigen::VectorXd Jd_;

@@ -16,9 +16,10 @@ constexpr double kBoundSlack = 1e-6;  // plan strictly inside the checker's allo
 // Segment weights [per rad²]: what the robot should give up last. The base and the torso carry
 // every other segment (turning them to clear a hand would move the whole robot away from the
 // human), the head is watched by people; the arms give way first, the hands most.
+constexpr double kBaseWeight = 4.0, kHeadWeight = 2.0;
 double segmentWeight(const std::string& segment) {
-  if (segment == "root" || segment == "torso") return 4.0;
-  if (segment == "head") return 2.0;
+  if (segment == "root" || segment == "torso") return kBaseWeight;
+  if (segment == "head" || segment == "neck") return kHeadWeight;
   if (segment.rfind("hand", 0) == 0) return 0.5;
   return 1.0;  // neck, upper arms, forearms
 }
