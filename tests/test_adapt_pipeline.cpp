@@ -23,31 +23,6 @@ double maxAbsDifference(const Motion& a, const Motion& b) {
   return (a.frames - b.frames).cwiseAbs().maxCoeff();
 }
 
-/// A slow MMM motion near the zero pose: the arms swing a little forwards and out (in range, clear
-/// of the body, within ARMAR-III's 1 rad/s and 10 rad/s²), random per seed.
-Motion gentleMotion(std::mt19937_64& rng, int frames) {
-  std::uniform_real_distribution<double> amplitude(0.1, 0.35), phase(0, 2 * M_PI), frequency(0.1, 0.25);
-  Motion m(mmmLayout(), frames);
-  const auto& layout = *mmmLayout();
-  const int ls = layout.at("LS").offset, rs = layout.at("RS").offset, le = layout.at("LE").offset, re = layout.at("RE").offset;
-  struct Wave {
-    int index;
-    double a, f, p, bias;
-  };
-  std::vector<Wave> waves = {{ls + 0, -amplitude(rng), frequency(rng), phase(rng), -0.3},  // LS x: flexion (arm forward)
-                             {rs + 0, -amplitude(rng), frequency(rng), phase(rng), -0.3},
-                             {ls + 2, amplitude(rng), frequency(rng), phase(rng), 0.45},   // LS y: abduction (left: +)
-                             {rs + 2, -amplitude(rng), frequency(rng), phase(rng), -0.45},
-                             {le + 0, -amplitude(rng), frequency(rng), phase(rng), -0.6},  // elbow flexion
-                             {re + 0, -amplitude(rng), frequency(rng), phase(rng), -0.6}};
-  for (int k = 0; k < frames; ++k) {
-    const double t = k * 0.01;
-    m.timestamps_ms[static_cast<size_t>(k)] = k * 10.0;
-    for (const Wave& w : waves) m.frames(k, w.index) = w.bias + w.a * (1 - std::cos(2 * M_PI * w.f * t + w.p)) * 0.5;
-  }
-  return m;
-}
-
 adapt::AdaptOptions options(double filter_hz, adapt::TimingMode timing = adapt::TimingMode::Stretch) {
   adapt::AdaptOptions o;
   o.filter.cutoff_hz = filter_hz;
@@ -94,30 +69,36 @@ TEST(AdaptPipeline, FailingScenariosPassInBothTimingModes) {
 }
 
 TEST(AdaptPipeline, InjectedCollisionsAndExcursionsAreRepairedLocally) {
+  // The wave scenario passes as f2 gives it. Into random windows of it are injected: the left arm
+  // swung across the body (adduction into the torso: a collision) or the right elbow bent beyond
+  // ARMAR-III's range (a limit excursion), minimum-jerk in and out. adapt must pass, and path
+  // frames away from the window must be f2's output bit for bit.
   const auto robot = validate::armar3Robot();
+  const Motion wave = scenario("wave");
   std::mt19937_64 rng(2026);
+  std::uniform_int_distribution<int> start(150, wave.frameCount() - 400), length(60, 150);
+  std::uniform_real_distribution<double> depth(0.9, 1.4);
   for (int trial = 0; trial < 4; ++trial) {
-    Motion mmm = gentleMotion(rng, 600);
-    const adapt::AdaptResult clean = adapt::adaptMotion(mmm, robot, options(0));
-    ASSERT_TRUE(clean.input_check.result.pass) << "trial " << trial << ": the generated motion must be feasible";
-    // Inject: over 1 s the left arm is swung across the body (adduction into the torso) or the
-    // right elbow is over-extended beyond ARMAR-III's range; minimum-jerk in and out.
+    Motion mmm = wave;
     const bool collision = trial % 2 == 0;
-    const int first = 200 + 50 * trial, length = 100;
+    const int first = start(rng), frames = length(rng);
     const int index = collision ? mmmLayout()->at("LS").offset + 2 : mmmLayout()->at("RE").offset;
-    const double depth = collision ? -1.2 : 0.9;
-    for (int k = first; k < first + length; ++k) {
-      const double u = static_cast<double>(k - first) / length, bump = std::pow(std::sin(M_PI * u), 2);
-      mmm.frames(k, index) += depth * bump;
+    const double amount = collision ? -depth(rng) : depth(rng) + 1.5;
+    for (int k = first; k < first + frames; ++k) {
+      const double u = static_cast<double>(k - first) / frames;
+      mmm.frames(k, index) += amount * std::pow(std::sin(M_PI * u), 2);
     }
     const adapt::AdaptResult r = adapt::adaptMotion(mmm, robot, options(0));
-    EXPECT_FALSE(r.input_check.result.pass) << "trial " << trial << ": the injection must fail the check";
+    const validate::ReasonCode injected = collision ? validate::ReasonCode::SelfCollision : validate::ReasonCode::JointLimit;
+    EXPECT_GT(r.input_check.result.count(injected), 0) << "trial " << trial << ": the injection must fail the check with " << validate::codeName(injected);
     ASSERT_TRUE(r.pass) << "trial " << trial << (r.unresolved.empty() ? std::string() : ": " + r.unresolved.front().message);
-    // Path frames well away from the injection are f2's output bit for bit.
+    int changed_outside = 0;
     for (int k = 0; k < mmm.frameCount(); ++k) {
-      if (k > first - 60 && k < first + length + 60) continue;
-      ASSERT_TRUE((r.path.frames.row(k).array() == r.f2_raw.frames.row(k).array()).all()) << "trial " << trial << " frame " << k;
+      if (k > first - 60 && k < first + frames + 60) continue;
+      if (!(r.path.frames.row(k).array() == r.f2_raw.frames.row(k).array()).all()) ++changed_outside;
     }
+    EXPECT_EQ(changed_outside, 0) << "trial " << trial << ": window " << first << "+" << frames;
+    EXPECT_GT(std::count(r.path_frame_solved.begin(), r.path_frame_solved.end(), 1), 0) << "trial " << trial;
   }
 }
 

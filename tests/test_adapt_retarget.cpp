@@ -5,6 +5,7 @@
 // JOINT_LIMIT and at-frame SELF_COLLISION checks.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "mmmsim/converters/adapt/constrained_retarget.hpp"
@@ -54,9 +55,14 @@ void runInjected(validate::InjectionKind kind, std::uint64_t seed, int trajector
     adapt::RetargetPathReport report;
     const FrameMatrix out = adapt::retargetPath(retarget, t.q, buffer, force, &report);
     ASSERT_EQ(report.frames_infeasible, 0) << injection.describe() << ", trajectory " << i;
+    // Feasible frames solved for a clear path from the previous one: only in the frames after the
+    // injection, while the solution returns to its targets (the step box limits each frame's move).
+    for (int k : report.continuity_frames)
+      EXPECT_TRUE(k > injection.frame_first && k <= injection.frame_last + 100) << "frame " << k << " " << injection.describe();
     for (int k = 0; k < t.frameCount(); ++k) {
       const Eigen::VectorXd ref = t.q.row(k).transpose(), q = out.row(k).transpose();
-      if (retarget.feasible(ref, options.buffer_m)) {
+      const bool continuity = std::count(report.continuity_frames.begin(), report.continuity_frames.end(), k) > 0;
+      if (retarget.feasible(ref, options.buffer_m) && !continuity) {
         ASSERT_TRUE((out.row(k).array() == t.q.row(k).array()).all()) << "a feasible frame was changed: " << k;
       } else {
         ++changed_frames;

@@ -112,9 +112,17 @@ TEST(CliCheck, AnyMjcfModelWithStartStateProfileAndMargin) {
   EXPECT_NE(r.out.find("VELOCITY_LIMIT"), std::string::npos) << r.out;
   writeFileAtomically(d / "bad_profile.json", R"({"robot": "swing", "joints": {"nope": {"velocity_limit": 0.3}}})");
   EXPECT_EQ(test::runCli("check --model " + (d / "swing.xml") + " " + (d / "m.txt") + " --profile " + (d / "bad_profile.json")).exit_code, 2);
-  // The elbow swings to ±0.5 rad within a ±2 rad range: a 1.6 rad margin makes that a violation.
-  r = test::runCli("check --model " + (d / "swing.xml") + " " + (d / "m.txt") + " --margin 1.6");
+  // In these 2 s the elbow reaches 0.36 rad of its ±2 rad range: a 1.7 rad margin makes that a
+  // violation, 1.6 does not (hinge margins are radians, and no longer read as metres for the slide).
+  r = test::runCli("check --model " + (d / "swing.xml") + " " + (d / "m.txt") + " --margin 1.7");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.out.find("JOINT_LIMIT"), std::string::npos);
+  EXPECT_NE(r.out.find("JOINT_LIMIT 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" elbow "), std::string::npos) << r.out;
+  EXPECT_EQ(test::runCli("check --model " + (d / "swing.xml") + " " + (d / "m.txt") + " --margin 1.6").exit_code, 0);
+  // The slide reaches 113 mm of its ±0.5 m range: a 0.4 m slide margin makes that a violation.
+  r = test::runCli("check --model " + (d / "swing.xml") + " " + (d / "m.txt") + " --margin-m 0.4");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("JOINT_LIMIT 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" slide "), std::string::npos) << r.out;
   EXPECT_EQ(test::runCli("check --model " + (d / "swing.xml") + " --robot armar3 " + (d / "m.txt")).exit_code, 2);
 }

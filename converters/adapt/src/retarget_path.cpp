@@ -64,8 +64,10 @@ FrameMatrix retargetPath(ConstrainedRetarget& retarget, const FrameMatrix& q_ref
     }
     // Stay on the previous frame's branch: follow the targets from the previous frame in small
     // steps, each solve starting from the last.
+    // A frame kept as f2 gives it is solved again only for safety (the straight path from the
+    // previous output frame is not clear); a solved one also when it jumped.
     const bool left_branch = k > 0 && r.solved[static_cast<size_t>(k - 1)] &&
-                             (excessStep(q, previous, ref, previous_ref) > kBranchJump ||
+                             ((!keep && excessStep(q, previous, ref, previous_ref) > kBranchJump) ||
                               !segmentClear(retarget, previous, q, clearance + 0.5 * buffer, scratch));
     if (left_branch) {
       const int steps = std::clamp(static_cast<int>(std::ceil((q - previous).cwiseAbs().maxCoeff() / kSegmentStep)), 2, kMaxContinuationSteps);
@@ -84,6 +86,7 @@ FrameMatrix retargetPath(ConstrainedRetarget& retarget, const FrameMatrix& q_ref
     if (!keep || left_branch) {
       out.row(k) = q.transpose();
       r.solved[static_cast<size_t>(k)] = 1;
+      if (keep) r.continuity_frames.push_back(k);
       ++r.frames_solved;
       r.iterations += o.iterations;
       if (!o.feasible) {

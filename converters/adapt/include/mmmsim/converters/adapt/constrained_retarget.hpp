@@ -102,12 +102,16 @@ struct RetargetPathReport {
   int frames_infeasible = 0;             ///< solved, but still not feasible with the buffer
   std::vector<char> solved;              ///< per frame
   std::vector<int> infeasible_frames;
+  /// Frames feasible as given but solved all the same: the straight path to them from the
+  /// previous (solved) output frame was not clear.
+  std::vector<int> continuity_frames;
   long long iterations = 0;              ///< LM linear solves over all frames
   double min_distance_in_m = 0, min_distance_out_m = 0;  ///< smallest self-distance over all frames
 };
 
 /// Stage 2 over a path: frames × variables, MuJoCo units (rad, m). Frame k is solved when it is
-/// forced (force[k], e.g. by a re-check) or not feasible with buffer_m[k]; otherwise copied
+/// forced (force[k], e.g. by a re-check) or not feasible with buffer_m[k], or when the straight
+/// path to it from the previous solved frame is not clear (continuity_frames); otherwise copied
 /// bit for bit. Each solved frame starts from q_ref(k) plus the previous frame's correction and
 /// is pulled towards the previous output frame (continuity).
 FrameMatrix retargetPath(ConstrainedRetarget& retarget, const FrameMatrix& q_ref, const std::vector<double>& buffer_m,
