@@ -113,3 +113,10 @@ mmmsim_test(test_adapt_retarget LIBS mmmsim_adapt_pipeline)
 mmmsim_test(test_adapt_pipeline LIBS mmmsim_adapt_pipeline mmmsim_scenarios)
 mmmsim_test(test_sim_model_copy LIBS mmmsim_validate mmmsim_markerfit mmmsim_adapt)
 target_include_directories(test_sim_model_copy PRIVATE ${MMMSIM_SOURCE_DIR}/converters/markerfit/src)
+
+# docs/ARCHITECTURE.md's dependency table must match the CMake files.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME ArchitectureDoc.DependencyTableMatchesCMake COMMAND ${Python3_EXECUTABLE} ${MMMSIM_SOURCE_DIR}/scripts/check_architecture.py ${MMMSIM_SOURCE_DIR})
+endif()
+mmmsim_test(test_cli_adapt LIBS mmmsim_core nlohmann_json::nlohmann_json)

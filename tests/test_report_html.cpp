@@ -62,3 +62,23 @@ TEST(ReportHtml, EmbedsThePngAsBase64) {
   EXPECT_NE(html.find("PASS"), std::string::npos);
   EXPECT_NE(html.find("No violations."), std::string::npos);
 }
+
+TEST(ReportHtml, FindingsAreGroupedByCodeAndSubjectWithMergedRanges) {
+  // Three separate excursions of the yaw joint beyond its range and one of the elbow: two groups,
+  // the yaw group listing its three merged ranges, and the long one-row-per-violation table
+  // collapsed after the plots.
+  Motion m = test::gentleSwing(600);
+  for (int first : {100, 120, 300})
+    for (int k = first; k < first + 10; ++k) m.frames(k, 0) = 3.5;  // range ±3
+  for (int k = 400; k < 405; ++k) m.frames(k, 1) = 2.5;              // range ±2
+  CheckSetup s(test::compileMjcf(test::kSwingMjcf), m);
+  const CheckResult r = s.runAll();
+  const std::string html = formatReportHtml(r, s.input(), {"swing", "m.txt", "", ""});
+  const size_t grouped = html.find("Findings by code and subject"), details = html.find("<details>");
+  ASSERT_NE(grouped, std::string::npos);
+  ASSERT_NE(details, std::string::npos);
+  EXPECT_LT(grouped, html.find("<svg ")) << "the grouped findings come first";
+  EXPECT_GT(details, html.rfind("</svg>")) << "the long table is collapsed after the plots";
+  EXPECT_NE(html.find("<td>yaw</td><td>3</td><td>100–109, 120–129, 300–309</td>"), std::string::npos) << html.substr(grouped, 2000);
+  EXPECT_NE(html.find("<td>elbow</td><td>1</td><td>400–404</td>"), std::string::npos);
+}
