@@ -20,7 +20,7 @@ TEST(TrackerArmIk, ReproducesElbowAndHandOfRandomArms) {
     q.head<3>() << 0.3, 2.0, 0.95;
     HmcPose pose;
     forwardKinematics(g, q, pose);
-    for (int side = 0; side < 2; ++side) {
+    for (Side side : kSides) {
       if (q[elbowIndex(side)] < 0.05) continue;  // a straight arm leaves the twist free
       const Eigen::Matrix3d& R_t = pose.R(Segment::Torso);
       const double swivel = swivelAngle(R_t, pose.p_world_shoulder_m[side], pose.p_world_elbow_m[side], pose.p_world_hand_cue_m[side]);
@@ -49,12 +49,12 @@ TEST(TrackerArmIk, UnreachableTargetIsMarkedAndPointedAt) {
   HmcState q = HmcState::Zero();
   HmcPose pose;
   forwardKinematics(g, q, pose);
-  const Eigen::Vector3d target = pose.p_world_shoulder_m[1] + Eigen::Vector3d(0, 2.0, 0);  // 2 m ahead
-  const ArmIkResult ik = solveArmIk(g, 1, pose.R(Segment::Torso), pose.p_world_shoulder_m[1], target, 0.0, q);
+  const Eigen::Vector3d target = pose.p_world_shoulder_m[Side::Right] + Eigen::Vector3d(0, 2.0, 0);  // 2 m ahead
+  const ArmIkResult ik = solveArmIk(g, Side::Right, pose.R(Segment::Torso), pose.p_world_shoulder_m[Side::Right], target, 0.0, q);
   EXPECT_FALSE(ik.reachable);
   q.segment<3>(kRSx) = ik.shoulder_xzy;
   q[kREx] = ik.elbow;
   forwardKinematics(g, q, pose);
-  const Eigen::Vector3d dir = (pose.p_world_hand_m[1] - pose.p_world_shoulder_m[1]).normalized();
+  const Eigen::Vector3d dir = (pose.p_world_hand_m[Side::Right] - pose.p_world_shoulder_m[Side::Right]).normalized();
   EXPECT_GT(dir.y(), 0.999);
 }

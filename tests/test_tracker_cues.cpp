@@ -275,14 +275,14 @@ TEST(TrackerCues, CutHandIsComparedWithTheModelSkinInView) {
   g.updateSkinCentroids(false);
   HmcPose pose;
   forwardKinematics(g, HmcState::Zero(), pose);  // arms hanging: the forearm axis is world z
-  const Eigen::Vector3d dir = pose.R(forearm(0)).col(2);
-  EXPECT_TRUE(visibleSkinOffset(g, pose, 0, nullptr, 0).isZero());
+  const Eigen::Vector3d dir = pose.R(forearm(Side::Left)).col(2);
+  EXPECT_TRUE(visibleSkinOffset(g, pose, Side::Left, nullptr, 0).isZero());
   // A plane across the forearm halfway along the hand's skin, keeping the part nearer the elbow.
   const double mid = 0.5 * (g.skin_lo_m + g.skin_hi_m);
-  const Eigen::Vector3d p_cut = pose.p_world_elbow_m[0] + mid * dir;
+  const Eigen::Vector3d p_cut = pose.p_world_elbow_m[Side::Left] + mid * dir;
   Eigen::Vector4d plane;
   plane << dir, -dir.dot(p_cut);  // n·p + c ≥ 0 on the elbow side (z > mid)
-  const Eigen::Vector3d offset = visibleSkinOffset(g, pose, 0, &plane, 1);
+  const Eigen::Vector3d offset = visibleSkinOffset(g, pose, Side::Left, &plane, 1);
   EXPECT_NEAR(offset.dot(dir), 0.5 * (mid + g.skin_hi_m) - mid, 1e-9);
   EXPECT_NEAR((offset - offset.dot(dir) * dir).norm(), 0.0, 1e-12);
   // The border planes of a blob at the right border of an image keep the image side.

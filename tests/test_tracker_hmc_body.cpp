@@ -41,10 +41,10 @@ TEST(TrackerHmcBody, ForwardKinematicsAgreesWithMujoco) {
   sim::Data data(model);
   const sim::QposMap map(hmcLayout(), model);
   const int s_head = model.requireSite("score_Head");
-  const int s_shoulder[2] = {model.requireSite("score_LS"), model.requireSite("score_RS")};
-  const int s_elbow[2] = {model.requireSite("score_LE"), model.requireSite("score_RE")};
-  const int s_wrist[2] = {model.requireSite("score_LW"), model.requireSite("score_RW")};
-  const int s_hand[2] = {model.requireSite("score_LHand"), model.requireSite("score_RHand")};
+  const PerSide<int> s_shoulder{model.requireSite("score_LS"), model.requireSite("score_RS")};
+  const PerSide<int> s_elbow{model.requireSite("score_LE"), model.requireSite("score_RE")};
+  const PerSide<int> s_wrist{model.requireSite("score_LW"), model.requireSite("score_RW")};
+  const PerSide<int> s_hand{model.requireSite("score_LHand"), model.requireSite("score_RHand")};
   auto site = [&](int id) { return Eigen::Vector3d(data->site_xpos[3 * id], data->site_xpos[3 * id + 1], data->site_xpos[3 * id + 2]); };
 
   std::mt19937_64 rng(11);
@@ -61,7 +61,7 @@ TEST(TrackerHmcBody, ForwardKinematicsAgreesWithMujoco) {
     map.toQpos(toHmcFileVector(q_models), qpos);
     data.setQpos(qpos.data());
     EXPECT_LT((site(s_head) - pose.p_world_head_m).norm(), 1e-9) << trial;
-    for (int side = 0; side < 2; ++side) {
+    for (Side side : kSides) {
       EXPECT_LT((site(s_shoulder[side]) - pose.p_world_shoulder_m[side]).norm(), 1e-9) << trial;
       EXPECT_LT((site(s_elbow[side]) - pose.p_world_elbow_m[side]).norm(), 1e-9) << trial;
       EXPECT_LT((site(s_wrist[side]) - pose.p_world_wrist_m[side]).norm(), 1e-9) << trial;
@@ -90,7 +90,7 @@ TEST(TrackerHmcBody, ScaledGeometryEqualsTheModelOfThatHeight) {
   forwardKinematics(direct, q, a);
   forwardKinematics(scaled, q, b);
   EXPECT_LT((a.p_world_head_m - b.p_world_head_m).norm(), 1e-12);
-  for (int side = 0; side < 2; ++side) EXPECT_LT((a.p_world_hand_m[side] - b.p_world_hand_m[side]).norm(), 1e-12);
+  for (Side side : kSides) EXPECT_LT((a.p_world_hand_m[side] - b.p_world_hand_m[side]).norm(), 1e-12);
   for (size_t k = 0; k < direct.primitives.size(); ++k) {
     EXPECT_LT((direct.primitives[k].p0_seg_m - scaled.primitives[k].p0_seg_m).norm(), 1e-12);
     EXPECT_NEAR(direct.primitives[k].r1_m, scaled.primitives[k].r1_m, 1e-12);

@@ -30,7 +30,7 @@ struct RandomArm {
     for (int d = kLSx; d < kHmcDof; ++d) q[d] = g.lower[d] + u(rng) * (g.upper[d] - g.lower[d]);
     forwardKinematics(g, q, pose);
   }
-  Eigen::Vector3d axis(int side) const { return pose.R(forearm(side)).col(2); }
+  Eigen::Vector3d axis(Side side) const { return pose.R(forearm(side)).col(2); }
   SkinBlobObservation blobAt(const Eigen::Vector3d& p, double length_m) const {
     SkinBlobObservation b;
     b.p_world_m = p;
@@ -48,7 +48,7 @@ struct RandomArm {
 TEST(TrackerPartialSkin, AWholeBlobKeepsTheSkinCentroid) {
   for (unsigned seed = 0; seed < 200; ++seed) {
     const RandomArm arm(seed, seed % 2 == 0);
-    for (int side = 0; side < 2; ++side) {
+    for (Side side : kSides) {
       const double whole = projectedSkinLength(arm.g, arm.pose, side, arm.camera);
       ASSERT_GT(whole, 0.0);
       ASSERT_LE(whole, arm.g.skin_hi_m - arm.g.skin_lo_m + 1e-12);
@@ -64,7 +64,7 @@ TEST(TrackerPartialSkin, APieceIsComparedWithTheNearestAdmissiblePointOfTheSkin)
   int pieces = 0;
   for (unsigned seed = 0; seed < 300; ++seed) {
     const RandomArm arm(seed, seed % 2 == 1);
-    const int side = static_cast<int>(seed % 2);
+    const Side side = kSides[seed % 2];
     const double whole = projectedSkinLength(arm.g, arm.pose, side, arm.camera);
     const double length = 0.3 * whole;
     const Eigen::Vector3d measured = arm.pose.p_world_hand_cue_m[side] + Eigen::Vector3d(n(noise), n(noise), n(noise));
@@ -94,7 +94,7 @@ TEST(TrackerPartialSkin, OffSwitchesItOff) {
   const RandomArm arm(3, true);
   PartialSkinOptions o;
   o.enabled = false;
-  EXPECT_FALSE(partialSkinPoint(arm.g, arm.pose, 0, arm.blobAt(arm.pose.p_world_hand_m[0], 0.01), o).has_value());
+  EXPECT_FALSE(partialSkinPoint(arm.g, arm.pose, Side::Left, arm.blobAt(arm.pose.p_world_hand_m[Side::Left], 0.01), o).has_value());
 }
 
 TEST(TrackerPartialSkin, TheTruePoseIsNotPulledByAHandAloneOfABareForearm) {

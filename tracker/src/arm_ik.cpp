@@ -42,7 +42,7 @@ double swivelAngle(const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& 
   return std::atan2(r.dot(v), r.dot(u));
 }
 
-ArmIkResult solveArmIk(const HmcGeometry& g, int side, const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& p_shoulder,
+ArmIkResult solveArmIk(const HmcGeometry& g, Side side, const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& p_shoulder,
                        const Eigen::Vector3d& target, double swivel, const HmcState& current, double point_from_elbow_m) {
   ArmIkResult out;
   const double L1 = g.upper_arm_m, L2 = point_from_elbow_m > 0 ? point_from_elbow_m : g.handCueFromElbow();

@@ -69,20 +69,21 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
       // border, with short sleeves, its elbow end, which the cut does not bias, is used instead: the
       // common-view crop line follows the elbow's disparity, not the cut forearm's. (A top or
       // bottom border cuts both images along the same rows.)
-      if (i != kHead && m.cut[i] && m.cut_by_column[i - kLeftHand] && m.elbow_valid[i - kLeftHand]) continue;
+      if (i != kHead && m.cut[i] && m.cut_by_column[sideOfHand(i)] && m.elbow_valid[sideOfHand(i)]) continue;
       Eigen::Vector3d model = points[i];
       if (i != kHead && !m.cut[i]) {
-        const int side = i - kLeftHand;
+        const Side side = sideOfHand(i);
         const SkinBlobObservation blob = skinBlobObservation(m, i, frame.rig->camera[0].p_world_centre_m, var);
         if (const auto z = partialSkinPoint(g, pose, side, blob, o.partial_skin))
           model = pose.p_world_elbow_m[side] + *z * pose.R(forearm(side)).col(2);
-      } else if (i != kHead && m.cut_planes[i - kLeftHand] > 0)
-        model += visibleSkinOffset(g, pose, i - kLeftHand, m.cut_plane[i - kLeftHand].data(), m.cut_planes[i - kLeftHand]);
+      } else if (i != kHead && m.cut_planes[sideOfHand(i)] > 0)
+        model += visibleSkinOffset(g, pose, sideOfHand(i), m.cut_plane[sideOfHand(i)].data(), m.cut_planes[sideOfHand(i)]);
       const double d = rayDistance(model, m.p_world_m[i], m.ray_world[i], m.depth_sigma_m[i]);
       e.distance += d;
       e.part[kEntityPart[i]] += d;
     }
-    for (int side = 0; side < 2 && o.tip_weight > 0; ++side) {
+    for (Side side : kSides) {
+      if (o.tip_weight <= 0) break;
       double d = 0;
       if (m.tip_valid[side])
         d += o.tip_weight * rayDistance(pose.p_world_hand_tip_cue_m[side], m.p_world_tip_m[side], m.tip_ray_world[side], m.tip_depth_sigma_m[side]);
@@ -90,15 +91,16 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
         d += o.tip_weight *
              rayDistance(pose.p_world_elbow_cue_m[side], m.p_world_elbow_end_m[side], m.elbow_ray_world[side], m.elbow_depth_sigma_m[side]);
       e.distance += d;
-      e.part[kEntityPart[kLeftHand + side]] += d;
+      e.part[kEntityPart[handEntity(side)]] += d;
     }
-    for (int side = 0; side < 2 && o.out_of_view_weight > 0; ++side) {
+    for (Side side : kSides) {
+      if (o.out_of_view_weight <= 0) break;
       if (!m.out_of_view[side]) continue;
       if (o.out_of_view_depth_sigma_m > 0) {
         const double depth = handDepthFromShoulder(frame.rig->camera[0], pose, side) - m.held_depth_m[side];
         const double d = depth * depth / (o.out_of_view_depth_sigma_m * o.out_of_view_depth_sigma_m);
         e.distance += d;
-        e.part[kEntityPart[kLeftHand + side]] += d;
+        e.part[kEntityPart[handEntity(side)]] += d;
       }
       // Metric depth inside the view: the smaller of the two cameras' (negative = outside one).
       double inside_m = 1e9;
@@ -116,7 +118,7 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
       if (inside_m <= 0) continue;
       const double d = o.out_of_view_weight * inside_m * inside_m / var;
       e.distance += d;
-      e.part[kEntityPart[kLeftHand + side]] += d;
+      e.part[kEntityPart[handEntity(side)]] += d;
     }
   }
   if (o.upright_sigma_rad > 0) {

@@ -37,7 +37,7 @@ int appendCutPlanes(const Blob& b, const PinholeCamera& cam, int border_px, std:
   return count;
 }
 
-Eigen::Vector3d visibleSkinOffset(const HmcGeometry& g, const HmcPose& pose, int side, const Eigen::Vector4d* planes, int count) {
+Eigen::Vector3d visibleSkinOffset(const HmcGeometry& g, const HmcPose& pose, Side side, const Eigen::Vector4d* planes, int count) {
   if (count <= 0) return Eigen::Vector3d::Zero();
   const Eigen::Vector3d& elbow = pose.p_world_elbow_m[side];
   const Eigen::Vector3d dir = pose.R(forearm(side)).col(2);  // P(z) = elbow + z·dir (z ≤ 0 towards the hand)

@@ -30,11 +30,11 @@ std::string diagnosticsCsv(const TrackRun& run, const StereoSequence& seq) {
       const Eigen::Matrix<double, kHmcDof, 1> v = seq.truth_hmc->frames.row(f).transpose();
       forwardKinematics(run.geometry, fromHmcFileVector(v), truth_pose);
     }
-    for (int side = 0; side < 2; ++side) {
-      const int e = side == 0 ? kLeftHand : kRightHand;
+    for (Side side : kSides) {
+      const int e = handEntity(side);
       const Measurement& m = r.measurement;
-      const Eigen::Vector3d& hand = t[static_cast<size_t>(side == 0 ? TruthPoint::LeftHand : TruthPoint::RightHand)];
-      const Eigen::Vector3d& elbow = t[static_cast<size_t>(side == 0 ? TruthPoint::LeftElbow : TruthPoint::RightElbow)];
+      const Eigen::Vector3d& hand = t[static_cast<size_t>(side == Side::Left ? TruthPoint::LeftHand : TruthPoint::RightHand)];
+      const Eigen::Vector3d& elbow = t[static_cast<size_t>(side == Side::Left ? TruthPoint::LeftElbow : TruthPoint::RightElbow)];
       const Eigen::Vector3d ray = (hand - cam.p_world_centre_m).normalized();
       const Eigen::Vector3d forearm_dir = (hand - elbow).normalized();
       const double angle_deg = std::acos(std::clamp(std::abs(forearm_dir.dot(ray)), 0.0, 1.0)) * 180.0 / std::numbers::pi;
@@ -45,7 +45,7 @@ std::string diagnosticsCsv(const TrackRun& run, const StereoSequence& seq) {
         cue = fmt::format("{:.1f},{:.1f},{:.1f}", dm.x(), dm.y(), dm.z());
       }
       csv += fmt::format("{},{},{:d},{:d},{:d},{:d},{:d},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{:.1f},{}\n", f,
-                         side == 0 ? "left" : "right", m.valid[e], m.cut[e], m.out_of_view[side], m.tip_valid[side], m.elbow_valid[side],
+                         side == Side::Left ? "left" : "right", m.valid[e], m.cut[e], m.out_of_view[side], m.tip_valid[side], m.elbow_valid[side],
                          m.valid[e] ? 1000.0 * m.length_m[e] : 0.0, angle_deg, dh.x(), dh.y(), dh.z(), de.x(), de.y(), de.z(), cue);
     }
   }

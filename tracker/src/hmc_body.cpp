@@ -103,7 +103,7 @@ void setHumanAppearance(HmcGeometry& g) {
   // Head capsule on the skull base (0.340 H) and the neck from 0.310 H.
   add(Segment::Head, Shape::Capsule, {0, 0.010, 0.385}, {0, 0.010, 0.420}, 0.050, 0.050, Skin::Head);
   add(Segment::Head, Shape::Cone, {0, 0, 0.310}, {0, 0, 0.340}, 0.024, 0.024, Skin::Head);
-  for (int side = 0; side < 2; ++side) {
+  for (Side side : kSides) {
     const double ua = g.upper_arm_m / H, fa = g.forearm_m / H;
     add(upperArm(side), Shape::Cone, {0, 0, 0}, {0, 0, -ua}, 0.025, 0.021, Skin::None);
     add(forearm(side), Shape::Sphere, {0, 0, 0}, {0, 0, 0}, 0.020, 0.020, Skin::Forearm, false);
@@ -122,8 +122,8 @@ HmcGeometry HmcGeometry::fromHeight(double H) {
   // KIT reference model (SPEC §2): root → P 0.040 → VT6 0.060 → clavicle 0.188 up, 0.087 + 0.023 aside.
   const double shoulder_up = (0.040 + 0.060 + 0.188) * H;
   const double shoulder_side = (0.087 + 0.023) * H;
-  g.p_torso_shoulder_m[0] = {-shoulder_side, 0, shoulder_up};
-  g.p_torso_shoulder_m[1] = {shoulder_side, 0, shoulder_up};
+  g.p_torso_shoulder_m[Side::Left] = {-shoulder_side, 0, shoulder_up};
+  g.p_torso_shoulder_m[Side::Right] = {shoulder_side, 0, shoulder_up};
   g.upper_arm_m = 0.188 * H;
   g.forearm_m = 0.145 * H;
   g.wrist_to_hand_m = 0.054 * H;
@@ -146,7 +146,7 @@ void forwardKinematics(const HmcGeometry& g, const HmcState& q, HmcPose& pose, c
   pose.p_world_segment_m[static_cast<int>(Segment::Head)] = p_world_base;
   pose.p_world_head_m = p_world_base + R_world_torso * g.p_torso_head_m;
   pose.p_world_head_cue_m = p_world_base + R_world_torso * g.p_torso_head_cue_m;
-  for (int side = 0; side < 2; ++side) {
+  for (Side side : kSides) {
     const int s = shoulderIndex(side);
     const Eigen::Matrix3d R_world_ua = R_world_torso * rotationXZY(q[s], q[s + 1], q[s + 2]);
     const double e = q[elbowIndex(side)];

@@ -83,8 +83,8 @@ HmcGeometry hmcGeometryFromDescription(const models::ModelDescription& d, double
   const Eigen::Vector3d p_base_head = p_base_torso + head.pos;
   addGeoms(g, head, Segment::Head, R_torso_head, p_base_head, Skin::Head);
   g.p_torso_head_m = R_torso_head * requireSite(head, "score_Head") + p_base_head;
-  for (int side = 0; side < 2; ++side) {
-    const std::string P = side == 0 ? "L" : "R";
+  for (Side side : kSides) {
+    const std::string P = side == Side::Left ? "L" : "R";
     const BodyDesc& sh = requireBody(d, P + "S");
     const BodyDesc& el = requireBody(d, P + "E");
     const BodyDesc& hand = requireBody(d, P + "Hand");

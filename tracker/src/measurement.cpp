@@ -16,7 +16,7 @@ void setDepthUncertainty(Measurement& m, const StereoRig& rig, double disparity_
   };
   for (int e = 0; e < kEntityCount; ++e)
     if (m.valid[e]) set(m.p_world_m[e], m.ray_world[e], m.depth_sigma_m[e]);
-  for (int side = 0; side < 2; ++side) {
+  for (Side side : kSides) {
     if (m.tip_valid[side]) set(m.p_world_tip_m[side], m.tip_ray_world[side], m.tip_depth_sigma_m[side]);
     if (m.elbow_valid[side]) set(m.p_world_elbow_end_m[side], m.elbow_ray_world[side], m.elbow_depth_sigma_m[side]);
   }
@@ -159,36 +159,36 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
     m.blob[e] = b;
     used[static_cast<size_t>(b)] = true;
   };
-  auto candidate = [&](int side, int b) {
+  auto candidate = [&](Side side, int b) {
     if (used[static_cast<size_t>(b)] || blobs[b].size_m > o.max_hand_size_m) return false;
     if (m.valid[kHead] && (blobs[b].p_world_m - m.p_world_m[kHead]).norm() < 0.5 * o.gate_m) return false;
     return (blobs[b].p_world_m - reach.p_world_shoulder_m[side]).norm() <= reach.reach_m + 0.5 * o.gate_m;
   };
-  std::array<std::vector<int>, 2> cand;
-  for (int side = 0; side < 2; ++side)
-    if (!m.valid[side == 0 ? kLeftHand : kRightHand])
+  PerSide<std::vector<int>> cand;
+  for (Side side : kSides)
+    if (!m.valid[handEntity(side)])
       for (int b = 0; b < n; ++b)
         if (candidate(side, b)) cand[side].push_back(b);
   const bool both_missing = !m.valid[kLeftHand] && !m.valid[kRightHand];
-  if (both_missing && cand[0].size() >= 1 && cand[1].size() >= 1) {
+  if (both_missing && cand[Side::Left].size() >= 1 && cand[Side::Right].size() >= 1) {
     // The two remaining blobs most to the left and right (if distinct), by their side.
-    std::vector<int> all = cand[0];
-    for (int b : cand[1])
+    std::vector<int> all = cand[Side::Left];
+    for (int b : cand[Side::Right])
       if (std::find(all.begin(), all.end(), b) == all.end()) all.push_back(b);
     if (all.size() >= 2) {
-      const Eigen::Vector3d mid = 0.5 * (reach.p_world_shoulder_m[0] + reach.p_world_shoulder_m[1]);
+      const Eigen::Vector3d mid = 0.5 * (reach.p_world_shoulder_m[Side::Left] + reach.p_world_shoulder_m[Side::Right]);
       auto side_of = [&](int b) { return (blobs[b].p_world_m - mid).dot(reach.right_world); };
       const int left = *std::min_element(all.begin(), all.end(), [&](int a, int b) { return side_of(a) < side_of(b); });
       const int right = *std::max_element(all.begin(), all.end(), [&](int a, int b) { return side_of(a) < side_of(b); });
-      if (left != right && candidate(0, left) && candidate(1, right)) {
+      if (left != right && candidate(Side::Left, left) && candidate(Side::Right, right)) {
         assign(kLeftHand, left);
         assign(kRightHand, right);
       }
       return m;
     }
   }
-  for (int side = 0; side < 2; ++side) {
-    const int e = side == 0 ? kLeftHand : kRightHand;
+  for (Side side : kSides) {
+    const int e = handEntity(side);
     if (m.valid[e]) continue;
     int best = -1;
     double best_d = std::numeric_limits<double>::infinity();

@@ -16,14 +16,14 @@ SkinBlobObservation skinBlobObservation(const Measurement& m, int entity, const 
   return b;
 }
 
-double projectedSkinLength(const HmcGeometry& g, const HmcPose& pose, int side, const Eigen::Vector3d& p_world_camera_m) {
+double projectedSkinLength(const HmcGeometry& g, const HmcPose& pose, Side side, const Eigen::Vector3d& p_world_camera_m) {
   const Eigen::Vector3d dir = pose.R(forearm(side)).col(2);
   const Eigen::Vector3d ray = (pose.p_world_hand_m[side] - p_world_camera_m).normalized();
   const Eigen::Vector3d span = (g.skin_hi_m - g.skin_lo_m) * dir;
   return (span - span.dot(ray) * ray).norm();
 }
 
-std::optional<double> partialSkinPoint(const HmcGeometry& g, const HmcPose& pose, int side, const SkinBlobObservation& blob,
+std::optional<double> partialSkinPoint(const HmcGeometry& g, const HmcPose& pose, Side side, const SkinBlobObservation& blob,
                                        const PartialSkinOptions& o) {
   if (!o.enabled || blob.var_m2 <= 0) return std::nullopt;
   if (blob.length_m >= o.length_fraction * projectedSkinLength(g, pose, side, blob.p_world_camera_m)) return std::nullopt;

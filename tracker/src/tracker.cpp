@@ -143,8 +143,8 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     if (head[0].refined) m.p_world_m[kHead] = head[0].p_world_m;
   }
   if (options_.hand_tips && initialised_ && geometry_.short_sleeves) {
-    for (int side = 0; side < 2; ++side) {
-      const int e = side == 0 ? kLeftHand : kRightHand;
+    for (Side side : kSides) {
+      const int e = handEntity(side);
       if (!m.valid[e] || m.blob[e] < 0) continue;
       const ForearmEnds ends = measureForearmEnds(rig_, stereo_[static_cast<size_t>(m.blob[e])], skin_scratch_[0].labels,
                                                   skin_scratch_[1].labels, predicted_pose_.p_world_elbow_m[side], options_.hand_tip);
@@ -156,8 +156,9 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
   }
   // Hand blobs cut by a border: the planes that cut them (the distance cue compares their centroid
   // with the model's skin in view; no IK proposals from them).
-  for (int side = 0; side < 2 && initialised_ && options_.cut_hands; ++side) {
-    const int e = side == 0 ? kLeftHand : kRightHand;
+  for (Side side : kSides) {
+    if (!initialised_ || !options_.cut_hands) break;
+    const int e = handEntity(side);
     if (!m.valid[e] || m.blob[e] < 0) continue;
     const StereoBlob& sb = stereo_[static_cast<size_t>(m.blob[e])];
     const int border = options_.hand_tip.border_px;
@@ -169,9 +170,10 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     m.cut[e] = n > 0;
   }
   // Hands that have left the common view: no blob, predicted outside an image.
-  for (int side = 0; side < 2 && initialised_; ++side) {
+  for (Side side : kSides) {
+    if (!initialised_) break;
     const Eigen::Vector3d& p = predicted_pose_.p_world_hand_m[side];
-    m.out_of_view[side] = !m.valid[side == 0 ? kLeftHand : kRightHand] &&
+    m.out_of_view[side] = !m.valid[handEntity(side)] &&
                           !(rig_.camera[0].inImage(rig_.camera[0].project(p)) && rig_.camera[1].inImage(rig_.camera[1].project(p)));
     m.held_depth_m[side] = held_depth_m_[side];
   }
@@ -340,8 +342,8 @@ void Tracker::diffuse(std::vector<HmcState>& particles, double factor, std::uint
   // An arm whose hand blob a side border cuts with its far end unmeasured: the forearm's pointing
   // towards or away from the camera is not observed; less diffusion keeps it near its prediction.
   HmcState noise = options_.noise;
-  for (int side = 0; side < 2; ++side) {
-    const int e = side == 0 ? kLeftHand : kRightHand;
+  for (Side side : kSides) {
+    const int e = handEntity(side);
     if (obs_.measurement.cut_by_column[side] && obs_.measurement.valid[e] && !obs_.measurement.tip_valid[side])
       noise.segment<4>(shoulderIndex(side)) *= options_.cut_arm_noise_factor;
     if (obs_.measurement.out_of_view[side]) noise.segment<4>(shoulderIndex(side)) *= options_.out_of_view_arm_noise_factor;
@@ -370,8 +372,8 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
     q.head<3>() += shift;
   }
   const Eigen::Matrix3d& R_world_torso = pose.R(Segment::Torso);
-  for (int side = 0; side < 2; ++side) {
-    const int e = side == 0 ? kLeftHand : kRightHand;
+  for (Side side : kSides) {
+    const int e = handEntity(side);
     if (!m.valid[e] || m.cut[e]) continue;
     // With a measured hand tip (short sleeves) the tip is the IK target: the centroid alone leaves
     // the forearm free to point towards or away from the camera.
@@ -475,8 +477,8 @@ void Tracker::searchFirstFrame() {
     q[kBTy] += 0.05 * rng.normal();
     HmcPose pose;
     forwardKinematics(geometry_, q, pose, R_world_ref_);
-    for (int side = 0; side < 2; ++side) {
-      const int e = side == 0 ? kLeftHand : kRightHand;
+    for (Side side : kSides) {
+      const int e = handEntity(side);
       if (m.valid[e]) {
         const double swivel = 2 * std::numbers::pi * rng.uniform() - std::numbers::pi;
         const Eigen::Vector3d target = m.p_world_m[e] + 0.02 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
@@ -505,8 +507,8 @@ void Tracker::predict() {
   HmcState velocity = have_previous_mean_ ? HmcState(options_.velocity_gain * (mean_ - previous_mean_)) : HmcState::Zero();
   // An arm whose hand was not measured: nothing checks an extrapolation (a lost blob in view, or a
   // hand that left the view, which the out-of-view cue only keeps outside).
-  for (int side = 0; side < 2 && have_previous_mean_; ++side)
-    if (!obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand])
+  for (Side side : kSides)
+    if (have_previous_mean_ && !obs_.measurement.valid[handEntity(side)])
       velocity.segment<4>(shoulderIndex(side)) = options_.unmeasured_velocity_gain * (mean_ - previous_mean_).segment<4>(shoulderIndex(side));
   for (HmcState& q : particles_) q += velocity;
   diffuse(particles_, 1.0, kStreamPredict, true);
@@ -551,8 +553,8 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   {
     HmcPose pose;
     forwardKinematics(geometry_, mean_, pose, R_world_ref_);
-    for (int side = 0; side < 2; ++side)
-      if (obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand])
+    for (Side side : kSides)
+      if (obs_.measurement.valid[handEntity(side)])
         held_depth_m_[side] = handDepthFromShoulder(rig_.camera[0], pose, side);
   }
   out.filter_ms = msSince(t1);

@@ -26,7 +26,7 @@ struct ArmIkResult {
 /// on the forearm axis, HmcGeometry::p_forearm_hand_cue_m) at `p_world_target_m` with the given swivel. `current` supplies the upper-arm twist when the arm is straight and breaks ties
 /// between the two Euler solutions (the one nearer to it is chosen). `point_from_elbow_m` > 0 puts
 /// another point of the forearm axis, that far from the elbow, at the target instead (the hand tip).
-ArmIkResult solveArmIk(const HmcGeometry& geometry, int side, const Eigen::Matrix3d& R_world_torso,
+ArmIkResult solveArmIk(const HmcGeometry& geometry, Side side, const Eigen::Matrix3d& R_world_torso,
                        const Eigen::Vector3d& p_world_shoulder_m, const Eigen::Vector3d& p_world_target_m, double swivel_rad,
                        const HmcState& current, double point_from_elbow_m = 0);
 

@@ -82,7 +82,7 @@ double evaluateEnergy(const HmcGeometry& geometry, const HmcPose& pose, const Fr
 
 /// Depth (m, along the camera's optical axis) of the hand of arm `side` relative to its shoulder:
 /// what the out-of-view depth hold keeps (Measurement::held_depth_m).
-inline double handDepthFromShoulder(const PinholeCamera& camera, const HmcPose& pose, int side) {
+inline double handDepthFromShoulder(const PinholeCamera& camera, const HmcPose& pose, Side side) {
   return camera.R_cam_world.row(2).dot(pose.p_world_hand_m[side] - pose.p_world_shoulder_m[side]);
 }
 

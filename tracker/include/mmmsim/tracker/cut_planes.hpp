@@ -23,6 +23,6 @@ int appendCutPlanes(const Blob& blob, const PinholeCamera& cam, int border_px, s
 /// Offset (world, m) from the hand cue point to the middle of the visible part of the skin interval
 /// [skin_lo_m, skin_hi_m] of forearm `side` given the planes; zero with no planes. When nothing of it
 /// is visible the interval collapses to its end nearest the view.
-Eigen::Vector3d visibleSkinOffset(const HmcGeometry& geometry, const HmcPose& pose, int side, const Eigen::Vector4d* planes, int count);
+Eigen::Vector3d visibleSkinOffset(const HmcGeometry& geometry, const HmcPose& pose, Side side, const Eigen::Vector4d* planes, int count);
 
 }  // namespace mmmsim::tracker

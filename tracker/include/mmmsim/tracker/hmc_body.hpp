@@ -10,6 +10,8 @@
 #include <array>
 #include <vector>
 
+#include "mmmsim/tracker/side.hpp"
+
 namespace mmmsim::tracker {
 
 inline constexpr int kHmcDof = 14;
@@ -23,14 +25,14 @@ enum HmcIndex : int {
   kRSx, kRSz, kRSy, kREx,
 };
 
-/// Index of the first shoulder angle and the elbow angle of side s (0 = left, 1 = right).
-inline constexpr int shoulderIndex(int side) { return side == 0 ? kLSx : kRSx; }
-inline constexpr int elbowIndex(int side) { return side == 0 ? kLEx : kREx; }
+/// Index of the first shoulder angle and the elbow angle of a side.
+inline constexpr int shoulderIndex(Side side) { return side == Side::Left ? kLSx : kRSx; }
+inline constexpr int elbowIndex(Side side) { return side == Side::Left ? kLEx : kREx; }
 
 enum class Segment : int { Torso = 0, Head, LeftUpperArm, LeftForearm, RightUpperArm, RightForearm };
 inline constexpr int kSegmentCount = 6;
-inline constexpr Segment upperArm(int side) { return side == 0 ? Segment::LeftUpperArm : Segment::RightUpperArm; }
-inline constexpr Segment forearm(int side) { return side == 0 ? Segment::LeftForearm : Segment::RightForearm; }
+inline constexpr Segment upperArm(Side side) { return side == Side::Left ? Segment::LeftUpperArm : Segment::RightUpperArm; }
+inline constexpr Segment forearm(Side side) { return side == Side::Left ? Segment::LeftForearm : Segment::RightForearm; }
 
 enum class Shape {
   Sphere,     ///< centre p0, radius r0
@@ -68,7 +70,7 @@ struct Primitive {
 struct HmcGeometry {
   double height_m = 1.75;
   /// Shoulder joint centres in the torso frame, [0] left (−x), [1] right (+x).
-  std::array<Eigen::Vector3d, 2> p_torso_shoulder_m;
+  PerSide<Eigen::Vector3d> p_torso_shoulder_m;
   double upper_arm_m = 0;         ///< shoulder → elbow, along −z of the upper arm in the zero pose
   double forearm_m = 0;           ///< elbow → wrist
   double wrist_to_hand_m = 0;     ///< wrist → hand centre (the reported hand point, MMM score_Hand)
@@ -112,13 +114,13 @@ void setHumanAppearance(HmcGeometry& geometry);
 struct HmcPose {
   std::array<Eigen::Matrix3d, kSegmentCount> R_world_segment;
   std::array<Eigen::Vector3d, kSegmentCount> p_world_segment_m;  ///< segment frame origins
-  std::array<Eigen::Vector3d, 2> p_world_shoulder_m, p_world_elbow_m, p_world_wrist_m, p_world_hand_m;
+  PerSide<Eigen::Vector3d> p_world_shoulder_m, p_world_elbow_m, p_world_wrist_m, p_world_hand_m;
   Eigen::Vector3d p_world_head_m;
   /// The distance-cue points (skin-region centroids).
   Eigen::Vector3d p_world_head_cue_m;
-  std::array<Eigen::Vector3d, 2> p_world_hand_cue_m;
-  std::array<Eigen::Vector3d, 2> p_world_hand_tip_cue_m;  ///< HmcGeometry::p_forearm_hand_tip_cue_m
-  std::array<Eigen::Vector3d, 2> p_world_elbow_cue_m;     ///< HmcGeometry::p_forearm_elbow_cue_m
+  PerSide<Eigen::Vector3d> p_world_hand_cue_m;
+  PerSide<Eigen::Vector3d> p_world_hand_tip_cue_m;  ///< HmcGeometry::p_forearm_hand_tip_cue_m
+  PerSide<Eigen::Vector3d> p_world_elbow_cue_m;     ///< HmcGeometry::p_forearm_elbow_cue_m
 
   const Eigen::Matrix3d& R(Segment s) const { return R_world_segment[static_cast<int>(s)]; }
   const Eigen::Vector3d& p(Segment s) const { return p_world_segment_m[static_cast<int>(s)]; }

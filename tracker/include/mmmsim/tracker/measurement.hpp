@@ -8,12 +8,17 @@
 #include <array>
 #include <vector>
 
+#include "mmmsim/tracker/side.hpp"
 #include "mmmsim/tracker/skin_blobs.hpp"
 
 namespace mmmsim::tracker {
 
 enum Entity : int { kHead = 0, kLeftHand = 1, kRightHand = 2 };
 inline constexpr int kEntityCount = 3;
+
+/// The hand entity of a side, and the side of a hand entity (kLeftHand or kRightHand).
+inline constexpr Entity handEntity(Side side) { return side == Side::Left ? kLeftHand : kRightHand; }
+inline constexpr Side sideOfHand(int hand_entity) { return hand_entity == kLeftHand ? Side::Left : Side::Right; }
 
 struct Measurement {
   std::array<bool, kEntityCount> valid{};
@@ -28,12 +33,12 @@ struct Measurement {
   /// Short sleeves: the forearm ends of each side ([0] left), the triangulated centroids of the
   /// distal (tip) and proximal (elbow end) caps of the hand-and-forearm blob (hand_tip.hpp), with
   /// their viewing rays and depth σ as above.
-  std::array<bool, 2> tip_valid{}, elbow_valid{};
-  std::array<Eigen::Vector3d, 2> p_world_tip_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<Eigen::Vector3d, 2> p_world_elbow_end_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<Eigen::Vector3d, 2> tip_ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
-  std::array<Eigen::Vector3d, 2> elbow_ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
-  std::array<double, 2> tip_depth_sigma_m{}, elbow_depth_sigma_m{};
+  PerSide<bool> tip_valid{}, elbow_valid{};
+  PerSide<Eigen::Vector3d> p_world_tip_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  PerSide<Eigen::Vector3d> p_world_elbow_end_m{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  PerSide<Eigen::Vector3d> tip_ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
+  PerSide<Eigen::Vector3d> elbow_ray_world{Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ()};
+  PerSide<double> tip_depth_sigma_m{}, elbow_depth_sigma_m{};
   /// The entity's blob is cut off by the image border: its centroid is biased towards the part in
   /// view, and the distance cue and the IK proposals do not use it (set for short-sleeve hands whose
   /// elbow end is measured instead).
@@ -41,20 +46,20 @@ struct Measurement {
   /// Hands whose blob is cut: the planes of the image borders (and common-view crops) that cut it,
   /// (n, c) with n·p + c ≥ 0 on the visible side (world, m). The distance cue then compares the
   /// centroid with the middle of the model's skin that lies on the visible side (cut_planes.hpp).
-  std::array<std::array<Eigen::Vector4d, 8>, 2> cut_plane{};
-  std::array<int, 2> cut_planes{};
+  PerSide<std::array<Eigen::Vector4d, 8>> cut_plane{};
+  PerSide<int> cut_planes{};
   /// A side border (or common-view crop) is among them.
-  std::array<bool, 2> cut_by_column{};
+  PerSide<bool> cut_by_column{};
   /// Hands ([0] left) without a blob whose predicted position lies outside the image of at least
   /// one camera: the hand has left the common view. The distance cue then scores how far the
   /// model's hand lies inside both images (CueOptions::out_of_view_weight), because a hand in view
   /// would have given a blob.
-  std::array<bool, 2> out_of_view{};
+  PerSide<bool> out_of_view{};
   /// For those hands: the depth (m, along the left camera's optical axis) of the hand relative to
   /// its shoulder in the estimate of the last frame in which the hand was measured. A hand out of
   /// view leaves only the arm in view, whose depth the stereo pair hardly sees (an arm held
   /// sideways has edges along the epipolar lines); the distance cue holds this depth.
-  std::array<double, 2> held_depth_m{};
+  PerSide<double> held_depth_m{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 
@@ -96,7 +101,7 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
 
 /// Where the arms can reach, for re-acquiring a hand that the gate lost.
 struct ArmReach {
-  std::array<Eigen::Vector3d, 2> p_world_shoulder_m;  ///< predicted shoulders, [0] left
+  PerSide<Eigen::Vector3d> p_world_shoulder_m;  ///< predicted shoulders, [0] left
   Eigen::Vector3d right_world = Eigen::Vector3d::UnitX();  ///< the torso's right axis
   double reach_m = 0;  ///< shoulder → hand cue point, arm straight
 };

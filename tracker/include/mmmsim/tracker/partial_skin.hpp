@@ -41,14 +41,14 @@ SkinBlobObservation skinBlobObservation(const Measurement& m, int entity, const 
 
 /// Length (m) of the skin interval [skin_lo_m, skin_hi_m] of arm `side` across the viewing ray from
 /// `p_world_camera_m` through the hand: what a whole skin blob's major axis measures.
-double projectedSkinLength(const HmcGeometry& geometry, const HmcPose& pose, int side, const Eigen::Vector3d& p_world_camera_m);
+double projectedSkinLength(const HmcGeometry& geometry, const HmcPose& pose, Side side, const Eigen::Vector3d& p_world_camera_m);
 
 /// When `pose` shows `blob` as a piece of the skin of arm `side`: z (m, along the forearm axis
 /// from the elbow, < 0 towards the hand) of the point elbow + z·axis that the distance cue compares
 /// with the blob, i.e. the point of the skin interval, shrunk at both ends by half the blob's length
 /// along the axis, nearest to the measurement in the cue's metric. Nothing for a whole blob (its
 /// model point is the skin centroid, HmcPose::p_world_hand_cue_m).
-std::optional<double> partialSkinPoint(const HmcGeometry& geometry, const HmcPose& pose, int side, const SkinBlobObservation& blob,
+std::optional<double> partialSkinPoint(const HmcGeometry& geometry, const HmcPose& pose, Side side, const SkinBlobObservation& blob,
                                        const PartialSkinOptions& options);
 
 }  // namespace mmmsim::tracker

@@ -175,7 +175,7 @@ class Tracker {
   std::vector<int> indices_;
   HmcState mean_, previous_mean_;
   bool have_previous_mean_ = false;
-  std::array<double, 2> held_depth_m_{};  ///< Measurement::held_depth_m, updated while the hand is measured
+  PerSide<double> held_depth_m_{};  ///< Measurement::held_depth_m, updated while the hand is measured
   HmcState last_output_;
 };
 
