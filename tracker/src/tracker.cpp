@@ -66,12 +66,19 @@ HmcState defaultNoise() {
   return s;
 }
 
+namespace {
+// The options as the tracker uses them: zero noise = the default, counts at least 1.
+TrackerOptions normalised(TrackerOptions o) {
+  if (o.noise.isZero()) o.noise = defaultNoise();
+  o.particles = std::max(o.particles, 1);
+  o.layers = std::max(o.layers, 1);
+  o.threads = std::max(o.threads, 1);
+  return o;
+}
+}  // namespace
+
 Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry)
-    : rig_(std::move(rig)), options_(std::move(options)), factory_(std::move(geometry)) {
-  if (options_.noise.isZero()) options_.noise = defaultNoise();
-  options_.particles = std::max(options_.particles, 1);
-  options_.layers = std::max(options_.layers, 1);
-  options_.threads = std::max(options_.threads, 1);
+    : rig_(std::move(rig)), options_(normalised(std::move(options))), factory_(std::move(geometry)), skin_(options_.skin) {
   obs_.rig = &rig_;
   pool_ = std::make_unique<ThreadPool>(options_.threads);
   // OpenCV's own worker threads would compete with the pool (it processes the two images in parallel).
@@ -124,7 +131,7 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
       img = &undistorted_[c];
     }
     obs_.gradient[c].compute(*img, options_.gradient);
-    blobs_[c] = findSkinBlobs(*img, options_.skin, skin_scratch_[c]);
+    blobs_[c] = findSkinBlobs(*img, skin_, skin_scratch_[c]);
     if (options_.disparity.enabled) cv::cvtColor(*img, gray_[c], cv::COLOR_BGR2GRAY);
   });
   if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
@@ -203,8 +210,8 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
       reference.mean_sat = 0.5 * (head.left.mean_sat + head.right.mean_sat);
       reference.sd_hue = std::max(head.left.sd_hue, head.right.sd_hue);
       reference.sd_sat = std::max(head.left.sd_sat, head.right.sd_sat);
-      options_.skin = adaptedSkinOptions(options_.skin, reference);
-      segmentAndLabelFirst(input, options_.skin);
+      skin_ = adaptedSkinOptions(skin_, reference);
+      segmentAndLabelFirst(input, skin_);
       out.blobs_left = static_cast<int>(blobs_[0].size());
       out.blobs_right = static_cast<int>(blobs_[1].size());
       out.stereo_blobs = static_cast<int>(stereo_.size());
@@ -243,7 +250,7 @@ void Tracker::splitSkinColour(const cv::Mat* const input[2]) {
   };
   auto score = [&](const Measurement& m) { return headOnTop(m) ? 10 + m.valid[kLeftHand] + m.valid[kRightHand] : 0; };
   int best_score = score(obs_.measurement);
-  const SkinOptions generic = options_.skin;
+  const SkinOptions generic = skin_;
   std::optional<SkinOptions> best;
   for (int k = 2; k <= 3; ++k) {
     const std::vector<ColourCluster> clusters = skinColourClusters(hsv, mask, k);
@@ -257,8 +264,8 @@ void Tracker::splitSkinColour(const cv::Mat* const input[2]) {
       }
     }
   }
-  if (best) options_.skin = *best;
-  segmentAndLabelFirst(input, options_.skin);
+  if (best) skin_ = *best;
+  segmentAndLabelFirst(input, skin_);
 }
 
 void Tracker::evaluate(std::vector<HmcState>& particles) {
@@ -406,13 +413,13 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
   q = q.cwiseMax(lower_).cwiseMin(upper_);
 }
 
-void Tracker::anneal(int layers, std::uint64_t stream) {
+void Tracker::anneal(int layers, std::uint64_t stream, double noise_decay) {
   for (int l = 0; l < layers; ++l) {
     evaluate(particles_);
     weigh();
     if (l == layers - 1) break;
     resample(static_cast<int>(particles_.size()), stream + kStreamResample + 10 * l);
-    diffuse(particles_, std::pow(options_.layer_noise_decay, l + 1), stream + kStreamLayer + 10 * l, options_.ik_in_layers);
+    diffuse(particles_, std::pow(noise_decay, l + 1), stream + kStreamLayer + 10 * l, options_.ik_in_layers);
   }
 }
 
@@ -492,10 +499,7 @@ void Tracker::searchFirstFrame() {
     q = q.cwiseMax(lower_).cwiseMin(upper_);
   }
   // Wide search first: the noise of the first layers is larger than in tracking.
-  const double decay = options_.layer_noise_decay;
-  options_.layer_noise_decay = 0.8;
-  anneal(options_.init_layers, kStreamInit + 100);
-  options_.layer_noise_decay = decay;
+  anneal(options_.init_layers, kStreamInit + 100, 0.8);
   // Down to the tracking particle count.
   mean_ = estimate();
   resample(options_.particles, kStreamInit + 50);
@@ -535,7 +539,7 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   const auto t1 = Clock::now();
   if (!initialised_) {
     searchFirstFrame();
-    anneal(options_.layers, kStreamLayer);
+    anneal(options_.layers, kStreamLayer, options_.layer_noise_decay);
     mean_ = estimate();
     initialised_ = true;
     have_previous_mean_ = false;
@@ -544,7 +548,7 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   } else {
     const HmcState before = mean_;
     predict();
-    anneal(options_.layers, kStreamLayer);
+    anneal(options_.layers, kStreamLayer, options_.layer_noise_decay);
     previous_mean_ = before;
     have_previous_mean_ = true;
     mean_ = estimate();

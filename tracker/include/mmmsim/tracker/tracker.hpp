@@ -118,7 +118,9 @@ class Tracker {
   bool initialised() const { return initialised_; }
   const HmcGeometry& geometry() const { return geometry_; }
   const StereoRig& rig() const { return rig_; }
+  /// The options as used (normalised); the skin rule in use is skin().
   const TrackerOptions& options() const { return options_; }
+  const SkinOptions& skin() const { return skin_; }
   int frameIndex() const { return frame_; }
 
  private:
@@ -143,16 +145,22 @@ class Tracker {
   void resample(int count, std::uint64_t stream);
   /// Weighted mean of the dominant mode, per part with the part's weights (mode_radius_sigmas).
   HmcState estimate() const;
-  void anneal(int layers, std::uint64_t stream);
+  /// `layers` annealing layers; layer l + 1 diffuses with noise_decay^(l + 1) of the noise.
+  void anneal(int layers, std::uint64_t stream, double noise_decay);
   /// Adds noise σ·factor; with `ik`, the IK share of the particles is then re-solved by proposeByIk.
   void diffuse(std::vector<HmcState>& particles, double factor, std::uint64_t stream, bool ik) const;
   HmcState toHmc(const HmcState& internal) const;
   HmcState fromHmc(const HmcState& hmc) const;
   void setGeometry(double height_m);
 
+  // Configuration: set at construction, never changed.
   StereoRig rig_;
-  TrackerOptions options_;
+  const TrackerOptions options_;  ///< as given, normalised (default noise, counts ≥ 1)
   GeometryFactory factory_;
+  // State.
+  /// The skin rule in use: options_.skin until the first frame narrows it to the subject's skin
+  /// colour (adapt_skin_colour) or picks a colour-cluster rule (split_skin_colour).
+  SkinOptions skin_;
   HmcGeometry geometry_;
   HmcState lower_, upper_;          ///< limits of the internal state
   Eigen::Matrix3d R_world_ref_ = Eigen::Matrix3d::Identity();  ///< reference yaw of the base angles
