@@ -107,6 +107,12 @@ struct FrameResult {
 class Tracker {
  public:
   Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry = HmcGeometry::fromHeight);
+  /// Neither copyable nor movable: the frame observation points at the tracker's own rig (a moved
+  /// tracker would score against the moved-from one's). Hold it by unique_ptr to pass it on.
+  Tracker(const Tracker&) = delete;
+  Tracker& operator=(const Tracker&) = delete;
+  Tracker(Tracker&&) = delete;
+  Tracker& operator=(Tracker&&) = delete;
 
   /// Processes the next stereo pair (8-bit BGR, the calibration's image size).
   FrameResult track(const cv::Mat& left_bgr, const cv::Mat& right_bgr);
