@@ -5,6 +5,7 @@
 // matters on a shared 2-core machine). Results do not depend on the thread count as long as f(i)
 // only writes to slot i.
 #include <condition_variable>
+#include <exception>
 #include <functional>
 #include <mutex>
 #include <thread>
@@ -20,7 +21,9 @@ class ThreadPool {
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   int threads() const { return static_cast<int>(workers_.size()) + 1; }
-  /// f(i) for every i in [0, n); blocks until done. Exceptions thrown by f terminate.
+  /// f(i) for every i in [0, n); blocks until every block is done. When f throws, its block stops
+  /// at that index, the other blocks run on, and once all have finished the exception of the
+  /// lowest block that threw is rethrown here (the others are dropped); the pool stays usable.
   void parallelFor(int n, const std::function<void(int)>& f);
 
  private:
@@ -28,6 +31,7 @@ class ThreadPool {
   void runBlock(int block, int blocks);
 
   std::vector<std::thread> workers_;
+  std::vector<std::exception_ptr> errors_;  ///< per block, written by its thread only
   std::mutex mutex_;
   std::condition_variable start_, done_;
   const std::function<void(int)>* job_ = nullptr;
