@@ -22,6 +22,22 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 // Root (hip-joint) height above the floor as a fraction of H (KIT reference model).
 constexpr double kRootHeightFraction = 0.530;
+// Subject height assumed when nothing measures it (m), and the range of the first-frame estimate.
+constexpr double kDefaultHeight_m = 1.75;
+constexpr double kMinHeight_m = 1.3, kMaxHeight_m = 2.2;
+// A skin blob at least this fraction of H across can be a head that a neck blob merges into.
+constexpr double kMinHeadSizeFraction = 0.08;
+// First-frame search: with no head blob the head is assumed this far along the left camera's axis.
+constexpr double kUnseenHeadDistance_m = 2.5;
+// Scatter of the first particles around the standing hypothesis: base position, base tilts (BTx,
+// BTy), base turn (BTz), target noise of a measured hand, angles of an arm without one.
+constexpr double kFirstTranslationSigma_m = 0.03;
+constexpr double kFirstTiltSigma_rad = 0.05;
+constexpr double kFirstTurnSigma_rad = 0.5;
+constexpr double kFirstHandTargetSigma_m = 0.02;
+constexpr double kFirstArmSigma_rad = 0.4;
+// Layer noise decay of the first-frame annealing (wider than tracking's).
+constexpr double kFirstLayerNoiseDecay = 0.8;
 
 // Streams of the counter-based generator.
 enum Stream : std::uint64_t { kStreamPredict = 1, kStreamIk = 2, kStreamResample = 3, kStreamLayer = 16, kStreamInit = 1000 };
@@ -105,14 +121,14 @@ void Tracker::setGeometry(double height_m) {
 
 HmcState Tracker::toHmc(const HmcState& internal) const {
   HmcState q = internal;
-  const Eigen::Matrix3d R_world_torso = R_world_ref_ * rotationXZY(internal[kBTx], internal[kBTz], internal[kBTy]);
+  const Eigen::Matrix3d R_world_torso = R_world_ref_ * composeEuler(kXZY, internal.segment<3>(kBTx));
   q.segment<3>(kBTx) = nearestEuler(R_world_torso, last_output_.segment<3>(kBTx));
   return q;
 }
 
 HmcState Tracker::fromHmc(const HmcState& hmc) const {
   HmcState q = hmc;
-  const Eigen::Matrix3d R_world_torso = rotationXZY(hmc[kBTx], hmc[kBTz], hmc[kBTy]);
+  const Eigen::Matrix3d R_world_torso = composeEuler(kXZY, hmc.segment<3>(kBTx));
   q.segment<3>(kBTx) = nearestEuler(R_world_ref_.transpose() * R_world_torso, Eigen::Vector3d::Zero());
   return q;
 }
@@ -136,7 +152,7 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
   });
   if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
-  mergeNecks(stereo_, rig_, 0.08 * (initialised_ ? geometry_.height_m : 1.75));
+  mergeNecks(stereo_, rig_, kMinHeadSizeFraction * (initialised_ ? geometry_.height_m : kDefaultHeight_m));
   out.blobs_left = static_cast<int>(blobs_[0].size());
   out.blobs_right = static_cast<int>(blobs_[1].size());
   out.stereo_blobs = static_cast<int>(stereo_.size());
@@ -223,7 +239,7 @@ void Tracker::segmentAndLabelFirst(const cv::Mat* const input[2], const SkinOpti
   for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], skin, skin_scratch_[c]);
   if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
-  mergeNecks(stereo_, rig_, 0.08 * 1.75);
+  mergeNecks(stereo_, rig_, kMinHeadSizeFraction * kDefaultHeight_m);
   obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
 }
 
@@ -423,83 +439,94 @@ void Tracker::anneal(int layers, std::uint64_t stream, double noise_decay) {
   }
 }
 
-void Tracker::searchFirstFrame() {
-  const Measurement& m = obs_.measurement;
-  if (!options_.height_m) {
-    double H = 1.75;
-    if (m.valid[kHead] && rig_.world_pose_known) {
-      const HmcGeometry unit = factory_(1.0);
-      H = m.p_world_m[kHead].z() / (kRootHeightFraction + unit.p_torso_head_cue_m.z());
-    }
-    setGeometry(std::clamp(H, 1.3, 2.2));
-  }
-  // Sleeves: compare the hand blobs with the equivalent diameters of the two skin models.
-  if (options_.short_sleeves) {
-    geometry_.updateSkinCentroids(*options_.short_sleeves);
-  } else {
-    // Length of the skin region along the forearm axis: hand alone (long sleeves) or hand and
-    // forearm (short sleeves); the threshold is their geometric mean.
-    auto extent = [&](bool with_forearm) {
-      double lo = 1e9, hi = -1e9;
-      for (const Primitive& p : geometry_.primitives) {
-        if (p.segment != Segment::LeftForearm) continue;
-        if (!(p.skin == Skin::Hand || (with_forearm && p.skin == Skin::Forearm))) continue;
-        const double r = std::max(p.r0_m, p.r1_m);
-        lo = std::min({lo, p.p0_seg_m.z() - r, p.p1_seg_m.z() - r});
-        hi = std::max({hi, p.p0_seg_m.z() + r, p.p1_seg_m.z() + r});
-      }
-      return std::max(0.0, hi - lo);
-    };
-    const double threshold = std::sqrt(extent(false) * extent(true));
-    double sum = 0;
-    int n = 0;
-    for (int e : {kLeftHand, kRightHand})
-      if (m.valid[e]) {
-        sum += m.length_m[e];
-        ++n;
-      }
-    geometry_.updateSkinCentroids(n > 0 && sum / n > threshold);
-  }
-  // Standing-pose hypothesis: upright, facing the left camera, head at the measured head.
-  Eigen::Vector3d head;
-  if (m.valid[kHead]) {
-    head = m.p_world_m[kHead];
-  } else {
-    head = rig_.camera[0].p_world_centre_m + 2.5 * rig_.camera[0].R_cam_world.row(2).transpose();
-  }
-  R_world_ref_ = yawFrameFacing(rig_.camera[0].p_world_centre_m - head);
-  HmcState q0 = HmcState::Zero();
-  q0.head<3>() = head - R_world_ref_ * geometry_.p_torso_head_m;
+namespace {
 
+// Extent (m) of the left forearm segment's skin along its axis: the hand alone (long sleeves) or
+// hand and forearm (short sleeves).
+double skinExtentAlongForearm(const HmcGeometry& g, bool with_forearm) {
+  double lo = 1e9, hi = -1e9;
+  for (const Primitive& p : g.primitives) {
+    if (p.segment != Segment::LeftForearm) continue;
+    if (!(p.skin == Skin::Hand || (with_forearm && p.skin == Skin::Forearm))) continue;
+    const double r = std::max(p.r0_m, p.r1_m);
+    lo = std::min({lo, p.p0_seg_m.z() - r, p.p1_seg_m.z() - r});
+    hi = std::max({hi, p.p0_seg_m.z() + r, p.p1_seg_m.z() + r});
+  }
+  return std::max(0.0, hi - lo);
+}
+
+}  // namespace
+
+double Tracker::estimateHeight(const Measurement& m) const {
+  double H = kDefaultHeight_m;
+  if (m.valid[kHead] && rig_.world_pose_known) {
+    const HmcGeometry unit = factory_(1.0);
+    H = m.p_world_m[kHead].z() / (kRootHeightFraction + unit.p_torso_head_cue_m.z());
+  }
+  return std::clamp(H, kMinHeight_m, kMaxHeight_m);
+}
+
+bool Tracker::sleevesLookShort(const Measurement& m) const {
+  // The threshold between the two skin models' lengths is their geometric mean.
+  const double threshold_m = std::sqrt(skinExtentAlongForearm(geometry_, false) * skinExtentAlongForearm(geometry_, true));
+  double sum_m = 0;
+  int n = 0;
+  for (int e : {kLeftHand, kRightHand})
+    if (m.valid[e]) {
+      sum_m += m.length_m[e];
+      ++n;
+    }
+  return n > 0 && sum_m / n > threshold_m;
+}
+
+HmcState Tracker::standingHypothesis(const Measurement& m) {
+  const PinholeCamera& left = rig_.camera[0];
+  const Eigen::Vector3d p_world_head_m =
+      m.valid[kHead] ? m.p_world_m[kHead] : Eigen::Vector3d(left.p_world_centre_m + kUnseenHeadDistance_m * left.R_cam_world.row(2).transpose());
+  R_world_ref_ = yawFrameFacing(left.p_world_centre_m - p_world_head_m);
+  HmcState q0 = HmcState::Zero();
+  q0.head<3>() = p_world_head_m - R_world_ref_ * geometry_.p_torso_head_m;
+  return q0;
+}
+
+void Tracker::scatterFirstParticles(const HmcState& q0, const Measurement& m) {
   const int n_init = std::max(options_.init_particles, options_.particles);
   particles_.assign(static_cast<size_t>(n_init), q0);
   for (int i = 0; i < n_init; ++i) {
     CounterRng rng(options_.seed, 0, kStreamInit, static_cast<std::uint64_t>(i));
     HmcState& q = particles_[static_cast<size_t>(i)];
-    q[kTx] += 0.03 * rng.normal();
-    q[kTy] += 0.03 * rng.normal();
-    q[kTz] += 0.03 * rng.normal();
-    q[kBTx] += 0.05 * rng.normal();
-    q[kBTz] += 0.5 * rng.normal();
-    q[kBTy] += 0.05 * rng.normal();
+    q[kTx] += kFirstTranslationSigma_m * rng.normal();
+    q[kTy] += kFirstTranslationSigma_m * rng.normal();
+    q[kTz] += kFirstTranslationSigma_m * rng.normal();
+    q[kBTx] += kFirstTiltSigma_rad * rng.normal();
+    q[kBTz] += kFirstTurnSigma_rad * rng.normal();
+    q[kBTy] += kFirstTiltSigma_rad * rng.normal();
     HmcPose pose;
     forwardKinematics(geometry_, q, pose, R_world_ref_);
     for (Side side : kSides) {
       const int e = handEntity(side);
       if (m.valid[e]) {
+        // A measured hand: the arm solved for it, with a random swivel.
         const double swivel = 2 * std::numbers::pi * rng.uniform() - std::numbers::pi;
-        const Eigen::Vector3d target = m.p_world_m[e] + 0.02 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+        const Eigen::Vector3d target = m.p_world_m[e] + kFirstHandTargetSigma_m * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
         const ArmIkResult ik = solveArmIk(geometry_, side, pose.R(Segment::Torso), pose.p_world_shoulder_m[side], target, swivel, q);
         q.segment<3>(shoulderIndex(side)) = ik.shoulder_xzy;
         q[elbowIndex(side)] = ik.elbow;
       } else {
-        for (int k = 0; k < 4; ++k) q[shoulderIndex(side) + k] += 0.4 * rng.normal();
+        for (int k = 0; k < 4; ++k) q[shoulderIndex(side) + k] += kFirstArmSigma_rad * rng.normal();
       }
     }
     q = q.cwiseMax(lower_).cwiseMin(upper_);
   }
+}
+
+void Tracker::searchFirstFrame() {
+  const Measurement& m = obs_.measurement;
+  if (!options_.height_m) setGeometry(estimateHeight(m));
+  geometry_.updateSkinCentroids(options_.short_sleeves ? *options_.short_sleeves : sleevesLookShort(m));
+  scatterFirstParticles(standingHypothesis(m), m);
   // Wide search first: the noise of the first layers is larger than in tracking.
-  anneal(options_.init_layers, kStreamInit + 100, 0.8);
+  anneal(options_.init_layers, kStreamInit + 100, kFirstLayerNoiseDecay);
   // Down to the tracking particle count.
   mean_ = estimate();
   resample(options_.particles, kStreamInit + 50);
@@ -520,7 +547,7 @@ void Tracker::predict() {
 
 void Tracker::initialiseFrom(const HmcState& q, double height_m) {
   setGeometry(height_m);
-  const Eigen::Matrix3d R_world_torso = rotationXZY(q[kBTx], q[kBTz], q[kBTy]);
+  const Eigen::Matrix3d R_world_torso = composeEuler(kXZY, q.segment<3>(kBTx));
   R_world_ref_ = yawFrameFacing(R_world_torso.col(1));
   last_output_ = q;
   const HmcState internal = fromHmc(q);

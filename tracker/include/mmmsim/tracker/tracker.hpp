@@ -138,7 +138,19 @@ class Tracker {
   /// head-and-hands arrangement (split_skin_colour). Leaves blobs_, stereo_ and the measurement of
   /// the rule it keeps.
   void splitSkinColour(const cv::Mat* const input[2]);
+  /// First frame: subject height and sleeves from the measurement (unless given), the standing
+  /// hypothesis, the scattered particles, a wide annealing, down to the tracking particle count.
   void searchFirstFrame();
+  /// Subject height (m) from the measured head's height above the floor, clamped to a human range.
+  double estimateHeight(const Measurement& m) const;
+  /// Short sleeves when the hand blobs are longer on average than the hand-alone skin model.
+  bool sleevesLookShort(const Measurement& m) const;
+  /// Upright, facing the left camera, head at the measured head: sets the reference yaw and
+  /// returns the base configuration (arms hanging).
+  HmcState standingHypothesis(const Measurement& m);
+  /// The first particles: q0 with scattered base, arms solved for the measured hands (random
+  /// swivel) or scattered around hanging.
+  void scatterFirstParticles(const HmcState& q0, const Measurement& m);
   void predict();
   /// Re-solves the arms of q for the measured hands (and moves the base to the measured head),
   /// target and swivel noise scaled by `factor`.
