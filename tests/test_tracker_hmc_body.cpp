@@ -5,7 +5,6 @@
 #include <random>
 
 #include "mmmsim/core/joint_layout.hpp"
-#include "mmmsim/core/rotation.hpp"
 #include "mmmsim/models/hmc_model.hpp"
 #include "mmmsim/sim/model.hpp"
 #include "mmmsim/sim/qpos_map.hpp"
@@ -23,15 +22,6 @@ models::HmcParams hmcParams(double height_m) {
   return p;
 }
 }  // namespace
-
-TEST(TrackerHmcBody, RotationXZYMatchesCore) {
-  std::mt19937_64 rng(3);
-  std::uniform_real_distribution<double> u(-3, 3);
-  for (int i = 0; i < 100; ++i) {
-    const Eigen::Vector3d a(u(rng), u(rng), u(rng));
-    EXPECT_LT((rotationXZY(a[0], a[1], a[2]) - composeEuler(kXZY, a)).norm(), 1e-12);
-  }
-}
 
 TEST(TrackerHmcBody, ForwardKinematicsAgreesWithMujoco) {
   const double H = 1.83;

@@ -70,7 +70,7 @@ ArmIkResult solveArmIk(const HmcGeometry& g, Side side, const Eigen::Matrix3d& R
   const double se = std::sin(elbow);
   // Current upper-arm frame (for the twist of a straight arm and to pick the Euler branch).
   const int s0 = shoulderIndex(side);
-  const Eigen::Matrix3d R_world_ua_now = R_world_torso * rotationXZY(current[s0], current[s0 + 1], current[s0 + 2]);
+  const Eigen::Matrix3d R_world_ua_now = R_world_torso * composeEuler(kXZY, current.segment<3>(s0));
   Eigen::Vector3d y_ua;
   if (se > 1e-3) {
     // z_fa = −sin e · y_ua + cos e · z_ua.

@@ -4,19 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace mmmsim::tracker {
+#include "mmmsim/core/rotation.hpp"
 
-Eigen::Matrix3d rotationXZY(double alpha, double beta, double gamma) {
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
-  const double cg = std::cos(gamma), sg = std::sin(gamma);
-  // Rx(a)·Rz(b)·Ry(g), multiplied out.
-  Eigen::Matrix3d R;
-  R << cb * cg, -sb, cb * sg,
-      ca * sb * cg + sa * sg, ca * cb, ca * sb * sg - sa * cg,
-      sa * sb * cg - ca * sg, sa * cb, sa * sb * sg + ca * cg;
-  return R;
-}
+namespace mmmsim::tracker {
 
 double Primitive::sideArea() const {
   const double pi = std::numbers::pi;
@@ -138,7 +128,7 @@ HmcGeometry HmcGeometry::fromHeight(double H) {
 }
 
 void forwardKinematics(const HmcGeometry& g, const HmcState& q, HmcPose& pose, const Eigen::Matrix3d& R_world_ref) {
-  const Eigen::Matrix3d R_world_torso = R_world_ref * rotationXZY(q[kBTx], q[kBTz], q[kBTy]);
+  const Eigen::Matrix3d R_world_torso = R_world_ref * composeEuler(kXZY, q.segment<3>(kBTx));
   const Eigen::Vector3d p_world_base = q.head<3>();
   pose.R_world_segment[static_cast<int>(Segment::Torso)] = R_world_torso;
   pose.p_world_segment_m[static_cast<int>(Segment::Torso)] = p_world_base;
@@ -148,7 +138,7 @@ void forwardKinematics(const HmcGeometry& g, const HmcState& q, HmcPose& pose, c
   pose.p_world_head_cue_m = p_world_base + R_world_torso * g.p_torso_head_cue_m;
   for (Side side : kSides) {
     const int s = shoulderIndex(side);
-    const Eigen::Matrix3d R_world_ua = R_world_torso * rotationXZY(q[s], q[s + 1], q[s + 2]);
+    const Eigen::Matrix3d R_world_ua = R_world_torso * composeEuler(kXZY, q.segment<3>(s));
     const double e = q[elbowIndex(side)];
     const double ce = std::cos(e), se = std::sin(e);
     Eigen::Matrix3d R_ua_fa;

@@ -126,10 +126,8 @@ struct HmcPose {
   const Eigen::Vector3d& p(Segment s) const { return p_world_segment_m[static_cast<int>(s)]; }
 };
 
-/// R_X'Z'Y'(α, β, γ) = Rx(α)·Rz(β)·Ry(γ), inline for the hot loop (same as core's composeEuler(kXZY)).
-Eigen::Matrix3d rotationXZY(double alpha, double beta, double gamma);
-
-/// Fills `pose` for `q`; no allocation. The base rotation is R_world_ref·R_X'Z'Y'(q[3..5]); the hmc
+/// Fills `pose` for `q`; no allocation. Rotations are core's composeEuler(kXZY) (R_X'Z'Y'(α, β, γ) =
+/// Rx(α)·Rz(β)·Ry(γ), the MMM convention). The base rotation is R_world_ref·R_X'Z'Y'(q[3..5]); the hmc
 /// model itself has R_world_ref = I (the tracker uses a reference yaw to stay away from gimbal lock).
 void forwardKinematics(const HmcGeometry& geometry, const HmcState& q, HmcPose& pose,
                        const Eigen::Matrix3d& R_world_ref = Eigen::Matrix3d::Identity());
