@@ -42,7 +42,7 @@ double swivelAngle(const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& 
   return std::atan2(r.dot(v), r.dot(u));
 }
 
-ArmIkResult solveArmIk(const HmcGeometry& g, int side, const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& p_shoulder,
+ArmIkResult solveArmIk(const HmcGeometry& g, Side side, const Eigen::Matrix3d& R_world_torso, const Eigen::Vector3d& p_shoulder,
                        const Eigen::Vector3d& target, double swivel, const HmcState& current, double point_from_elbow_m) {
   ArmIkResult out;
   const double L1 = g.upper_arm_m, L2 = point_from_elbow_m > 0 ? point_from_elbow_m : g.handCueFromElbow();
@@ -70,7 +70,7 @@ ArmIkResult solveArmIk(const HmcGeometry& g, int side, const Eigen::Matrix3d& R_
   const double se = std::sin(elbow);
   // Current upper-arm frame (for the twist of a straight arm and to pick the Euler branch).
   const int s0 = shoulderIndex(side);
-  const Eigen::Matrix3d R_world_ua_now = R_world_torso * rotationXZY(current[s0], current[s0 + 1], current[s0 + 2]);
+  const Eigen::Matrix3d R_world_ua_now = R_world_torso * composeEuler(kXZY, current.segment<3>(s0));
   Eigen::Vector3d y_ua;
   if (se > 1e-3) {
     // z_fa = −sin e · y_ua + cos e · z_ua.

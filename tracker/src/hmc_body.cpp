@@ -4,19 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace mmmsim::tracker {
+#include "mmmsim/core/rotation.hpp"
 
-Eigen::Matrix3d rotationXZY(double alpha, double beta, double gamma) {
-  const double ca = std::cos(alpha), sa = std::sin(alpha);
-  const double cb = std::cos(beta), sb = std::sin(beta);
-  const double cg = std::cos(gamma), sg = std::sin(gamma);
-  // Rx(a)·Rz(b)·Ry(g), multiplied out.
-  Eigen::Matrix3d R;
-  R << cb * cg, -sb, cb * sg,
-      ca * sb * cg + sa * sg, ca * cb, ca * sb * sg - sa * cg,
-      sa * sb * cg - ca * sg, sa * cb, sa * sb * sg + ca * cg;
-  return R;
-}
+namespace mmmsim::tracker {
 
 double Primitive::sideArea() const {
   const double pi = std::numbers::pi;
@@ -103,7 +93,7 @@ void setHumanAppearance(HmcGeometry& g) {
   // Head capsule on the skull base (0.340 H) and the neck from 0.310 H.
   add(Segment::Head, Shape::Capsule, {0, 0.010, 0.385}, {0, 0.010, 0.420}, 0.050, 0.050, Skin::Head);
   add(Segment::Head, Shape::Cone, {0, 0, 0.310}, {0, 0, 0.340}, 0.024, 0.024, Skin::Head);
-  for (int side = 0; side < 2; ++side) {
+  for (Side side : kSides) {
     const double ua = g.upper_arm_m / H, fa = g.forearm_m / H;
     add(upperArm(side), Shape::Cone, {0, 0, 0}, {0, 0, -ua}, 0.025, 0.021, Skin::None);
     add(forearm(side), Shape::Sphere, {0, 0, 0}, {0, 0, 0}, 0.020, 0.020, Skin::Forearm, false);
@@ -122,8 +112,8 @@ HmcGeometry HmcGeometry::fromHeight(double H) {
   // KIT reference model (SPEC §2): root → P 0.040 → VT6 0.060 → clavicle 0.188 up, 0.087 + 0.023 aside.
   const double shoulder_up = (0.040 + 0.060 + 0.188) * H;
   const double shoulder_side = (0.087 + 0.023) * H;
-  g.p_torso_shoulder_m[0] = {-shoulder_side, 0, shoulder_up};
-  g.p_torso_shoulder_m[1] = {shoulder_side, 0, shoulder_up};
+  g.p_torso_shoulder_m[Side::Left] = {-shoulder_side, 0, shoulder_up};
+  g.p_torso_shoulder_m[Side::Right] = {shoulder_side, 0, shoulder_up};
   g.upper_arm_m = 0.188 * H;
   g.forearm_m = 0.145 * H;
   g.wrist_to_hand_m = 0.054 * H;
@@ -138,7 +128,7 @@ HmcGeometry HmcGeometry::fromHeight(double H) {
 }
 
 void forwardKinematics(const HmcGeometry& g, const HmcState& q, HmcPose& pose, const Eigen::Matrix3d& R_world_ref) {
-  const Eigen::Matrix3d R_world_torso = R_world_ref * rotationXZY(q[kBTx], q[kBTz], q[kBTy]);
+  const Eigen::Matrix3d R_world_torso = R_world_ref * composeEuler(kXZY, q.segment<3>(kBTx));
   const Eigen::Vector3d p_world_base = q.head<3>();
   pose.R_world_segment[static_cast<int>(Segment::Torso)] = R_world_torso;
   pose.p_world_segment_m[static_cast<int>(Segment::Torso)] = p_world_base;
@@ -146,9 +136,9 @@ void forwardKinematics(const HmcGeometry& g, const HmcState& q, HmcPose& pose, c
   pose.p_world_segment_m[static_cast<int>(Segment::Head)] = p_world_base;
   pose.p_world_head_m = p_world_base + R_world_torso * g.p_torso_head_m;
   pose.p_world_head_cue_m = p_world_base + R_world_torso * g.p_torso_head_cue_m;
-  for (int side = 0; side < 2; ++side) {
+  for (Side side : kSides) {
     const int s = shoulderIndex(side);
-    const Eigen::Matrix3d R_world_ua = R_world_torso * rotationXZY(q[s], q[s + 1], q[s + 2]);
+    const Eigen::Matrix3d R_world_ua = R_world_torso * composeEuler(kXZY, q.segment<3>(s));
     const double e = q[elbowIndex(side)];
     const double ce = std::cos(e), se = std::sin(e);
     Eigen::Matrix3d R_ua_fa;

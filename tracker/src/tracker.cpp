@@ -22,6 +22,22 @@ double msSince(Clock::time_point t0) { return std::chrono::duration<double, std:
 
 // Root (hip-joint) height above the floor as a fraction of H (KIT reference model).
 constexpr double kRootHeightFraction = 0.530;
+// Subject height assumed when nothing measures it (m), and the range of the first-frame estimate.
+constexpr double kDefaultHeight_m = 1.75;
+constexpr double kMinHeight_m = 1.3, kMaxHeight_m = 2.2;
+// A skin blob at least this fraction of H across can be a head that a neck blob merges into.
+constexpr double kMinHeadSizeFraction = 0.08;
+// First-frame search: with no head blob the head is assumed this far along the left camera's axis.
+constexpr double kUnseenHeadDistance_m = 2.5;
+// Scatter of the first particles around the standing hypothesis: base position, base tilts (BTx,
+// BTy), base turn (BTz), target noise of a measured hand, angles of an arm without one.
+constexpr double kFirstTranslationSigma_m = 0.03;
+constexpr double kFirstTiltSigma_rad = 0.05;
+constexpr double kFirstTurnSigma_rad = 0.5;
+constexpr double kFirstHandTargetSigma_m = 0.02;
+constexpr double kFirstArmSigma_rad = 0.4;
+// Layer noise decay of the first-frame annealing (wider than tracking's).
+constexpr double kFirstLayerNoiseDecay = 0.8;
 
 // Streams of the counter-based generator.
 enum Stream : std::uint64_t { kStreamPredict = 1, kStreamIk = 2, kStreamResample = 3, kStreamLayer = 16, kStreamInit = 1000 };
@@ -66,12 +82,19 @@ HmcState defaultNoise() {
   return s;
 }
 
+namespace {
+// The options as the tracker uses them: zero noise = the default, counts at least 1.
+TrackerOptions normalised(TrackerOptions o) {
+  if (o.noise.isZero()) o.noise = defaultNoise();
+  o.particles = std::max(o.particles, 1);
+  o.layers = std::max(o.layers, 1);
+  o.threads = std::max(o.threads, 1);
+  return o;
+}
+}  // namespace
+
 Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry)
-    : rig_(std::move(rig)), options_(std::move(options)), factory_(std::move(geometry)) {
-  if (options_.noise.isZero()) options_.noise = defaultNoise();
-  options_.particles = std::max(options_.particles, 1);
-  options_.layers = std::max(options_.layers, 1);
-  options_.threads = std::max(options_.threads, 1);
+    : rig_(std::move(rig)), options_(normalised(std::move(options))), factory_(std::move(geometry)), skin_(options_.skin) {
   obs_.rig = &rig_;
   pool_ = std::make_unique<ThreadPool>(options_.threads);
   // OpenCV's own worker threads would compete with the pool (it processes the two images in parallel).
@@ -98,14 +121,14 @@ void Tracker::setGeometry(double height_m) {
 
 HmcState Tracker::toHmc(const HmcState& internal) const {
   HmcState q = internal;
-  const Eigen::Matrix3d R_world_torso = R_world_ref_ * rotationXZY(internal[kBTx], internal[kBTz], internal[kBTy]);
+  const Eigen::Matrix3d R_world_torso = R_world_ref_ * composeEuler(kXZY, internal.segment<3>(kBTx));
   q.segment<3>(kBTx) = nearestEuler(R_world_torso, last_output_.segment<3>(kBTx));
   return q;
 }
 
 HmcState Tracker::fromHmc(const HmcState& hmc) const {
   HmcState q = hmc;
-  const Eigen::Matrix3d R_world_torso = rotationXZY(hmc[kBTx], hmc[kBTz], hmc[kBTy]);
+  const Eigen::Matrix3d R_world_torso = composeEuler(kXZY, hmc.segment<3>(kBTx));
   q.segment<3>(kBTx) = nearestEuler(R_world_ref_.transpose() * R_world_torso, Eigen::Vector3d::Zero());
   return q;
 }
@@ -124,12 +147,12 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
       img = &undistorted_[c];
     }
     obs_.gradient[c].compute(*img, options_.gradient);
-    blobs_[c] = findSkinBlobs(*img, options_.skin, skin_scratch_[c]);
+    blobs_[c] = findSkinBlobs(*img, skin_, skin_scratch_[c]);
     if (options_.disparity.enabled) cv::cvtColor(*img, gray_[c], cv::COLOR_BGR2GRAY);
   });
   if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
-  mergeNecks(stereo_, rig_, 0.08 * (initialised_ ? geometry_.height_m : 1.75));
+  mergeNecks(stereo_, rig_, kMinHeadSizeFraction * (initialised_ ? geometry_.height_m : kDefaultHeight_m));
   out.blobs_left = static_cast<int>(blobs_[0].size());
   out.blobs_right = static_cast<int>(blobs_[1].size());
   out.stereo_blobs = static_cast<int>(stereo_.size());
@@ -143,8 +166,8 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     if (head[0].refined) m.p_world_m[kHead] = head[0].p_world_m;
   }
   if (options_.hand_tips && initialised_ && geometry_.short_sleeves) {
-    for (int side = 0; side < 2; ++side) {
-      const int e = side == 0 ? kLeftHand : kRightHand;
+    for (Side side : kSides) {
+      const int e = handEntity(side);
       if (!m.valid[e] || m.blob[e] < 0) continue;
       const ForearmEnds ends = measureForearmEnds(rig_, stereo_[static_cast<size_t>(m.blob[e])], skin_scratch_[0].labels,
                                                   skin_scratch_[1].labels, predicted_pose_.p_world_elbow_m[side], options_.hand_tip);
@@ -156,8 +179,9 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
   }
   // Hand blobs cut by a border: the planes that cut them (the distance cue compares their centroid
   // with the model's skin in view; no IK proposals from them).
-  for (int side = 0; side < 2 && initialised_ && options_.cut_hands; ++side) {
-    const int e = side == 0 ? kLeftHand : kRightHand;
+  for (Side side : kSides) {
+    if (!initialised_ || !options_.cut_hands) break;
+    const int e = handEntity(side);
     if (!m.valid[e] || m.blob[e] < 0) continue;
     const StereoBlob& sb = stereo_[static_cast<size_t>(m.blob[e])];
     const int border = options_.hand_tip.border_px;
@@ -169,9 +193,10 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
     m.cut[e] = n > 0;
   }
   // Hands that have left the common view: no blob, predicted outside an image.
-  for (int side = 0; side < 2 && initialised_; ++side) {
+  for (Side side : kSides) {
+    if (!initialised_) break;
     const Eigen::Vector3d& p = predicted_pose_.p_world_hand_m[side];
-    m.out_of_view[side] = !m.valid[side == 0 ? kLeftHand : kRightHand] &&
+    m.out_of_view[side] = !m.valid[handEntity(side)] &&
                           !(rig_.camera[0].inImage(rig_.camera[0].project(p)) && rig_.camera[1].inImage(rig_.camera[1].project(p)));
     m.held_depth_m[side] = held_depth_m_[side];
   }
@@ -201,8 +226,8 @@ void Tracker::labelMeasurement(const cv::Mat* const input[2], FrameResult& out) 
       reference.mean_sat = 0.5 * (head.left.mean_sat + head.right.mean_sat);
       reference.sd_hue = std::max(head.left.sd_hue, head.right.sd_hue);
       reference.sd_sat = std::max(head.left.sd_sat, head.right.sd_sat);
-      options_.skin = adaptedSkinOptions(options_.skin, reference);
-      segmentAndLabelFirst(input, options_.skin);
+      skin_ = adaptedSkinOptions(skin_, reference);
+      segmentAndLabelFirst(input, skin_);
       out.blobs_left = static_cast<int>(blobs_[0].size());
       out.blobs_right = static_cast<int>(blobs_[1].size());
       out.stereo_blobs = static_cast<int>(stereo_.size());
@@ -214,7 +239,7 @@ void Tracker::segmentAndLabelFirst(const cv::Mat* const input[2], const SkinOpti
   for (int c = 0; c < 2; ++c) blobs_[c] = findSkinBlobs(rig_.distorted ? undistorted_[c] : *input[c], skin, skin_scratch_[c]);
   if (options_.common_view) cropToCommonView(rig_, blobs_[0], blobs_[1], skin_scratch_[0].labels, skin_scratch_[1].labels);
   stereo_ = matchStereoBlobs(rig_, blobs_[0], blobs_[1], options_.stereo);
-  mergeNecks(stereo_, rig_, 0.08 * 1.75);
+  mergeNecks(stereo_, rig_, kMinHeadSizeFraction * kDefaultHeight_m);
   obs_.measurement = labelWithoutPrior(stereo_, rig_, options_.labels);
 }
 
@@ -241,7 +266,7 @@ void Tracker::splitSkinColour(const cv::Mat* const input[2]) {
   };
   auto score = [&](const Measurement& m) { return headOnTop(m) ? 10 + m.valid[kLeftHand] + m.valid[kRightHand] : 0; };
   int best_score = score(obs_.measurement);
-  const SkinOptions generic = options_.skin;
+  const SkinOptions generic = skin_;
   std::optional<SkinOptions> best;
   for (int k = 2; k <= 3; ++k) {
     const std::vector<ColourCluster> clusters = skinColourClusters(hsv, mask, k);
@@ -255,8 +280,8 @@ void Tracker::splitSkinColour(const cv::Mat* const input[2]) {
       }
     }
   }
-  if (best) options_.skin = *best;
-  segmentAndLabelFirst(input, options_.skin);
+  if (best) skin_ = *best;
+  segmentAndLabelFirst(input, skin_);
 }
 
 void Tracker::evaluate(std::vector<HmcState>& particles) {
@@ -340,8 +365,8 @@ void Tracker::diffuse(std::vector<HmcState>& particles, double factor, std::uint
   // An arm whose hand blob a side border cuts with its far end unmeasured: the forearm's pointing
   // towards or away from the camera is not observed; less diffusion keeps it near its prediction.
   HmcState noise = options_.noise;
-  for (int side = 0; side < 2; ++side) {
-    const int e = side == 0 ? kLeftHand : kRightHand;
+  for (Side side : kSides) {
+    const int e = handEntity(side);
     if (obs_.measurement.cut_by_column[side] && obs_.measurement.valid[e] && !obs_.measurement.tip_valid[side])
       noise.segment<4>(shoulderIndex(side)) *= options_.cut_arm_noise_factor;
     if (obs_.measurement.out_of_view[side]) noise.segment<4>(shoulderIndex(side)) *= options_.out_of_view_arm_noise_factor;
@@ -370,8 +395,8 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
     q.head<3>() += shift;
   }
   const Eigen::Matrix3d& R_world_torso = pose.R(Segment::Torso);
-  for (int side = 0; side < 2; ++side) {
-    const int e = side == 0 ? kLeftHand : kRightHand;
+  for (Side side : kSides) {
+    const int e = handEntity(side);
     if (!m.valid[e] || m.cut[e]) continue;
     // With a measured hand tip (short sleeves) the tip is the IK target: the centroid alone leaves
     // the forearm free to point towards or away from the camera.
@@ -404,96 +429,104 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
   q = q.cwiseMax(lower_).cwiseMin(upper_);
 }
 
-void Tracker::anneal(int layers, std::uint64_t stream) {
+void Tracker::anneal(int layers, std::uint64_t stream, double noise_decay) {
   for (int l = 0; l < layers; ++l) {
     evaluate(particles_);
     weigh();
     if (l == layers - 1) break;
     resample(static_cast<int>(particles_.size()), stream + kStreamResample + 10 * l);
-    diffuse(particles_, std::pow(options_.layer_noise_decay, l + 1), stream + kStreamLayer + 10 * l, options_.ik_in_layers);
+    diffuse(particles_, std::pow(noise_decay, l + 1), stream + kStreamLayer + 10 * l, options_.ik_in_layers);
   }
 }
 
-void Tracker::searchFirstFrame() {
-  const Measurement& m = obs_.measurement;
-  if (!options_.height_m) {
-    double H = 1.75;
-    if (m.valid[kHead] && rig_.world_pose_known) {
-      const HmcGeometry unit = factory_(1.0);
-      H = m.p_world_m[kHead].z() / (kRootHeightFraction + unit.p_torso_head_cue_m.z());
-    }
-    setGeometry(std::clamp(H, 1.3, 2.2));
-  }
-  // Sleeves: compare the hand blobs with the equivalent diameters of the two skin models.
-  if (options_.short_sleeves) {
-    geometry_.updateSkinCentroids(*options_.short_sleeves);
-  } else {
-    // Length of the skin region along the forearm axis: hand alone (long sleeves) or hand and
-    // forearm (short sleeves); the threshold is their geometric mean.
-    auto extent = [&](bool with_forearm) {
-      double lo = 1e9, hi = -1e9;
-      for (const Primitive& p : geometry_.primitives) {
-        if (p.segment != Segment::LeftForearm) continue;
-        if (!(p.skin == Skin::Hand || (with_forearm && p.skin == Skin::Forearm))) continue;
-        const double r = std::max(p.r0_m, p.r1_m);
-        lo = std::min({lo, p.p0_seg_m.z() - r, p.p1_seg_m.z() - r});
-        hi = std::max({hi, p.p0_seg_m.z() + r, p.p1_seg_m.z() + r});
-      }
-      return std::max(0.0, hi - lo);
-    };
-    const double threshold = std::sqrt(extent(false) * extent(true));
-    double sum = 0;
-    int n = 0;
-    for (int e : {kLeftHand, kRightHand})
-      if (m.valid[e]) {
-        sum += m.length_m[e];
-        ++n;
-      }
-    geometry_.updateSkinCentroids(n > 0 && sum / n > threshold);
-  }
-  // Standing-pose hypothesis: upright, facing the left camera, head at the measured head.
-  Eigen::Vector3d head;
-  if (m.valid[kHead]) {
-    head = m.p_world_m[kHead];
-  } else {
-    head = rig_.camera[0].p_world_centre_m + 2.5 * rig_.camera[0].R_cam_world.row(2).transpose();
-  }
-  R_world_ref_ = yawFrameFacing(rig_.camera[0].p_world_centre_m - head);
-  HmcState q0 = HmcState::Zero();
-  q0.head<3>() = head - R_world_ref_ * geometry_.p_torso_head_m;
+namespace {
 
+// Extent (m) of the left forearm segment's skin along its axis: the hand alone (long sleeves) or
+// hand and forearm (short sleeves).
+double skinExtentAlongForearm(const HmcGeometry& g, bool with_forearm) {
+  double lo = 1e9, hi = -1e9;
+  for (const Primitive& p : g.primitives) {
+    if (p.segment != Segment::LeftForearm) continue;
+    if (!(p.skin == Skin::Hand || (with_forearm && p.skin == Skin::Forearm))) continue;
+    const double r = std::max(p.r0_m, p.r1_m);
+    lo = std::min({lo, p.p0_seg_m.z() - r, p.p1_seg_m.z() - r});
+    hi = std::max({hi, p.p0_seg_m.z() + r, p.p1_seg_m.z() + r});
+  }
+  return std::max(0.0, hi - lo);
+}
+
+}  // namespace
+
+double Tracker::estimateHeight(const Measurement& m) const {
+  double H = kDefaultHeight_m;
+  if (m.valid[kHead] && rig_.world_pose_known) {
+    const HmcGeometry unit = factory_(1.0);
+    H = m.p_world_m[kHead].z() / (kRootHeightFraction + unit.p_torso_head_cue_m.z());
+  }
+  return std::clamp(H, kMinHeight_m, kMaxHeight_m);
+}
+
+bool Tracker::sleevesLookShort(const Measurement& m) const {
+  // The threshold between the two skin models' lengths is their geometric mean.
+  const double threshold_m = std::sqrt(skinExtentAlongForearm(geometry_, false) * skinExtentAlongForearm(geometry_, true));
+  double sum_m = 0;
+  int n = 0;
+  for (int e : {kLeftHand, kRightHand})
+    if (m.valid[e]) {
+      sum_m += m.length_m[e];
+      ++n;
+    }
+  return n > 0 && sum_m / n > threshold_m;
+}
+
+HmcState Tracker::standingHypothesis(const Measurement& m) {
+  const PinholeCamera& left = rig_.camera[0];
+  const Eigen::Vector3d p_world_head_m =
+      m.valid[kHead] ? m.p_world_m[kHead] : Eigen::Vector3d(left.p_world_centre_m + kUnseenHeadDistance_m * left.R_cam_world.row(2).transpose());
+  R_world_ref_ = yawFrameFacing(left.p_world_centre_m - p_world_head_m);
+  HmcState q0 = HmcState::Zero();
+  q0.head<3>() = p_world_head_m - R_world_ref_ * geometry_.p_torso_head_m;
+  return q0;
+}
+
+void Tracker::scatterFirstParticles(const HmcState& q0, const Measurement& m) {
   const int n_init = std::max(options_.init_particles, options_.particles);
   particles_.assign(static_cast<size_t>(n_init), q0);
   for (int i = 0; i < n_init; ++i) {
     CounterRng rng(options_.seed, 0, kStreamInit, static_cast<std::uint64_t>(i));
     HmcState& q = particles_[static_cast<size_t>(i)];
-    q[kTx] += 0.03 * rng.normal();
-    q[kTy] += 0.03 * rng.normal();
-    q[kTz] += 0.03 * rng.normal();
-    q[kBTx] += 0.05 * rng.normal();
-    q[kBTz] += 0.5 * rng.normal();
-    q[kBTy] += 0.05 * rng.normal();
+    q[kTx] += kFirstTranslationSigma_m * rng.normal();
+    q[kTy] += kFirstTranslationSigma_m * rng.normal();
+    q[kTz] += kFirstTranslationSigma_m * rng.normal();
+    q[kBTx] += kFirstTiltSigma_rad * rng.normal();
+    q[kBTz] += kFirstTurnSigma_rad * rng.normal();
+    q[kBTy] += kFirstTiltSigma_rad * rng.normal();
     HmcPose pose;
     forwardKinematics(geometry_, q, pose, R_world_ref_);
-    for (int side = 0; side < 2; ++side) {
-      const int e = side == 0 ? kLeftHand : kRightHand;
+    for (Side side : kSides) {
+      const int e = handEntity(side);
       if (m.valid[e]) {
+        // A measured hand: the arm solved for it, with a random swivel.
         const double swivel = 2 * std::numbers::pi * rng.uniform() - std::numbers::pi;
-        const Eigen::Vector3d target = m.p_world_m[e] + 0.02 * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
+        const Eigen::Vector3d target = m.p_world_m[e] + kFirstHandTargetSigma_m * Eigen::Vector3d(rng.normal(), rng.normal(), rng.normal());
         const ArmIkResult ik = solveArmIk(geometry_, side, pose.R(Segment::Torso), pose.p_world_shoulder_m[side], target, swivel, q);
         q.segment<3>(shoulderIndex(side)) = ik.shoulder_xzy;
         q[elbowIndex(side)] = ik.elbow;
       } else {
-        for (int k = 0; k < 4; ++k) q[shoulderIndex(side) + k] += 0.4 * rng.normal();
+        for (int k = 0; k < 4; ++k) q[shoulderIndex(side) + k] += kFirstArmSigma_rad * rng.normal();
       }
     }
     q = q.cwiseMax(lower_).cwiseMin(upper_);
   }
+}
+
+void Tracker::searchFirstFrame() {
+  const Measurement& m = obs_.measurement;
+  if (!options_.height_m) setGeometry(estimateHeight(m));
+  geometry_.updateSkinCentroids(options_.short_sleeves ? *options_.short_sleeves : sleevesLookShort(m));
+  scatterFirstParticles(standingHypothesis(m), m);
   // Wide search first: the noise of the first layers is larger than in tracking.
-  const double decay = options_.layer_noise_decay;
-  options_.layer_noise_decay = 0.8;
-  anneal(options_.init_layers, kStreamInit + 100);
-  options_.layer_noise_decay = decay;
+  anneal(options_.init_layers, kStreamInit + 100, kFirstLayerNoiseDecay);
   // Down to the tracking particle count.
   mean_ = estimate();
   resample(options_.particles, kStreamInit + 50);
@@ -505,8 +538,8 @@ void Tracker::predict() {
   HmcState velocity = have_previous_mean_ ? HmcState(options_.velocity_gain * (mean_ - previous_mean_)) : HmcState::Zero();
   // An arm whose hand was not measured: nothing checks an extrapolation (a lost blob in view, or a
   // hand that left the view, which the out-of-view cue only keeps outside).
-  for (int side = 0; side < 2 && have_previous_mean_; ++side)
-    if (!obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand])
+  for (Side side : kSides)
+    if (have_previous_mean_ && !obs_.measurement.valid[handEntity(side)])
       velocity.segment<4>(shoulderIndex(side)) = options_.unmeasured_velocity_gain * (mean_ - previous_mean_).segment<4>(shoulderIndex(side));
   for (HmcState& q : particles_) q += velocity;
   diffuse(particles_, 1.0, kStreamPredict, true);
@@ -514,7 +547,7 @@ void Tracker::predict() {
 
 void Tracker::initialiseFrom(const HmcState& q, double height_m) {
   setGeometry(height_m);
-  const Eigen::Matrix3d R_world_torso = rotationXZY(q[kBTx], q[kBTz], q[kBTy]);
+  const Eigen::Matrix3d R_world_torso = composeEuler(kXZY, q.segment<3>(kBTx));
   R_world_ref_ = yawFrameFacing(R_world_torso.col(1));
   last_output_ = q;
   const HmcState internal = fromHmc(q);
@@ -533,7 +566,7 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   const auto t1 = Clock::now();
   if (!initialised_) {
     searchFirstFrame();
-    anneal(options_.layers, kStreamLayer);
+    anneal(options_.layers, kStreamLayer, options_.layer_noise_decay);
     mean_ = estimate();
     initialised_ = true;
     have_previous_mean_ = false;
@@ -542,7 +575,7 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   } else {
     const HmcState before = mean_;
     predict();
-    anneal(options_.layers, kStreamLayer);
+    anneal(options_.layers, kStreamLayer, options_.layer_noise_decay);
     previous_mean_ = before;
     have_previous_mean_ = true;
     mean_ = estimate();
@@ -551,8 +584,8 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
   {
     HmcPose pose;
     forwardKinematics(geometry_, mean_, pose, R_world_ref_);
-    for (int side = 0; side < 2; ++side)
-      if (obs_.measurement.valid[side == 0 ? kLeftHand : kRightHand])
+    for (Side side : kSides)
+      if (obs_.measurement.valid[handEntity(side)])
         held_depth_m_[side] = handDepthFromShoulder(rig_.camera[0], pose, side);
   }
   out.filter_ms = msSince(t1);

@@ -107,6 +107,12 @@ struct FrameResult {
 class Tracker {
  public:
   Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry = HmcGeometry::fromHeight);
+  /// Neither copyable nor movable: the frame observation points at the tracker's own rig (a moved
+  /// tracker would score against the moved-from one's). Hold it by unique_ptr to pass it on.
+  Tracker(const Tracker&) = delete;
+  Tracker& operator=(const Tracker&) = delete;
+  Tracker(Tracker&&) = delete;
+  Tracker& operator=(Tracker&&) = delete;
 
   /// Processes the next stereo pair (8-bit BGR, the calibration's image size).
   FrameResult track(const cv::Mat& left_bgr, const cv::Mat& right_bgr);
@@ -118,7 +124,9 @@ class Tracker {
   bool initialised() const { return initialised_; }
   const HmcGeometry& geometry() const { return geometry_; }
   const StereoRig& rig() const { return rig_; }
+  /// The options as used (normalised); the skin rule in use is skin().
   const TrackerOptions& options() const { return options_; }
+  const SkinOptions& skin() const { return skin_; }
   int frameIndex() const { return frame_; }
 
  private:
@@ -130,7 +138,19 @@ class Tracker {
   /// head-and-hands arrangement (split_skin_colour). Leaves blobs_, stereo_ and the measurement of
   /// the rule it keeps.
   void splitSkinColour(const cv::Mat* const input[2]);
+  /// First frame: subject height and sleeves from the measurement (unless given), the standing
+  /// hypothesis, the scattered particles, a wide annealing, down to the tracking particle count.
   void searchFirstFrame();
+  /// Subject height (m) from the measured head's height above the floor, clamped to a human range.
+  double estimateHeight(const Measurement& m) const;
+  /// Short sleeves when the hand blobs are longer on average than the hand-alone skin model.
+  bool sleevesLookShort(const Measurement& m) const;
+  /// Upright, facing the left camera, head at the measured head: sets the reference yaw and
+  /// returns the base configuration (arms hanging).
+  HmcState standingHypothesis(const Measurement& m);
+  /// The first particles: q0 with scattered base, arms solved for the measured hands (random
+  /// swivel) or scattered around hanging.
+  void scatterFirstParticles(const HmcState& q0, const Measurement& m);
   void predict();
   /// Re-solves the arms of q for the measured hands (and moves the base to the measured head),
   /// target and swivel noise scaled by `factor`.
@@ -143,16 +163,22 @@ class Tracker {
   void resample(int count, std::uint64_t stream);
   /// Weighted mean of the dominant mode, per part with the part's weights (mode_radius_sigmas).
   HmcState estimate() const;
-  void anneal(int layers, std::uint64_t stream);
+  /// `layers` annealing layers; layer l + 1 diffuses with noise_decay^(l + 1) of the noise.
+  void anneal(int layers, std::uint64_t stream, double noise_decay);
   /// Adds noise σ·factor; with `ik`, the IK share of the particles is then re-solved by proposeByIk.
   void diffuse(std::vector<HmcState>& particles, double factor, std::uint64_t stream, bool ik) const;
   HmcState toHmc(const HmcState& internal) const;
   HmcState fromHmc(const HmcState& hmc) const;
   void setGeometry(double height_m);
 
+  // Configuration: set at construction, never changed.
   StereoRig rig_;
-  TrackerOptions options_;
+  const TrackerOptions options_;  ///< as given, normalised (default noise, counts ≥ 1)
   GeometryFactory factory_;
+  // State.
+  /// The skin rule in use: options_.skin until the first frame narrows it to the subject's skin
+  /// colour (adapt_skin_colour) or picks a colour-cluster rule (split_skin_colour).
+  SkinOptions skin_;
   HmcGeometry geometry_;
   HmcState lower_, upper_;          ///< limits of the internal state
   Eigen::Matrix3d R_world_ref_ = Eigen::Matrix3d::Identity();  ///< reference yaw of the base angles
@@ -175,7 +201,7 @@ class Tracker {
   std::vector<int> indices_;
   HmcState mean_, previous_mean_;
   bool have_previous_mean_ = false;
-  std::array<double, 2> held_depth_m_{};  ///< Measurement::held_depth_m, updated while the hand is measured
+  PerSide<double> held_depth_m_{};  ///< Measurement::held_depth_m, updated while the hand is measured
   HmcState last_output_;
 };
 
