@@ -54,10 +54,10 @@ std::vector<validate::ReasonCode> codes(const Json& j, const std::filesystem::pa
   return out;
 }
 
-Keyframe keyframe(const Json& j, const std::filesystem::path& source, const std::string& where, const LayoutPtr& layout, double angle_scale) {
+NamedKeyframe keyframe(const Json& j, const std::filesystem::path& source, const std::string& where, const LayoutPtr& layout, double angle_scale) {
   onlyKeys(j, {"t_ms", "pose", "comment"}, source, where);
   if (!j.contains("t_ms")) fail(source, where + ": missing t_ms");
-  Keyframe kf;
+  NamedKeyframe kf;
   kf.t_ms = number(j["t_ms"], source, where + ".t_ms");
   if (!j.contains("pose")) return kf;
   const Json& pose = j["pose"];
@@ -177,7 +177,7 @@ Scenario loadScenario(const std::filesystem::path& path, const LayoutPtr& layout
 
 Motion scenarioMotion(const Scenario& s, const LayoutPtr& layout) {
   if (!s.motion_file.empty()) return readMotionText(s.motion_file, layout);
-  return synthesizeMinJerk(layout, s.keyframes, s.rate_hz, s.source.string());
+  return synthesizeKeyframes(layout, s.keyframes, s.rate_hz, s.source.string());
 }
 
 std::vector<std::string> compareWithExpectation(const Expectation& expect, const validate::CheckResult& result,

@@ -5,6 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "mmmsim/core/min_jerk.hpp"
 #include "mmmsim/validate/collision_probe.hpp"
 #include "mmmsim/validate/run_checks.hpp"
 
@@ -151,8 +152,10 @@ Motion TrajectoryGenerator::clean(std::mt19937_64& rng) {
       }
       keys.push_back(q);
     }
-    // Segment durations from the peak velocity (1.875 Δq/T) and acceleration (5.774 Δq/T²).
-    std::vector<double> times{0.0};
+    // Segment durations from the peak velocity (1.875 Δq/T) and acceleration (5.774 Δq/T²),
+    // rounded up to whole frames so every keyframe is a sample.
+    std::vector<Keyframe> keyframes{{0.0, keys[0]}};
+    long frame = 0;
     for (int s = 0; s < o.segments; ++s) {
       double T = o.min_segment_s;
       for (int j = 0; j < n; ++j) {
@@ -161,20 +164,15 @@ Motion TrajectoryGenerator::clean(std::mt19937_64& rng) {
         if (std::isfinite(l.velocity)) T = std::max(T, 1.875 * dq / (o.speed_fraction * l.velocity));
         if (std::isfinite(l.acceleration)) T = std::max(T, std::sqrt(5.7735 * dq / (o.accel_fraction * l.acceleration)));
       }
-      times.push_back(times.back() + std::ceil(T / dt_s) * dt_s);
+      frame += std::lround(std::ceil(T / dt_s));
+      keyframes.push_back({frame * 1000.0 / o.rate_hz, keys[s + 1]});
     }
-    const int frames = static_cast<int>(std::lround(times.back() / dt_s)) + 1;
-    t.q.resize(frames, n);
-    t.timestamps_ms.resize(frames);
-    int seg = 0;
-    for (int k = 0; k < frames; ++k) {
-      const double time = k * dt_s;
-      while (seg + 1 < o.segments && time >= times[seg + 1] - 1e-12) ++seg;
-      const double u = std::clamp((time - times[seg]) / (times[seg + 1] - times[seg]), 0.0, 1.0);
-      const double s = u * u * u * (10 + u * (-15 + 6 * u));
-      t.q.row(k) = (keys[seg] + s * (keys[seg + 1] - keys[seg])).transpose();
-      t.timestamps_ms[k] = k * 1000.0 / o.rate_hz;
-    }
+    std::vector<double> times_ms(static_cast<size_t>(frame + 1));
+    for (long k = 0; k <= frame; ++k) times_ms[static_cast<size_t>(k)] = k * 1000.0 / o.rate_hz;
+    // Synthesized in model units (m, rad): the synthesis is linear per component.
+    const Motion model_units = synthesizeMinJerk(robot.layout, keyframes, times_ms);
+    t.q = model_units.frames;
+    t.timestamps_ms = model_units.timestamps_ms;
     if (verify(robot, t, limits, o.clearance_mm).pass) return toMotion(robot, t);
   }
   throw std::runtime_error("trajectory generator: no clean trajectory in " + std::to_string(o.max_attempts) + " attempts");

@@ -1,4 +1,4 @@
-// Keyframe motions, resampling and placement (see keyframe_motion.hpp).
+// Resampling and placement (see keyframe_motion.hpp).
 #include "mmmsim/render/keyframe_motion.hpp"
 
 #include <algorithm>
@@ -11,42 +11,12 @@
 namespace mmmsim::render {
 namespace {
 
-double minimumJerk(double tau) { return tau * tau * tau * (10.0 + tau * (-15.0 + 6.0 * tau)); }
-
 /// The angle equal to `a` modulo 2π nearest to `reference`.
 double nearestAngle(double a, double reference) {
   return a + 2.0 * std::numbers::pi * std::round((reference - a) / (2.0 * std::numbers::pi));
 }
 
 }  // namespace
-
-Motion sampleMinimumJerk(const LayoutPtr& layout, const std::vector<Keyframe>& keyframes, double rate_hz) {
-  if (keyframes.empty()) throw std::invalid_argument("no keyframes");
-  if (!(rate_hz > 0)) throw std::invalid_argument("frame rate must be positive");
-  for (size_t k = 0; k < keyframes.size(); ++k) {
-    if (keyframes[k].q.size() != layout->dof()) throw std::invalid_argument("keyframe size does not match the layout");
-    if (k && !(keyframes[k].t_ms > keyframes[k - 1].t_ms)) throw std::invalid_argument("keyframe times must increase");
-  }
-  const double step_ms = 1000.0 / rate_hz;
-  const double t0 = keyframes.front().t_ms, t1 = keyframes.back().t_ms;
-  const int frames = static_cast<int>(std::floor((t1 - t0) / step_ms + 1e-9)) + 1;
-  Motion motion(layout, frames);
-  size_t segment = 0;
-  for (int i = 0; i < frames; ++i) {
-    const double t = t0 + i * step_ms;
-    motion.timestamps_ms[static_cast<size_t>(i)] = t;
-    while (segment + 2 < keyframes.size() && t > keyframes[segment + 1].t_ms) ++segment;
-    if (keyframes.size() == 1) {
-      motion.frames.row(i) = keyframes[0].q.transpose();
-      continue;
-    }
-    const Keyframe& a = keyframes[segment];
-    const Keyframe& b = keyframes[segment + 1];
-    const double tau = std::clamp((t - a.t_ms) / (b.t_ms - a.t_ms), 0.0, 1.0);
-    motion.frames.row(i) = (a.q + minimumJerk(tau) * (b.q - a.q)).transpose();
-  }
-  return motion;
-}
 
 Motion resampleLinear(const Motion& motion, double rate_hz, int frames) {
   if (motion.frameCount() == 0) throw std::invalid_argument("empty motion");

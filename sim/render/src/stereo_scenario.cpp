@@ -7,6 +7,7 @@
 
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/error.hpp"
+#include "mmmsim/core/min_jerk.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/mmm_model.hpp"
 #include "mmmsim/render/keyframe_motion.hpp"
@@ -237,7 +238,7 @@ StereoScenario parseStereoScenario(const std::string& json_text, const std::stri
       if (i && !(keyframes[i].t_ms > keyframes[i - 1].t_ms))
         m.fail("keyframes[" + std::to_string(i) + "].t_ms must be greater than the previous keyframe's");
     }
-    s.motion = sampleMinimumJerk(layout, keyframes, s.rate_hz);
+    s.motion = synthesizeMinJerk(layout, keyframes, s.rate_hz, LastSample::OnGrid);
   } else {
     m.fail("needs 'keyframes' or 'file'");
   }

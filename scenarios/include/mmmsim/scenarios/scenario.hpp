@@ -35,7 +35,7 @@ struct Scenario {
   double subject_height_mm = 1750;
   std::string layout = "mmm";            ///< joint layout of the keyframes / motion file
   double rate_hz = 100;
-  std::vector<Keyframe> keyframes;       ///< file units (rad, mm): degrees are converted on load
+  std::vector<NamedKeyframe> keyframes;  ///< file units (rad, mm): degrees are converted on load
   std::filesystem::path motion_file;     ///< instead of keyframes (relative to the scenario file)
   validate::CheckOptions options;        ///< SPEC defaults unless the file's "check" block says otherwise
   Expectation expect;

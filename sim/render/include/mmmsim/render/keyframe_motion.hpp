@@ -1,24 +1,13 @@
 #pragma once
-// Motions for stereo scenarios: keyframes in a joint layout joined by minimum-jerk segments
-// (each segment starts and ends at rest: s(τ) = 10τ³ − 15τ⁴ + 6τ⁵), resampling of a motion at
-// a frame rate, and placing an MMM motion in the world.
+// Motions for stereo scenarios: resampling of a motion at a frame rate and placing an MMM motion
+// in the world. (Keyframes joined by minimum-jerk segments: core's synthesizeMinJerk,
+// mmmsim/core/min_jerk.hpp, sampled with LastSample::OnGrid.)
 #include <Eigen/Core>
 #include <vector>
 
 #include "mmmsim/core/motion.hpp"
 
 namespace mmmsim::render {
-
-struct Keyframe {
-  double t_ms = 0;
-  Eigen::VectorXd q;  ///< one full layout vector (mm, rad)
-};
-
-/// Samples the piecewise minimum-jerk motion through the keyframes (strictly increasing t_ms)
-/// every 1000 / rate_hz ms from the first keyframe to the last; the last sample is at or before
-/// the last keyframe. Throws std::invalid_argument on an empty list, a size mismatch or
-/// non-increasing times.
-Motion sampleMinimumJerk(const LayoutPtr& layout, const std::vector<Keyframe>& keyframes, double rate_hz);
 
 /// `frames` samples (0 = as many as fit in the motion) every 1000 / rate_hz ms from the first
 /// timestamp, linearly interpolated and held at the last frame beyond the end.
