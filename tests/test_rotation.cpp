@@ -116,3 +116,17 @@ TEST(Rotation, RotationDistance) {
   EXPECT_NEAR(rotationDistance(Ry(0.1), Ry(0.1 + 1e-10)), 1e-10, 1e-16);
   EXPECT_NEAR(rotationDistance(Eigen::Matrix3d::Identity(), Rz(M_PI)), M_PI, 1e-12);
 }
+
+TEST(Rotation, WrittenOutXZYEqualsComposeEuler) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-4, 4);
+  for (int i = 0; i < 10000; ++i) {
+    const Eigen::Vector3d q(angle(rng), angle(rng), angle(rng));
+    const Eigen::Matrix3d reference = composeEuler(kXZY, q);
+    const double s[3] = {std::sin(q[0]), std::sin(q[1]), std::sin(q[2])};
+    const double c[3] = {std::cos(q[0]), std::cos(q[1]), std::cos(q[2])};
+    EXPECT_LT((composeXZY(s, c) - reference).cwiseAbs().maxCoeff(), 1e-15) << q.transpose();
+    EXPECT_EQ(composeXZY(q[0], q[1], q[2]), composeXZY(s, c));
+    EXPECT_LT((RzFromCosSin(std::cos(q[0]), std::sin(q[0])) - Rz(q[0])).cwiseAbs().maxCoeff(), 1e-16);
+  }
+}

@@ -2,7 +2,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "fast_rotation.hpp"
 #include "mmm_offsets.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/converters/vector_math.hpp"
@@ -13,7 +12,6 @@ namespace mmmsim::converters {
 namespace {
 
 using Eigen::Matrix3d;
-using detail::composeXZY;
 
 // Below this the root's heading is undefined (R_root is a half turn about a horizontal axis).
 constexpr double kHeadingUndefined = 1e-12;
@@ -83,7 +81,7 @@ void MmmToArmar::convert(const double* mmm, double* armar, F2Flags& flags, const
   const int bit[kGroups] = {kGroupHip, kGroupShoulderL, kGroupShoulderR, kGroupNeck};
   Matrix3d Rx_back;  // Rx(−α_SB)
   Rx_back << 1, 0, 0, 0, cs[3 * kSb], sn[3 * kSb], 0, -sn[3 * kSb], cs[3 * kSb];
-  const Matrix3d target[kGroups] = {detail::rotZ(cos_yaw, sin_yaw).transpose() * R_world_root * R(kPelvis) * R(kVt6),
+  const Matrix3d target[kGroups] = {RzFromCosSin(cos_yaw, sin_yaw).transpose() * R_world_root * R(kPelvis) * R(kVt6),
                                     R(kScL) * R(kSL), R(kScR) * R(kSR), R(kVc7) * R(kSb) * Rx_back};
 
   // Every arc tangent of the frame in one batch: six per group, then the heading.

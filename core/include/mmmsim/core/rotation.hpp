@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -40,6 +41,39 @@ inline constexpr EulerSequence kXZY{{Axis::X, Axis::Z, Axis::Y}};
 inline constexpr EulerSequence kZXY{{Axis::Z, Axis::X, Axis::Y}};
 
 Eigen::Matrix3d composeEuler(const EulerSequence& seq, const Eigen::Vector3d& angles_rad);
+
+/// R_X'Z'Y'(a, b, c) = Rx(a)·Rz(b)·Ry(c) written out from sines sin_abc = (sin a, sin b, sin c)
+/// and cosines cos_abc computed beforehand (f2 computes them for all segments in one batch,
+/// converters' vector_math.hpp): the fast path for per-frame hot loops. Equal to
+/// composeEuler(kXZY, (a, b, c)) up to rounding; composeEuler stays the reference.
+inline Eigen::Matrix3d composeXZY(const double* sin_abc, const double* cos_abc) {
+  const double sa = sin_abc[0], sb = sin_abc[1], sc = sin_abc[2], ca = cos_abc[0], cb = cos_abc[1], cc = cos_abc[2];
+  Eigen::Matrix3d R;
+  R(0, 0) = cb * cc;
+  R(0, 1) = -sb;
+  R(0, 2) = cb * sc;
+  R(1, 0) = ca * sb * cc + sa * sc;
+  R(1, 1) = ca * cb;
+  R(1, 2) = ca * sb * sc - sa * cc;
+  R(2, 0) = sa * sb * cc - ca * sc;
+  R(2, 1) = sa * cb;
+  R(2, 2) = sa * sb * sc + ca * cc;
+  return R;
+}
+
+/// The same from the angles (rad): std::sin / std::cos of each, then the written-out product.
+inline Eigen::Matrix3d composeXZY(double a_rad, double b_rad, double c_rad) {
+  const double s[3] = {std::sin(a_rad), std::sin(b_rad), std::sin(c_rad)};
+  const double c[3] = {std::cos(a_rad), std::cos(b_rad), std::cos(c_rad)};
+  return composeXZY(s, c);
+}
+
+/// Rz(ψ) from cos ψ and sin ψ computed beforehand.
+inline Eigen::Matrix3d RzFromCosSin(double cos_psi, double sin_psi) {
+  Eigen::Matrix3d R;
+  R << cos_psi, -sin_psi, 0, sin_psi, cos_psi, 0, 0, 0, 1;
+  return R;
+}
 
 /// Both angle triples that recompose to R, each wrapped to (−π, π].
 /// solution[0] has the middle angle in [−π/2, π/2] (Tait-Bryan) or [0, π] (proper Euler);
