@@ -67,9 +67,7 @@ class ConvertContext {
       params.allowed_collisions = false;  // kinematics only
       models::ModelDescription d = models::buildArmar3(params);
       if (!opt.profile.empty()) {
-        std::map<std::string, std::string> alias;
-        for (const std::string& n : models::armar3SimoxJointNames()) alias[n] = models::mjcfSafeName(n);
-        d = models::RobotProfile::load(opt.profile).apply(d, alias);
+        d = models::RobotProfile::load(opt.profile).apply(d, models::armar3JointAliases());
       }
       armar_ = std::make_shared<const ArmarCorrespondence>(d);
     }

@@ -48,9 +48,7 @@ void registerScore(CLI::App& app) {
     armar_params.allowed_collisions = false;  // kinematics only: no contacts are evaluated
     models::ModelDescription armar = models::buildArmar3(armar_params);
     if (!opt->profile.empty()) {
-      std::map<std::string, std::string> alias;
-      for (const std::string& n : models::armar3SimoxJointNames()) alias[n] = models::mjcfSafeName(n);
-      armar = models::RobotProfile::load(opt->profile).apply(armar, alias);
+      armar = models::RobotProfile::load(opt->profile).apply(armar, models::armar3JointAliases());
     }
     models::MmmParams mmm_params;
     mmm_params.height_m = opt->height_m;

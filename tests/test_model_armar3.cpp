@@ -170,6 +170,13 @@ TEST(Armar3, LayoutIsTheQposOrderWithSimoxNamesMadeSafe) {
   EXPECT_EQ(models::mjcfSafeName("Neck_1_Pitch"), "Neck_1_Pitch");
   EXPECT_EQ(models::armar3JointAliases().at("Hip Pitch"), "Hip_Pitch");
   EXPECT_EQ(models::armar3SimoxJointNames()[3], "Hip Pitch");
+  // One name map each way: MJCF joint (layout component) → Simox name is the reverse of the aliases.
+  ASSERT_EQ(models::armar3SimoxNameOfJoint().size(), 27u);
+  for (int i = 0; i < 27; ++i) {
+    const std::string& simox = models::armar3SimoxNameOfJoint().at(layout->componentName(i));
+    EXPECT_EQ(simox, models::armar3SimoxJointNames()[static_cast<size_t>(i)]);
+    EXPECT_EQ(models::armar3JointAliases().at(simox), layout->componentName(i));
+  }
   for (int i = 0; i < 27; ++i) {
     EXPECT_DOUBLE_EQ(d.joint(i).velocity_limit, 1.0);
     EXPECT_DOUBLE_EQ(d.joint(i).acceleration_limit, 10.0);

@@ -152,6 +152,15 @@ const std::map<std::string, std::string>& armar3JointAliases() {
   return aliases;
 }
 
+const std::map<std::string, std::string>& armar3SimoxNameOfJoint() {
+  static const std::map<std::string, std::string> names = [] {
+    std::map<std::string, std::string> m;
+    for (const auto& [simox, mjcf] : armar3JointAliases()) m[mjcf] = simox;
+    return m;
+  }();
+  return names;
+}
+
 const LayoutPtr& armar3Layout() {
   static const LayoutPtr layout = [] {
     std::vector<std::string> names;

@@ -15,10 +15,8 @@ std::shared_ptr<const Robot> armar3Robot() {
   std::call_once(once, [] {
     // buildArmar3() carries the generated allowed-collision list as contact excludes.
     models::ModelDescription description = models::buildArmar3();
-    std::map<std::string, std::string> alias;
+    const std::map<std::string, std::string>& alias = models::armar3SimoxNameOfJoint();
     const LayoutPtr& layout = models::armar3Layout();
-    const auto& simox = models::armar3SimoxJointNames();
-    for (int i = 0; i < layout->dof() && i < static_cast<int>(simox.size()); ++i) alias[layout->componentName(i)] = simox[i];
     auto from_mmm = std::make_shared<const converters::MmmToArmar>(description);
     robot = std::make_shared<const Robot>(Robot{"armar3", sim::Model::fromDescription(description), layout, description,
                                                 models::armar3DefaultProfile(), alias, from_mmm});

@@ -37,6 +37,10 @@ const std::vector<std::string>& armar3SimoxJointNames();
 /// Simox joint name → MJCF joint name, for the 27 joints (for RobotProfile::apply).
 const std::map<std::string, std::string>& armar3JointAliases();
 
+/// MJCF joint name → Simox joint name: the reverse of armar3JointAliases() (for profile lookups
+/// by a model joint, validate::Robot::alias).
+const std::map<std::string, std::string>& armar3SimoxNameOfJoint();
+
 /// '_' for every character outside [A-Za-z0-9_].
 std::string mjcfSafeName(const std::string& name);
 
