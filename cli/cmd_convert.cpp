@@ -210,15 +210,8 @@ void writeArmar3(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
   ctx.stages.push_back(ctx.opt.clamp ? "mmm → armar3 (f2, clamped)" : "mmm → armar3 (f2)");
   const ArmarCorrespondence& c = *ctx.armar();
   const MmmToArmar f2(ctx.armar());
-  Motion out(models::armar3Layout(), mmm.frameCount());
-  out.timestamps_ms = mmm.timestamps_ms;
   std::vector<Clamp> clamps;
-  std::vector<double> previous(static_cast<size_t>(kArmarDof));  // unclamped: continuity follows the true solution
-  for (int f = 0; f < mmm.frameCount(); ++f) {
-    F2Flags flags;
-    double* row = out.frames.row(f).data();
-    f2.convert(mmm.frames.row(f).data(), row, flags, f > 0 ? previous.data() : nullptr);
-    std::copy(row, row + kArmarDof, previous.begin());
+  const Motion out = f2.convert(mmm, [&](int f, double* row, F2Flags& flags) {
     json d;
     if (flags.out_of_limits) {
       json joints = json::array();
@@ -241,8 +234,8 @@ void writeArmar3(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
         ctx.clamp_count += static_cast<int>(clamps.size());
       }
     }
-    if (!d.empty()) ctx.note(f, out.timestamps_ms[static_cast<size_t>(f)], "f2", d, flags.marked());
-  }
+    if (!d.empty()) ctx.note(f, mmm.timestamps_ms[static_cast<size_t>(f)], "f2", d, flags.marked());
+  });
   writeMotionText(p, out);
 }
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "mmmsim/converters/f2_armar.hpp"
+#include "mmmsim/converters/solution_choice.hpp"
 #include "mmmsim/core/rotation.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/forward_kinematics.hpp"
@@ -332,4 +333,33 @@ TEST(F2Armar, MotionsKeepTimestampsAndRejectOtherLayouts) {
   EXPECT_EQ(a.timestamps_ms, mmm.timestamps_ms);
   EXPECT_THROW(fx.f2.convert(a), std::invalid_argument);
   EXPECT_THROW(fx.inverse.convert(mmm), std::invalid_argument);
+}
+
+TEST(F2Armar, AVisitorThatClampsDoesNotChangeTheContinuityOfLaterFrames) {
+  const Fixture& fx = fixture();
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> angle(-2.5, 2.5);
+  Motion mmm(mmmLayout(), 60);
+  for (int i = 0; i < mmm.frameCount(); ++i) {
+    mmm.timestamps_ms[static_cast<size_t>(i)] = 10.0 * i;
+    for (int c = 0; c < mmm.dof(); ++c)
+      if (mmmLayout()->componentKind(c) == JointKind::Rotation) mmm.frames(i, c) = angle(rng);
+  }
+  std::vector<F2Flags> flags;
+  const Motion plain = fx.f2.convert(mmm, &flags);
+  int clamped_frames = 0;
+  std::vector<int> visited;
+  const Motion clamped = fx.f2.convert(mmm, [&](int f, double* row, F2Flags& fl) {
+    visited.push_back(f);
+    EXPECT_EQ(fl.out_of_limits, flags[static_cast<size_t>(f)].out_of_limits) << f;
+    for (int j = 0; j < kArmarDof; ++j) EXPECT_EQ(row[j], plain.frames(f, j)) << f << " " << j;  // unclamped continuity
+    if (clampToRanges(fx.f2.correspondence(), row, fl) > 0) ++clamped_frames;
+  });
+  EXPECT_EQ(static_cast<int>(visited.size()), mmm.frameCount());
+  EXPECT_GT(clamped_frames, 0);  // random angles leave the ranges
+  for (int i = 0; i < mmm.frameCount(); ++i)
+    for (int j = 0; j < kArmarDof; ++j) {
+      const AngleRange& r = fx.f2.correspondence().ranges()[static_cast<size_t>(j)];
+      EXPECT_LE(rangeViolation(clamped.frames(i, j), r), 0) << i << " " << j;
+    }
 }

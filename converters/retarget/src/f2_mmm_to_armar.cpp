@@ -1,4 +1,5 @@
 // f2: MMM → ARMAR-III, one frame at a time, allocation-free (see f2_armar.hpp for the rules).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -124,18 +125,26 @@ void MmmToArmar::convert(const double* mmm, double* armar, F2Flags& flags, const
   }
 }
 
-Motion MmmToArmar::convert(const Motion& mmm, std::vector<F2Flags>* flags) const {
+Motion MmmToArmar::convert(const Motion& mmm, const FrameVisitor& visit) const {
   if (!mmm.layout || mmm.layout->name() != mmmLayout()->name() || mmm.dof() != mmmLayout()->dof())
     throw std::invalid_argument("MmmToArmar: the motion is not in the mmm layout");
   Motion out(models::armar3Layout(), mmm.frameCount());
   out.timestamps_ms = mmm.timestamps_ms;
-  if (flags) flags->assign(static_cast<size_t>(mmm.frameCount()), F2Flags{});
+  double previous[kArmarDof];  // as converted: the visitor may change the row (clamping)
   F2Flags f;
   for (int i = 0; i < mmm.frameCount(); ++i) {
-    convert(mmm.frames.row(i).data(), out.frames.row(i).data(), f, i > 0 ? out.frames.row(i - 1).data() : nullptr);
-    if (flags) (*flags)[static_cast<size_t>(i)] = f;
+    double* row = out.frames.row(i).data();
+    convert(mmm.frames.row(i).data(), row, f, i > 0 ? previous : nullptr);
+    std::copy(row, row + kArmarDof, previous);
+    if (visit) visit(i, row, f);
   }
   return out;
+}
+
+Motion MmmToArmar::convert(const Motion& mmm, std::vector<F2Flags>* flags) const {
+  if (flags) flags->assign(static_cast<size_t>(mmm.frameCount()), F2Flags{});
+  if (!flags) return convert(mmm, FrameVisitor());
+  return convert(mmm, [flags](int frame, double*, F2Flags& f) { (*flags)[static_cast<size_t>(frame)] = f; });
 }
 
 int clampToRanges(const ArmarCorrespondence& c, double* armar, F2Flags& flags, std::vector<Clamp>* clamps) {

@@ -18,6 +18,7 @@
 // Performance: no heap allocation per frame (fixed-size Eigen).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -51,6 +52,15 @@ class MmmToArmar {
   /// One frame: `mmm` (52, mmmLayout(): mm, rad) → `armar` (27, armar3Layout(): mm, rad).
   /// `previous` is the previous output frame (continuity) or nullptr. Allocation-free.
   void convert(const double* mmm, double* armar, F2Flags& flags, const double* previous) const;
+  /// Called by convert(motion, visit) once per frame with the frame index, the converted row
+  /// (27, armar3Layout(): mm, rad) and its flags; it may change the row (e.g. clampToRanges()):
+  /// the next frame's continuity still follows the row as f2 converted it.
+  using FrameVisitor = std::function<void(int frame, double* armar, F2Flags& flags)>;
+
+  /// A whole motion, the one loop over frames: each frame is converted with the previous
+  /// frame's unchanged conversion as continuity reference, then handed to `visit` (if given).
+  /// Throws std::invalid_argument when `mmm` is not in mmmLayout().
+  Motion convert(const Motion& mmm, const FrameVisitor& visit) const;
   /// A whole motion; `flags` (if given) receives one entry per frame.
   Motion convert(const Motion& mmm, std::vector<F2Flags>* flags = nullptr) const;
 
