@@ -3,11 +3,11 @@
 // of a C3D file; the motion (seed text format, MMM layout) and the report are written atomically
 // after the whole fit succeeded.
 #include <fmt/format.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "command.hpp"
 #include "mmmsim/converters/c3d.hpp"
@@ -15,6 +15,7 @@
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
+#include "mmmsim/core/progress_bar.hpp"
 
 namespace mmmsim::cli {
 namespace {
@@ -73,22 +74,14 @@ void registerFit(CLI::App& app) {
     if (!opt->frames.empty()) std::tie(fo.first_frame, fo.last_frame) = parseFrames(opt->frames);
     // Progress on stderr for fits of >= 200 frames unless --quiet: a bar redrawn in place on a
     // terminal, one line per 10 % otherwise (logs, pipes).
-    const bool tty = ::isatty(STDERR_FILENO) != 0;
-    int last_step = -1;
+    std::optional<ProgressBar> progress;
     if (!opt->quiet)
-      fo.progress = [&last_step, tty](long done, long total) {
-        if (total < 200) return;
-        const int percent = static_cast<int>(100 * done / total);
-        const int step = tty ? percent : percent / 10;
-        if (step == last_step) return;
-        last_step = step;
-        const int width = 40, filled = percent * width / 100;
-        std::fprintf(stderr, "%sfit [%s%s] %3d%% %ld/%ld frames%s", tty ? "\r" : "",
-                     std::string(static_cast<size_t>(filled), '#').c_str(), std::string(static_cast<size_t>(width - filled), '.').c_str(),
-                     percent, done, total, tty && done < total ? "" : "\n");
-        std::fflush(stderr);
+      fo.progress = [&progress](long done, long total) {
+        if (!progress) progress.emplace("fit", total, total >= 200 ? ProgressBar::Mode::Auto : ProgressBar::Mode::Never, stderr, 10);
+        progress->update(done);
       };
     const markerfit::FitResult r = markerfit::fitCapture(capture, set, fo);
+    if (progress) progress->finish();
     writeMotionText(opt->out, r.motion);
     if (!opt->report.empty()) writeFileAtomically(opt->report, markerfit::fitReportJson(r, opt->file, set.name));
     if (!r.unmapped_labels.empty()) {

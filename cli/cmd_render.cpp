@@ -38,7 +38,7 @@ void registerRender(CLI::App& app) {
     options.depth = opt->depth;
     options.segmentation = opt->segmentation;
     options.backend = render::parseGlBackend(opt->gl);
-    options.progress = opt->quiet ? render::ProgressBar::Mode::Never : render::ProgressBar::Mode::Auto;
+    options.progress = opt->quiet ? ProgressBar::Mode::Never : ProgressBar::Mode::Auto;
     const render::SequenceSummary summary = render::renderSequence(scenario, options);
     if (!opt->quiet)
       std::cerr << fmt::format("mmmsim render: {} frame pairs of '{}' in {:.1f} s → {}\n", summary.frames, scenario.name,

@@ -30,7 +30,7 @@ const fs::path& sequenceDir() {
     o.out_dir = d;
     o.frames = kFrames;
     o.seed = 3;
-    o.progress = render::ProgressBar::Mode::Never;
+    o.progress = ProgressBar::Mode::Never;
     render::renderSequence(scenario, o);
     return d;
   }();

@@ -13,9 +13,10 @@
 // files (image noise is the only random part).
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 
 #include "mmmsim/render/gl_context.hpp"
-#include "mmmsim/render/progress_bar.hpp"
+#include "mmmsim/core/progress_bar.hpp"
 #include "mmmsim/render/stereo_scenario.hpp"
 
 namespace mmmsim::render {
