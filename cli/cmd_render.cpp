@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/render/sequence_renderer.hpp"
 #include "mmmsim/render/stereo_scenario.hpp"
 
@@ -39,6 +40,7 @@ void registerRender(CLI::App& app) {
     options.segmentation = opt->segmentation;
     options.backend = render::parseGlBackend(opt->gl);
     options.progress = opt->quiet ? ProgressBar::Mode::Never : ProgressBar::Mode::Auto;
+    options.to_hmc = [](const Motion& mmm_world) { return converters::mmmToHmc(mmm_world, converters::HmcRanges{}); };
     const render::SequenceSummary summary = render::renderSequence(scenario, options);
     if (!opt->quiet)
       std::cerr << fmt::format("mmmsim render: {} frame pairs of '{}' in {:.1f} s → {}\n", summary.frames, scenario.name,

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <unistd.h>
 
+#include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/render/sequence_renderer.hpp"
 #include "mmmsim/render/stereo_scenario.hpp"
 #include "mmmsim/tracker/evaluation.hpp"
@@ -31,6 +32,7 @@ const fs::path& sequenceDir() {
     o.frames = kFrames;
     o.seed = 3;
     o.progress = ProgressBar::Mode::Never;
+    o.to_hmc = [](const Motion& mmm_world) { return converters::mmmToHmc(mmm_world, converters::HmcRanges{}); };
     render::renderSequence(scenario, o);
     return d;
   }();

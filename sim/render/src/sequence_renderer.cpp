@@ -6,7 +6,6 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/render/async_png_writer.hpp"
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/error.hpp"
@@ -110,9 +109,8 @@ SequenceSummary renderSequence(const StereoScenario& s, const SequenceOptions& o
 
   writeMotionText(out / "groundtruth" / "mmm.txt", motion);
   bool hmc_written = false;
-  {
-    const Motion hmc = converters::mmmToHmc(motion, converters::HmcRanges{});
-    writeMotionText(out / "groundtruth" / "hmc.txt", hmc);
+  if (o.to_hmc) {
+    writeMotionText(out / "groundtruth" / "hmc.txt", o.to_hmc(motion));
     hmc_written = true;
   }
 

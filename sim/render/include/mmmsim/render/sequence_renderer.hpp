@@ -5,7 +5,7 @@
 //   depth/left_NNNNNN.png, …     optional: 16-bit z-depth in mm (0 = no surface), left and right
 //   segmentation/left_NNNNNN.png optional: 16-bit mjModel geom id + 1 (0 = background)
 //   groundtruth/mmm.txt          the MMM motion in the world frame (seed text format)
-//   groundtruth/hmc.txt          its projection to the tracker's HMC (f1 projection, converters)
+//   groundtruth/hmc.txt          its projection to the tracker's HMC (SequenceOptions::to_hmc, if given)
 //   groundtruth/points.csv       per frame and point: world and left-camera mm, pixels, visibility
 //   scene.xml                    the compiled MJCF scene
 //   sequence.json                what is where: frame count, rate, file patterns, geom → body map
@@ -29,6 +29,10 @@ struct SequenceOptions {
   bool segmentation = false;
   GlBackend backend = GlBackend::Auto;
   ProgressBar::Mode progress = ProgressBar::Mode::Auto;
+  /// The world MMM motion (mm, rad) → the tracker's HMC, written as groundtruth/hmc.txt; none
+  /// when empty. Given by the caller (the CLI passes converters' f1 projection, mmmToHmc), so
+  /// the renderer does not depend on the converters.
+  std::function<Motion(const Motion& mmm_world)> to_hmc;
 };
 
 struct SequenceSummary {
