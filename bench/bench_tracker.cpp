@@ -19,6 +19,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <vector>
 
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/tracker/synthetic_view.hpp"
 #include "mmmsim/tracker/tracker.hpp"
 
@@ -27,7 +28,7 @@ namespace {
 using namespace mmmsim::tracker;
 
 constexpr int kLoopFrames = 30;
-constexpr double kHeight_m = 1.75;
+constexpr double kHeight_m = kDefaultBodyHeight_m;
 
 struct Input {
   StereoRig rig;

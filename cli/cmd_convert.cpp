@@ -19,6 +19,7 @@
 #include "mmmsim/converters/f3_task6d.hpp"
 #include "mmmsim/converters/layout_ranges.hpp"
 #include "mmmsim/core/atomic_file.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/armar3_model.hpp"
@@ -85,7 +86,7 @@ class ConvertContext {
     if (marked) marked_frames[frame] = true;
   }
   /// The MMM body: --height/--mass, else what the input file said (KIT, BVH), else 1.75 m / 70 kg.
-  double heightM() const { return opt.height_m.value_or(source_height_m.value_or(1.75)); }
+  double heightM() const { return opt.height_m.value_or(source_height_m.value_or(kDefaultBodyHeight_m)); }
   double massKg() const { return opt.mass_kg.value_or(source_mass_kg.value_or(70.0)); }
 
   std::optional<double> source_height_m, source_mass_kg;  // from the input file, when it has them
@@ -293,7 +294,7 @@ void registerConvert(CLI::App& app) {
   sub->add_option("--profile", opt->profile, "armar3: robot profile JSON overriding joint ranges");
   sub->add_option("--bvh-mapping", opt->bvh_mapping, "bvh: skeleton mapping: cmu, threejs, mmm or a .json file (default: detect)");
   sub->add_option("--bvh-unit", opt->bvh_unit, "bvh: length unit: auto, mm, cm, m, inch, cmu (default: the mapping's; written: cm)");
-  sub->add_option("--height", opt->height_m, "MMM body height [m] (default: the input's, else 1.75)")->check(CLI::Range(0.5, 2.5));
+  sub->add_option("--height", opt->height_m, fmt::format("MMM body height [m] (default: the input's, else {})", kDefaultBodyHeight_m))->check(CLI::Range(0.5, 2.5));
   sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg] (default: the input's, else 70)")->check(CLI::Range(5.0, 300.0));
   addCommand(app, sub, [opt] {
     const Format& from = formatByName(opt->from, true);

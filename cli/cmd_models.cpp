@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "mmmsim/core/atomic_file.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/armar3_model.hpp"
@@ -21,7 +22,7 @@ namespace mmmsim::cli {
 void registerModels(CLI::App& app) {
   struct Options {
     std::string out;
-    double height_m = 1.75, mass_kg = 70.0, fovy_deg = 48.5;
+    double height_m = kDefaultBodyHeight_m, mass_kg = 70.0, fovy_deg = 48.5;
     int samples = models::AcmOptions{}.samples;
   };
   auto opt = std::make_shared<Options>();

@@ -8,6 +8,7 @@
 
 #include "command.hpp"
 #include "mmmsim/core/atomic_file.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/hmc_model.hpp"
@@ -19,7 +20,7 @@ namespace mmmsim::cli {
 void registerRenderModel(CLI::App& app) {
   struct Options {
     std::string model, out, gl = "auto";
-    double height_m = 1.75, mass_kg = 70;
+    double height_m = kDefaultBodyHeight_m, mass_kg = 70;
     int width = 640, pixels_high = 480;
     double azimuth = -125, elevation = -12;
   };

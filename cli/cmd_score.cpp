@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/armar3_model.hpp"
@@ -27,7 +28,7 @@ void registerScore(CLI::App& app) {
   struct Options {
     std::string from = "mmm", to = "armar3", motion, profile;
     bool json = false, per_frame = false, clamp = false;
-    double height_m = 1.75, mass_kg = 70.0;
+    double height_m = kDefaultBodyHeight_m, mass_kg = 70.0;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("score", "Score a converter in MuJoCo: per-segment orientation errors and hand positions between the models");

@@ -9,6 +9,7 @@
 #include "command.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/core/atomic_file.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/armar3_model.hpp"
@@ -21,7 +22,7 @@ namespace mmmsim::cli {
 void registerView(CLI::App& app) {
   struct Options {
     std::string motion, robot, video, gl = "auto";
-    double height_m = 1.75, speed = 1.0, fps = 0;
+    double height_m = kDefaultBodyHeight_m, speed = 1.0, fps = 0;
     int width = 1280, pixels_high = 720, quit_after = 0;
   };
   auto opt = std::make_shared<Options>();

@@ -9,6 +9,7 @@
 #include "mmmsim/converters/bvh_to_mmm.hpp"
 #include "mmmsim/converters/kit_mmm.hpp"
 #include "mmmsim/converters/mmm_to_bvh.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 
@@ -91,14 +92,14 @@ std::vector<std::string> writeMotionAnyDetailed(const fs::path& path, const Moti
     case MotionFormat::Kit: {
       KitExportOptions o;
       o.name = options.kit_name;
-      o.height_m = options.height_m.value_or(1.75);
+      o.height_m = options.height_m.value_or(kDefaultBodyHeight_m);
       o.mass_kg = options.mass_kg.value_or(70.0);
       writeMmmAsKit(path, motion, o);
       return {};
     }
     case MotionFormat::Bvh: {
       MmmToBvhOptions o;
-      o.height_m = options.height_m.value_or(1.75);
+      o.height_m = options.height_m.value_or(kDefaultBodyHeight_m);
       o.unit = options.bvh_unit.empty() || options.bvh_unit == "auto" ? BvhUnit::Centimetre : parseBvhUnit(options.bvh_unit);
       return writeMmmAsBvh(path, motion, o);
     }

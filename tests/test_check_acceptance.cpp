@@ -5,8 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "mmmsim/models/armar3_model.hpp"
+#include "mmmsim/models/robot_profile.hpp"
+#include "mmmsim/sim/model.hpp"
 #include "mmmsim/validate/robot.hpp"
 #include "mmmsim/validate/run_checks.hpp"
 #include "mmmsim/validate/trajectory_generator.hpp"
@@ -76,13 +82,45 @@ TEST(CheckAcceptance, GeneratorIsDeterministic) {
 }
 
 TEST(CheckAcceptance, ArmarLimitsComeFromTheProfile) {
+  // A profile with a different velocity and acceleration limit for every joint, so a value
+  // hard-coded anywhere between the profile and the checker's limits fails the test.
+  const std::vector<std::string>& simox = models::armar3SimoxJointNames();
+  std::string json = R"({"robot": "armar3", "joints": {)";
+  for (size_t i = 0; i < simox.size(); ++i)
+    json += (i ? ", \"" : "\"") + simox[i] + "\": {\"velocity_limit\": " + std::to_string(1 + i) +
+            ", \"acceleration_limit\": " + std::to_string(100 + i) + "}";
+  json += "}}";
+  const models::RobotProfile distinct = models::RobotProfile::parse(json, "distinct.json");
+  // The builder takes them from the profile it is given ...
+  models::Armar3Params params;
+  params.allowed_collisions = false;
+  params.profile = &distinct;
+  const models::ModelDescription d = models::buildArmar3(params);
+  for (size_t i = 0; i < simox.size(); ++i) {
+    const int q = d.jointIndex(models::mjcfSafeName(simox[i]));
+    ASSERT_GE(q, 0) << simox[i];
+    EXPECT_EQ(d.joint(q).velocity_limit, static_cast<double>(1 + i)) << simox[i];
+    EXPECT_EQ(d.joint(q).acceleration_limit, static_cast<double>(100 + i)) << simox[i];
+  }
+  // ... and so do the checker's limits.
   const auto robot = armar3Robot();
   const Trajectory bound = bindTrajectory(robot->model, Motion(robot->layout, 1));
+  const Limits from_distinct = robotLimits(*robot, bound, &distinct);
+  ASSERT_EQ(from_distinct.joint.size(), simox.size());
+  for (size_t i = 0; i < simox.size(); ++i) {
+    ASSERT_EQ(bound.joints[i].name, models::mjcfSafeName(simox[i]));
+    EXPECT_EQ(from_distinct.joint[i].velocity, static_cast<double>(1 + i)) << simox[i];
+    EXPECT_EQ(from_distinct.joint[i].acceleration, static_cast<double>(100 + i)) << simox[i];
+  }
+  // The shipped profile: Simox's 1 rad/s and 10 rad/s² for every joint, in the model as well.
   const Limits limits = robotLimits(*robot, bound);
   ASSERT_EQ(limits.joint.size(), 27u);
-  for (const JointLimit& l : limits.joint) {
-    EXPECT_DOUBLE_EQ(l.velocity, 1.0);
-    EXPECT_DOUBLE_EQ(l.acceleration, 10.0);
+  for (size_t i = 0; i < limits.joint.size(); ++i) {
+    EXPECT_DOUBLE_EQ(limits.joint[i].velocity, 1.0);
+    EXPECT_DOUBLE_EQ(limits.joint[i].acceleration, 10.0);
+    const models::JointDesc& j = robot->description->joint(robot->description->jointIndex(bound.joints[i].name));
+    EXPECT_EQ(j.velocity_limit, *models::armar3DefaultProfile().limitsFor(j.name, simox[i]).velocity_limit);
+    EXPECT_EQ(j.acceleration_limit, *models::armar3DefaultProfile().limitsFor(j.name, simox[i]).acceleration_limit);
   }
   const int elbow = robot->layout->componentIndex("Elbow_L");
   ASSERT_GE(elbow, 0);

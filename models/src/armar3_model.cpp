@@ -48,6 +48,7 @@ Isometry3d trans(double x_mm, double y_mm, double z_mm) {
 struct Builder {
   std::vector<BodyDesc> bodies;
   std::vector<Isometry3d> world;  // zero-pose world frame of each body
+  const RobotProfile* profile = nullptr;  // velocity / acceleration limits
 
   int add(const std::string& simox_name, int parent, const Isometry3d& X_world_body) {
     BodyDesc b;
@@ -64,9 +65,15 @@ struct Builder {
 
   void joint(int body, const std::string& simox_name, const Vector3d& axis, double lo_deg, double hi_deg) {
     JointDesc j = detail::hinge(mjcfSafeName(simox_name), axis, deg(lo_deg), deg(hi_deg));
-    j.velocity_limit = 1.0;
-    j.acceleration_limit = 10.0;
+    profileLimits(j, simox_name);
     at(body).joints.push_back(j);
+  }
+
+  /// The joint's velocity and acceleration limits from the robot profile (0 where it gives none).
+  void profileLimits(JointDesc& j, const std::string& simox_name) const {
+    const JointLimits l = profile->limitsFor(mjcfSafeName(simox_name), simox_name);
+    j.velocity_limit = l.velocity_limit.value_or(0.0);
+    j.acceleration_limit = l.acceleration_limit.value_or(0.0);
   }
 
   // A box given as world extents at the zero pose (mm, from the convex hulls §1.9).
@@ -176,6 +183,7 @@ const LayoutPtr& armar3Layout() {
 
 ModelDescription buildArmar3(const Armar3Params& params) {
   Builder b;
+  b.profile = params.profile ? params.profile : &armar3DefaultProfile();
   const Vector3d kX = Vector3d::UnitX(), kY = Vector3d::UnitY(), kZ = Vector3d::UnitZ();
 
   // Platform: holonomic base, x and y slides along the world axes (Simox _withPlatformJoints:
@@ -184,8 +192,8 @@ ModelDescription buildArmar3(const Armar3Params& params) {
   const int platform = b.add("Platform", -1, Isometry3d::Identity());
   {
     JointDesc x = detail::freeSlide("X_Platform", kX), y = detail::freeSlide("Y_Platform", kY);
-    x.velocity_limit = y.velocity_limit = 1.0;
-    x.acceleration_limit = y.acceleration_limit = 10.0;
+    b.profileLimits(x, "X_Platform");
+    b.profileLimits(y, "Y_Platform");
     b.at(platform).joints = {x, y};
     b.joint(platform, "Yaw_Platform", kZ, -360, 360);
   }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "mmm_geometry.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "reduced_joints.hpp"
 #include "mmmsim/converters/bvh_fk.hpp"
 #include "mmmsim/converters/kit_root_rotation.hpp"
@@ -92,7 +93,7 @@ BvhToMmmResult bvhToMmm(const BvhMotion& bvh, const BvhSkeletonMapping& mapping,
 
   // The mapping against the MMM's segments (geometry at a nominal height first: only directions
   // and proportions are needed until the height is known).
-  MmmGeometry g = detail::mmmGeometry(1.75);
+  MmmGeometry g = detail::mmmGeometry(kDefaultBodyHeight_m);
   const int n_seg = static_cast<int>(g.segments.size());
   std::vector<SegmentMap> maps(n_seg);
   std::set<int> used;
@@ -114,7 +115,7 @@ BvhToMmmResult bvhToMmm(const BvhMotion& bvh, const BvhSkeletonMapping& mapping,
   const RestPoints rest{pose, maps, rt, lh, rh, hips};
 
   // Height and scale: the BVH is scaled so that its fitted height is the MMM's.
-  double fitted_units = fittedHeightUnits(g, 1.75, rest);
+  double fitted_units = fittedHeightUnits(g, kDefaultBodyHeight_m, rest);
   if (!(fitted_units > 0)) {
     fitted_units = out.bvh_height_units;
     out.warnings.push_back("too few limbs mapped to fit the body height: using the rest-pose height");
@@ -124,7 +125,7 @@ BvhToMmmResult bvhToMmm(const BvhMotion& bvh, const BvhSkeletonMapping& mapping,
   } else if (unit_known) {
     out.height_m = fitted_units * bvhUnitToMm(out.unit) / 1000.0;
   } else {
-    out.height_m = 1.75;
+    out.height_m = kDefaultBodyHeight_m;
     out.warnings.push_back(cat("BVH length unit unknown (rest height ", formatNumber(out.bvh_height_units),
                                " file units fits no length unit): skeleton scaled to an MMM of 1.75 m"));
   }

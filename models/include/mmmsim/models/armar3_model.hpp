@@ -13,6 +13,7 @@
 #include "mmmsim/core/joint_layout.hpp"
 #include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
+#include "mmmsim/models/robot_profile.hpp"
 
 namespace mmmsim::models {
 
@@ -23,6 +24,8 @@ struct Armar3Params {
   /// Add the generated allowed-collision list (<contact><exclude>) to the model.
   bool allowed_collisions = true;
   AcmOptions acm;  ///< sampling options of that list
+  /// Where the joints' velocity and acceleration limits come from; nullptr = armar3DefaultProfile().
+  const RobotProfile* profile = nullptr;
 };
 
 ModelDescription buildArmar3(const Armar3Params& params = {});

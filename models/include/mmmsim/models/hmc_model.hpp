@@ -4,13 +4,14 @@
 // X'Z'Y'), shoulders LS/RS (x, z, y), elbows LEx/REx. Primitive shapes sized from H with the MMM
 // fractions: cylinders (torso, neck, upper arms, forearms; MuJoCo has no cones) and spheres (head,
 // hands); world-aligned zero pose, angles unlimited.
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
 
 namespace mmmsim::models {
 
 struct HmcParams {
-  double height_m = 1.75;  ///< body height H [m]
+  double height_m = kDefaultBodyHeight_m;  ///< body height H [m]
   double mass_kg = 70.0;   ///< only used to give the bodies plausible inertia
   /// Add the generated allowed-collision list (<contact><exclude>) to the model.
   bool allowed_collisions = true;

@@ -3,13 +3,14 @@
 // and mass. In the zero pose every joint frame is aligned with the world (x = subject's right,
 // y = forward, z = up). The root body sits at the world origin; RTtx/RTty/RTtz are the absolute
 // root (hip-centre) position, so the standing zero pose has RTtz = 0.530 H.
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
 
 namespace mmmsim::models {
 
 struct MmmParams {
-  double height_m = 1.75;  ///< body height H [m]
+  double height_m = kDefaultBodyHeight_m;  ///< body height H [m]
   double mass_kg = 70.0;   ///< total body mass [kg]
   /// Add the generated allowed-collision list (<contact><exclude>) to the model.
   bool allowed_collisions = true;

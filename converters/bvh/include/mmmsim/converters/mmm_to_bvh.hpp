@@ -15,12 +15,13 @@
 #include <vector>
 
 #include "mmmsim/converters/bvh.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/motion.hpp"
 
 namespace mmmsim::converters {
 
 struct MmmToBvhOptions {
-  double height_m = 1.75;                ///< MMM body height of the skeleton
+  double height_m = kDefaultBodyHeight_m;                ///< MMM body height of the skeleton
   BvhUnit unit = BvhUnit::Centimetre;    ///< mm, cm, m or inch
 };
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mmmsim/converters/kit_xml.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/motion.hpp"
 
 namespace mmmsim::converters {
@@ -33,7 +34,7 @@ KitImport readKitAsMmm(const std::filesystem::path& path, const std::string& mot
 struct KitExportOptions {
   std::string name = "mmmsim";        ///< <Motion name=…>
   std::string model_file = "mmm.xml"; ///< <Model><File>
-  double height_m = 1.75;             ///< <ModelProcessorConfig type='Winter'><Height>
+  double height_m = kDefaultBodyHeight_m;             ///< <ModelProcessorConfig type='Winter'><Height>
   double mass_kg = 70.0;              ///< <Mass>
   /// KIT-ML files carry all-zero JointVelocity/JointAcceleration; write them so KIT tools that
   /// expect them find them.

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/motion.hpp"
 
 namespace mmmsim::render {
@@ -26,7 +27,7 @@ struct Appearance {
 };
 
 struct Subject {
-  double height_m = 1.75;
+  double height_m = kDefaultBodyHeight_m;
   double mass_kg = 70;
   /// Where the subject's own frame (origin on the floor below the hip centre, +y = facing
   /// direction) is in the world: position on the floor (m) and heading (deg, about +z; 180 =
