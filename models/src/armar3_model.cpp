@@ -181,11 +181,12 @@ const LayoutPtr& armar3Layout() {
   return layout;
 }
 
-ModelDescription buildArmar3(const Armar3Params& params) {
-  Builder b;
-  b.profile = params.profile ? params.profile : &armar3DefaultProfile();
-  const Vector3d kX = Vector3d::UnitX(), kY = Vector3d::UnitY(), kZ = Vector3d::UnitZ();
+namespace {
 
+const Vector3d kX = Vector3d::UnitX(), kY = Vector3d::UnitY(), kZ = Vector3d::UnitZ();
+
+/// The platform body with its x / y slides and yaw; returns the body.
+int addPlatform(Builder& b) {
   // Platform: holonomic base, x and y slides along the world axes (Simox _withPlatformJoints:
   // X_Platform and Y_Platform, net direction world +x / +y) and yaw about z. The slides are
   // unlimited here: Simox's 0..5000 / 0..10000 mm are workspace bounds of one file variant.
@@ -202,8 +203,12 @@ ModelDescription buildArmar3(const Armar3Params& params) {
   b.at(platform).inertia = detail::boxInertia(100.0, Vector3d(0.677, 0.682, 0.954));
   b.worldBox(platform, "Platform_col", {-336, -333, 0}, {341, 349, 954}, kDark);
 
-  // Hip: three axes meeting at (0, 158, 890) mm, pitch (x) → roll (y) → yaw (z).
-  const Isometry3d X_hip = trans(0, 158, 890);
+  return platform;
+}
+
+/// Hip pitch → roll → yaw, the last carrying the torso; returns the torso body.
+int addHip(Builder& b, int platform, const Isometry3d& X_hip) {
+  // Three axes meeting at X_hip = (0, 158, 890) mm, pitch (x) → roll (y) → yaw (z).
   const int hip_pitch = b.add("Hip Pitch", platform, X_hip);
   b.joint(hip_pitch, "Hip Pitch", kX, -45, 45);
   b.massWorldBox(hip_pitch, 10.0, {-228, 87, 845}, {187, 221, 976});
@@ -218,8 +223,11 @@ ModelDescription buildArmar3(const Armar3Params& params) {
   b.worldBox(torso, "Hip_Yaw_col", {-181, -41, 911}, {181, 254, 1522}, kBlue);
   b.at(torso).sites.push_back(detail::site("Center_of_Arms", Vector3d(0, -0.035, 0.485), SiteKind::Other, 0.01, kTcp));
 
-  const Isometry3d X_center_of_arms = X_hip * trans(0, -35, 485);
+  return torso;
+}
 
+/// Head Base, the three neck joints, the head and the two eye cameras.
+void addHead(Builder& b, int torso, const Isometry3d& X_center_of_arms, const Armar3Params& params) {
   // Head: Head Base (fixed, 4 kg) → neck pitch, roll, yaw (one point) → upper pitch 120 mm higher.
   const Isometry3d X_head_trafo = X_center_of_arms * trans(0, 0, 118);
   const int head_base = b.add("Head Base", torso, X_head_trafo);
@@ -281,81 +289,103 @@ ModelDescription buildArmar3(const Armar3Params& params) {
     b.at(eye).cameras.push_back(cam);
   }
 
-  // Arms: TrafoToLeftArm / TrafoToRightArm ∓232 mm in x from Center of Arms, arm base DH
-  // (θ −90, α 90), then the 7 joints; hands fixed after EndArm (α 90).
-  for (int side = 0; side < 2; ++side) {
-    const bool left = side == 0;
-    const std::string S = left ? "L" : "R";
-    Isometry3d Fa = X_center_of_arms * trans(left ? -232 : 232, 0, 0) * dh(-90, 0, 0, 90);
-    int parent = torso;
-    for (int k = 0; k < 7; ++k) {
-      const ArmJoint& j = kArm[k];
-      const double theta = left ? j.theta_l : j.theta_r;
-      const int body = b.add(left ? j.name_l : j.name_r, parent, Fa * rotZ(theta));
-      b.joint(body, left ? j.name_l : j.name_r, kZ, left ? j.lo_l : j.lo_r, left ? j.hi_l : j.hi_r);
-      Fa = b.world.back() * dh(0, left ? j.d_l : j.d_r, j.a, j.alpha);
-      parent = body;
-    }
-    const int s1 = parent - 6, s2 = parent - 5, ua = parent - 4, el = parent - 3, fa = parent - 2, w1 = parent - 1, w2 = parent;
-    auto side_box = [&](const Vector3d& lo_left, const Vector3d& hi_left) {
-      // World boxes are given for the left side; the right side is the mirror image in x.
-      if (left) return std::pair<Vector3d, Vector3d>(lo_left, hi_left);
-      return std::pair<Vector3d, Vector3d>(Vector3d(-hi_left.x(), lo_left.y(), lo_left.z()), Vector3d(-lo_left.x(), hi_left.y(), hi_left.z()));
-    };
-    auto [s1_lo, s1_hi] = side_box({-266, 36, 1313}, {-122, 211, 1458});
-    b.massWorldBox(s1, kArm[0].mass, s1_lo, s1_hi);
-    b.worldBox(s1, b.at(s1).name + "_col", s1_lo, s1_hi, kGrey);
-    auto [s2_lo, s2_hi] = side_box({-290, 73, 1295}, {-182, 175, 1406});
-    b.massWorldBox(s2, kArm[1].mass, s2_lo, s2_hi);
-    // Shoulder 2 (hull 102 × 106 × 102 mm around the shoulder point): a sphere of the hull's
-    // half-size centred on the point where the three shoulder axes meet, so that turning the
-    // shoulder does not sweep box corners into the torso 1 mm away.
-    b.at(s2).geoms.push_back(detail::sphere(b.at(s2).name + "_col", Vector3d::Zero(), 0.048, kGrey));
-    // Upper arm and forearm: capsules along the limb (local z), from the hull's local extents.
-    b.at(ua).geoms.push_back(detail::capsule(b.at(ua).name + "_col", Vector3d(0, 0, -0.062), Vector3d(0, 0, -0.280), 0.041, kBlue));
-    b.at(ua).mass = kArm[2].mass;
-    b.at(ua).com = Vector3d(0, 0, -0.171);
-    b.at(ua).inertia = detail::segmentInertia(kArm[2].mass, 0.300, 0.041, 2);
-    auto [el_lo, el_hi] = side_box({-362, 116, 1040}, {-277, 191, 1114});
-    b.massAtJoint(el, kArm[3].mass, 0.035);  // Simox: CoM at the joint
-    b.worldBox(el, b.at(el).name + "_col", el_lo, el_hi, kGrey);
-    b.at(fa).geoms.push_back(detail::capsule(b.at(fa).name + "_col", Vector3d(0, 0, -0.093), Vector3d(0, 0, -0.203), 0.047, kBlue));
-    b.at(fa).mass = kArm[4].mass;
-    b.at(fa).com = Vector3d(0, 0, -0.148);
-    b.at(fa).inertia = detail::segmentInertia(kArm[4].mass, 0.204, 0.047, 2);
-    auto [w1_lo, w1_hi] = side_box({-348, 371, 1045}, {-291, 395, 1111});
-    b.massWorldBox(w1, kArm[5].mass, w1_lo, w1_hi);
-    b.worldBox(w1, b.at(w1).name + "_col", w1_lo, w1_hi, kGrey);
-    b.massAtJoint(w2, kPlaceholderMass, 0.02);
+}
 
-    // Hand: fixed body at the wrist, frame = the Wrist 2 DH frame: z along the hand (forward at
-    // q = 0), −x to the palm's upper side, −y (left hand) / +y (right) towards the fingers' side.
-    // This places Palm 1 and the TCP where kinematics_facts §1.6 has them; the EndArm row's extra
-    // α = 90° is not applied (with it the TCP would point sideways).
-    const Isometry3d X_hand = Fa;
-    const int hand = b.add("Hand " + S, w2, X_hand);
-    b.at(hand).mass = 6.6;  // palm 1 + palm 2 (0.8 kg each) + 10 phalanges (0.5 kg each)
-    b.at(hand).com = Vector3d(0, 0, 0.07);
-    b.at(hand).inertia = detail::boxInertia(6.6, Vector3d(0.065, 0.092, 0.17));
-    auto [p_lo, p_hi] = side_box({-338, 406, 1064}, {-247, 453, 1129});
-    b.worldBox(hand, "Hand_" + S + "_palm_col", p_lo, p_hi, kHand);
-    // Fingers at zero angles (straight): index..pinky off Palm 2 at hand (−8.7, ±13.5, 65.25) mm,
-    // spread over 73 mm in y, proximal 40.2 + distal 61 mm long; the thumb points along −x.
-    const double sy = left ? -1.0 : 1.0;  // Simox: L uses −, R uses + in hand y for the fingers
-    b.at(hand).geoms.push_back(detail::box("Hand_" + S + "_fingers_col", Vector3d(-8.7, sy * 23.0, 138.5) * 1e-3,
-                                           Vector3d(10, 46.5, 68.5) * 1e-3, kHand));
-    b.at(hand).geoms.push_back(detail::capsule("Hand_" + S + "_thumb_col", Vector3d(-0.040, 0, 0.065), Vector3d(-0.140, 0, 0.065), 0.010, kHand));
-    const Eigen::Quaterniond pitch(Eigen::AngleAxisd(deg(-45), kY));
-    auto tool = [&](const std::string& name, const Vector3d& p_mm, const Eigen::Quaterniond& q) {
-      SiteDesc s = detail::site(mjcfSafeName(name), p_mm * 1e-3, SiteKind::Tool, 0.008, kTcp);
-      s.quat = q;
-      b.at(hand).sites.push_back(s);
-    };
-    tool("TCP " + S, {0, 0, 130}, Eigen::Quaterniond::Identity());
-    tool("GCP " + S, {-40, 20 * sy, 90}, pitch);
-    tool("TCP Precision " + S, {-84, 0, 144}, pitch);
-    tool("TCP Power " + S, {-50, 16 * sy, 115}, pitch);
+/// A world box given for the left side (mm); the right side's is its mirror image in x.
+std::pair<Vector3d, Vector3d> sideBox(bool left, const Vector3d& lo_left, const Vector3d& hi_left) {
+  if (left) return {lo_left, hi_left};
+  return {Vector3d(-hi_left.x(), lo_left.y(), lo_left.z()), Vector3d(-lo_left.x(), hi_left.y(), hi_left.z())};
+}
+
+/// The hand of one side: a fixed body at the wrist with palm, fingers, thumb and tool sites.
+void addHand(Builder& b, int w2, const Isometry3d& X_world_wrist2, bool left) {
+  const std::string S = left ? "L" : "R";
+  // Hand: fixed body at the wrist, frame = the Wrist 2 DH frame: z along the hand (forward at
+  // q = 0), −x to the palm's upper side, −y (left hand) / +y (right) towards the fingers' side.
+  // This places Palm 1 and the TCP where kinematics_facts §1.6 has them; the EndArm row's extra
+  // α = 90° is not applied (with it the TCP would point sideways).
+  const Isometry3d X_hand = X_world_wrist2;
+  const int hand = b.add("Hand " + S, w2, X_hand);
+  b.at(hand).mass = 6.6;  // palm 1 + palm 2 (0.8 kg each) + 10 phalanges (0.5 kg each)
+  b.at(hand).com = Vector3d(0, 0, 0.07);
+  b.at(hand).inertia = detail::boxInertia(6.6, Vector3d(0.065, 0.092, 0.17));
+  auto [p_lo, p_hi] = sideBox(left, {-338, 406, 1064}, {-247, 453, 1129});
+  b.worldBox(hand, "Hand_" + S + "_palm_col", p_lo, p_hi, kHand);
+  // Fingers at zero angles (straight): index..pinky off Palm 2 at hand (−8.7, ±13.5, 65.25) mm,
+  // spread over 73 mm in y, proximal 40.2 + distal 61 mm long; the thumb points along −x.
+  const double sy = left ? -1.0 : 1.0;  // Simox: L uses −, R uses + in hand y for the fingers
+  b.at(hand).geoms.push_back(detail::box("Hand_" + S + "_fingers_col", Vector3d(-8.7, sy * 23.0, 138.5) * 1e-3,
+                                         Vector3d(10, 46.5, 68.5) * 1e-3, kHand));
+  b.at(hand).geoms.push_back(detail::capsule("Hand_" + S + "_thumb_col", Vector3d(-0.040, 0, 0.065), Vector3d(-0.140, 0, 0.065), 0.010, kHand));
+  const Eigen::Quaterniond pitch(Eigen::AngleAxisd(deg(-45), kY));
+  auto tool = [&](const std::string& name, const Vector3d& p_mm, const Eigen::Quaterniond& q) {
+    SiteDesc s = detail::site(mjcfSafeName(name), p_mm * 1e-3, SiteKind::Tool, 0.008, kTcp);
+    s.quat = q;
+    b.at(hand).sites.push_back(s);
+  };
+  tool("TCP " + S, {0, 0, 130}, Eigen::Quaterniond::Identity());
+  tool("GCP " + S, {-40, 20 * sy, 90}, pitch);
+  tool("TCP Precision " + S, {-84, 0, 144}, pitch);
+  tool("TCP Power " + S, {-50, 16 * sy, 115}, pitch);
+}
+
+/// One arm (left or right): TrafoToLeftArm / TrafoToRightArm ∓232 mm in x from Center of Arms,
+/// arm base DH (θ −90, α 90), then the 7 joints with their masses and collision geoms, then the
+/// hand (addHand) at the frame after Wrist 2.
+void addArm(Builder& b, int torso, const Isometry3d& X_center_of_arms, bool left) {
+  const std::string S = left ? "L" : "R";
+  Isometry3d Fa = X_center_of_arms * trans(left ? -232 : 232, 0, 0) * dh(-90, 0, 0, 90);
+  int parent = torso;
+  for (int k = 0; k < 7; ++k) {
+    const ArmJoint& j = kArm[k];
+    const double theta = left ? j.theta_l : j.theta_r;
+    const int body = b.add(left ? j.name_l : j.name_r, parent, Fa * rotZ(theta));
+    b.joint(body, left ? j.name_l : j.name_r, kZ, left ? j.lo_l : j.lo_r, left ? j.hi_l : j.hi_r);
+    Fa = b.world.back() * dh(0, left ? j.d_l : j.d_r, j.a, j.alpha);
+    parent = body;
   }
+  const int s1 = parent - 6, s2 = parent - 5, ua = parent - 4, el = parent - 3, fa = parent - 2, w1 = parent - 1, w2 = parent;
+  auto side_box = [left](const Vector3d& lo_left, const Vector3d& hi_left) { return sideBox(left, lo_left, hi_left); };
+  auto [s1_lo, s1_hi] = side_box({-266, 36, 1313}, {-122, 211, 1458});
+  b.massWorldBox(s1, kArm[0].mass, s1_lo, s1_hi);
+  b.worldBox(s1, b.at(s1).name + "_col", s1_lo, s1_hi, kGrey);
+  auto [s2_lo, s2_hi] = side_box({-290, 73, 1295}, {-182, 175, 1406});
+  b.massWorldBox(s2, kArm[1].mass, s2_lo, s2_hi);
+  // Shoulder 2 (hull 102 × 106 × 102 mm around the shoulder point): a sphere of the hull's
+  // half-size centred on the point where the three shoulder axes meet, so that turning the
+  // shoulder does not sweep box corners into the torso 1 mm away.
+  b.at(s2).geoms.push_back(detail::sphere(b.at(s2).name + "_col", Vector3d::Zero(), 0.048, kGrey));
+  // Upper arm and forearm: capsules along the limb (local z), from the hull's local extents.
+  b.at(ua).geoms.push_back(detail::capsule(b.at(ua).name + "_col", Vector3d(0, 0, -0.062), Vector3d(0, 0, -0.280), 0.041, kBlue));
+  b.at(ua).mass = kArm[2].mass;
+  b.at(ua).com = Vector3d(0, 0, -0.171);
+  b.at(ua).inertia = detail::segmentInertia(kArm[2].mass, 0.300, 0.041, 2);
+  auto [el_lo, el_hi] = side_box({-362, 116, 1040}, {-277, 191, 1114});
+  b.massAtJoint(el, kArm[3].mass, 0.035);  // Simox: CoM at the joint
+  b.worldBox(el, b.at(el).name + "_col", el_lo, el_hi, kGrey);
+  b.at(fa).geoms.push_back(detail::capsule(b.at(fa).name + "_col", Vector3d(0, 0, -0.093), Vector3d(0, 0, -0.203), 0.047, kBlue));
+  b.at(fa).mass = kArm[4].mass;
+  b.at(fa).com = Vector3d(0, 0, -0.148);
+  b.at(fa).inertia = detail::segmentInertia(kArm[4].mass, 0.204, 0.047, 2);
+  auto [w1_lo, w1_hi] = side_box({-348, 371, 1045}, {-291, 395, 1111});
+  b.massWorldBox(w1, kArm[5].mass, w1_lo, w1_hi);
+  b.worldBox(w1, b.at(w1).name + "_col", w1_lo, w1_hi, kGrey);
+  b.massAtJoint(w2, kPlaceholderMass, 0.02);
+
+  addHand(b, w2, Fa, left);
+}
+
+}  // namespace
+
+ModelDescription buildArmar3(const Armar3Params& params) {
+  Builder b;
+  b.profile = params.profile ? params.profile : &armar3DefaultProfile();
+  const int platform = addPlatform(b);
+  const Isometry3d X_hip = trans(0, 158, 890);
+  const int torso = addHip(b, platform, X_hip);
+  const Isometry3d X_center_of_arms = X_hip * trans(0, -35, 485);
+  addHead(b, torso, X_center_of_arms, params);
+  for (int side = 0; side < 2; ++side) addArm(b, torso, X_center_of_arms, side == 0);
 
   ModelSpec spec;
   spec.name = "armar3";
