@@ -72,15 +72,15 @@ long long bareLoop(const mjModel* m, mjData* d, const Trajectory& t) {
 double bareSecondsPerState() {
   static const double seconds = [] {
     const Fixture& f = fixture();
+    sim::Data data(f.robot->model);
     const mjModel* m = f.robot->model.get();
-    mjData* d = mj_makeData(m);
+    mjData* d = data.get();
     double best = 1e30;
     for (int rep = 0; rep < 3; ++rep) {  // CPU time, like Google Benchmark's rates (the machine is shared)
       const std::clock_t c0 = std::clock();
       benchmark::DoNotOptimize(bareLoop(m, d, f.trajectory));
       best = std::min(best, static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
     }
-    mj_deleteData(d);
     return best / f.trajectory.frameCount();
   }();
   return seconds;
@@ -88,10 +88,10 @@ double bareSecondsPerState() {
 
 void BM_Bare_KinematicsCollision(benchmark::State& state) {
   const Fixture& f = fixture();
+  sim::Data data(f.robot->model);
   const mjModel* m = f.robot->model.get();
-  mjData* d = mj_makeData(m);
+  mjData* d = data.get();
   for (auto _ : state) benchmark::DoNotOptimize(bareLoop(m, d, f.trajectory));
-  mj_deleteData(d);
   state.SetItemsProcessed(state.iterations() * f.trajectory.frameCount());
   state.counters["frames"] = f.trajectory.frameCount();
 }

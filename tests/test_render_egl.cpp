@@ -10,6 +10,7 @@
 #include "mmmsim/render/gl_context.hpp"
 #include "mmmsim/render/offscreen_renderer.hpp"
 #include "mmmsim/render/pinhole.hpp"
+#include "mmmsim/sim/model.hpp"
 
 using namespace mmmsim::render;
 
@@ -30,15 +31,9 @@ TEST(RenderEgl, RendersWithoutDisplay) {
       <camera name="c" pos="0 0 0" xyaxes="1 0 0 0 0 1" fovy="60"/>
       <geom name="ball" type="sphere" pos="0 2 0" size="0.25" rgba="0.9 0.6 0.4 1"/>
     </worldbody></mujoco>)";
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  mj_makeEmptyFileVFS(vfs.get(), "e.xml", static_cast<int>(std::strlen(xml)));
-  std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "e.xml")], xml, std::strlen(xml));
-  char error[500] = "";
-  mjModel* m = mj_loadXML("e.xml", vfs.get(), error, sizeof error);
-  mj_deleteVFS(vfs.get());
-  ASSERT_NE(m, nullptr) << error;
-  mjData* d = mj_makeData(m);
+  mmmsim::sim::ModelCopy copy{mmmsim::sim::Model::fromMjcf(xml, "e.xml")};
+  mjModel* m = copy.model();
+  mjData* d = copy.data();
   mj_forward(m, d);
   {
     RenderSettings settings;
@@ -59,6 +54,4 @@ TEST(RenderEgl, RendersWithoutDisplay) {
     EXPECT_NEAR(mo.m10 / mo.m00, cam.K(0, 2), 0.1);
     EXPECT_NEAR(mo.m01 / mo.m00, cam.K(1, 2), 0.1);
   }
-  mj_deleteData(d);
-  mj_deleteModel(m);
 }

@@ -11,6 +11,7 @@
 #include "mmmsim/render/offscreen_renderer.hpp"
 #include "mmmsim/render/pinhole.hpp"
 #include "mmmsim/render/ray_cast.hpp"
+#include "mmmsim/sim/model.hpp"
 
 using namespace mmmsim::render;
 
@@ -32,24 +33,10 @@ const char* kModel = R"(<mujoco model="render_test">
 
 struct Fixture {
   std::unique_ptr<GlContext> gl = GlContext::create();
-  mjModel* m = nullptr;
-  mjData* d = nullptr;
-  Fixture() {
-    char error[1000] = "";
-    auto vfs = std::make_unique<mjVFS>();  // large: off the stack
-    mj_defaultVFS(vfs.get());
-    mj_makeEmptyFileVFS(vfs.get(), "t.xml", static_cast<int>(std::strlen(kModel)));
-    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), "t.xml")], kModel, std::strlen(kModel));
-    m = mj_loadXML("t.xml", vfs.get(), error, sizeof error);
-    mj_deleteVFS(vfs.get());
-    if (!m) throw std::runtime_error(error);
-    d = mj_makeData(m);
-    mj_forward(m, d);
-  }
-  ~Fixture() {
-    mj_deleteData(d);
-    mj_deleteModel(m);
-  }
+  mmmsim::sim::ModelCopy copy{mmmsim::sim::Model::fromMjcf(kModel, "t.xml")};
+  mjModel* m = copy.model();
+  mjData* d = copy.data();
+  Fixture() { mj_forward(m, d); }
 };
 
 Fixture& fixture() {
@@ -196,4 +183,21 @@ TEST(RenderOffscreen, BackendNames) {
   EXPECT_EQ(toString(GlBackend::Auto), "auto");
   EXPECT_THROW(parseGlBackend("osmesa"), std::exception);
   EXPECT_NE(resolveGlBackend(GlBackend::Auto), GlBackend::Auto);
+}
+
+TEST(RenderOffscreen, ABadSizeThrowsAndFreesWhatWasMade) {
+  // Thrown after the model copy, the scene and the context were made (run under ASan: no leak).
+  Fixture& f = fixture();
+  RenderSettings huge;
+  huge.width = 1 << 20;  // beyond any GL_MAX_RENDERBUFFER_SIZE
+  huge.height = 8;
+  EXPECT_THROW(OffscreenRenderer(f.m, huge), std::runtime_error);
+  RenderSettings empty;
+  empty.width = 0;
+  EXPECT_THROW(OffscreenRenderer(f.m, empty), std::invalid_argument);
+  // The GL context is still usable.
+  OffscreenRenderer renderer(f.m, {});
+  RenderedImages images;
+  renderer.render(f.d, 0, {true, false, false}, images);
+  EXPECT_EQ(images.bgr.cols, 640);
 }

@@ -62,12 +62,15 @@ void Data::kinematics() {
   mj_camlight(model_.get(), data_.get());
 }
 
-ModelCopy::ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune)
-    : model_(mj_copyModel(nullptr, source.get())), name_(source.name()) {
-  if (!model_) throw std::runtime_error("MuJoCo: mj_copyModel failed for " + source.name());
+ModelCopy::ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune) : ModelCopy(*source.get(), source.name(), tune) {}
+
+ModelCopy::ModelCopy(const mjModel& source, std::string name, const std::function<void(mjModel&)>& tune, WithData with_data)
+    : model_(mj_copyModel(nullptr, &source)), name_(std::move(name)) {
+  if (!model_) throw std::runtime_error("MuJoCo: mj_copyModel failed for " + name_);
   if (tune) tune(*model_);
+  if (with_data == WithData::No) return;
   data_.reset(mj_makeData(model_.get()));
-  if (!data_) throw std::runtime_error("MuJoCo: mj_makeData failed for a copy of " + source.name());
+  if (!data_) throw std::runtime_error("MuJoCo: mj_makeData failed for a copy of " + name_);
   mju_copy(data_->qpos, model_->qpos0, model_->nq);
 }
 

@@ -8,21 +8,57 @@
 
 namespace mmmsim::render {
 
-OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings& settings)
-    : settings_(settings) {
-  if (settings.width <= 0 || settings.height <= 0)
-    throw std::invalid_argument("render size must be positive");
-  model_ = mj_copyModel(nullptr, model);
-  if (!model_) throw std::runtime_error("cannot copy the mjModel for rendering");
-  model_->vis.global.offwidth = settings.width;
-  model_->vis.global.offheight = settings.height;
-  model_->vis.quality.offsamples = settings.offsamples;
-  if (settings.numslices > 0) model_->vis.quality.numslices = settings.numslices;
-  if (settings.numstacks > 0) model_->vis.quality.numstacks = settings.numstacks;
-  const double extent = model_->stat.extent > 0 ? model_->stat.extent : 1.0;
-  if (settings.znear_m > 0) model_->vis.map.znear = static_cast<float>(settings.znear_m / extent);
-  if (settings.zfar_m > 0) model_->vis.map.zfar = static_cast<float>(settings.zfar_m / extent);
+namespace {
 
+const RenderSettings& checkedSettings(const RenderSettings& settings) {
+  if (settings.width <= 0 || settings.height <= 0) throw std::invalid_argument("render size must be positive");
+  return settings;
+}
+
+/// The renderer's model settings: offscreen size, quality and clipping planes.
+void tuneForRendering(mjModel& m, const RenderSettings& settings) {
+  m.vis.global.offwidth = settings.width;
+  m.vis.global.offheight = settings.height;
+  m.vis.quality.offsamples = settings.offsamples;
+  if (settings.numslices > 0) m.vis.quality.numslices = settings.numslices;
+  if (settings.numstacks > 0) m.vis.quality.numstacks = settings.numstacks;
+  const double extent = m.stat.extent > 0 ? m.stat.extent : 1.0;
+  if (settings.znear_m > 0) m.vis.map.znear = static_cast<float>(settings.znear_m / extent);
+  if (settings.zfar_m > 0) m.vis.map.zfar = static_cast<float>(settings.zfar_m / extent);
+}
+
+/// While alive, a MuJoCo error (mju_error, e.g. an offscreen framebuffer beyond the GL limits)
+/// throws std::runtime_error instead of ending the process; the previous handler is restored.
+/// mju_user_error is global: renderers are made on their GL thread, one at a time.
+class ThrowOnMujocoError {
+ public:
+  ThrowOnMujocoError() : previous_(mju_user_error) {
+    mju_user_error = [](const char* message) { throw std::runtime_error(std::string("MuJoCo: ") + message); };
+  }
+  ~ThrowOnMujocoError() { mju_user_error = previous_; }
+  ThrowOnMujocoError(const ThrowOnMujocoError&) = delete;
+  ThrowOnMujocoError& operator=(const ThrowOnMujocoError&) = delete;
+
+ private:
+  void (*previous_)(const char*);
+};
+
+}  // namespace
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings& settings)
+    : settings_(checkedSettings(settings)),
+      model_(*model, "the model to render", [&settings](mjModel& m) { tuneForRendering(m, settings); }, sim::ModelCopy::WithData::No) {
+  // The scene and the context are freed here if the constructor throws (the model copy frees itself).
+  struct FreeOnThrow {
+    OffscreenRenderer& r;
+    bool armed = true;
+    ~FreeOnThrow() {
+      if (!armed) return;
+      mjr_freeContext(&r.context_);
+      mjv_freeScene(&r.scene_);
+    }
+  } guard{*this};
+  const ThrowOnMujocoError throw_on_error;
   mjv_defaultOption(&options_);
   for (int g = 0; g < mjNGROUP; ++g) {
     options_.geomgroup[g] = 0;
@@ -32,20 +68,15 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings&
     if (g >= 0 && g < mjNGROUP) options_.geomgroup[g] = 1;
 
   mjv_defaultScene(&scene_);
-  mjv_makeScene(model_, &scene_, settings.max_geoms);
   mjr_defaultContext(&context_);
-  mjr_makeContext(model_, &context_, mjFONTSCALE_100);
+  mjv_makeScene(model_.model(), &scene_, settings.max_geoms);
+  mjr_makeContext(model_.model(), &context_, mjFONTSCALE_100);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < settings.width ||
-      context_.offHeight < settings.height) {
-    const std::string why = "cannot create a " + std::to_string(settings.width) + "x" +
-                            std::to_string(settings.height) + " offscreen buffer (got " +
-                            std::to_string(context_.offWidth) + "x" + std::to_string(context_.offHeight) + ")";
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-    mj_deleteModel(model_);
-    throw std::runtime_error(why);
-  }
+      context_.offHeight < settings.height)
+    throw std::runtime_error("cannot create a " + std::to_string(settings.width) + "x" + std::to_string(settings.height) +
+                             " offscreen buffer (got " + std::to_string(context_.offWidth) + "x" +
+                             std::to_string(context_.offHeight) + ")");
   scene_.flags[mjRND_SHADOW] = settings.shadows;
   scene_.flags[mjRND_REFLECTION] = settings.reflection;
   scene_.flags[mjRND_SKYBOX] = settings.skybox;
@@ -55,21 +86,21 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, const RenderSettings&
   depth_buffer_.resize(pixels);
   rgb_bottom_up_ = cv::Mat(settings.height, settings.width, CV_8UC3, rgb_buffer_.data());
   depth_bottom_up_ = cv::Mat(settings.height, settings.width, CV_32FC1, depth_buffer_.data());
+  guard.armed = false;
 }
 
 OffscreenRenderer::~OffscreenRenderer() {
   mjr_freeContext(&context_);
   mjv_freeScene(&scene_);
-  mj_deleteModel(model_);
 }
 
-double OffscreenRenderer::nearPlane() const { return model_->vis.map.znear * model_->stat.extent; }
-double OffscreenRenderer::farPlane() const { return model_->vis.map.zfar * model_->stat.extent; }
+double OffscreenRenderer::nearPlane() const { return model_.model()->vis.map.znear * model_.model()->stat.extent; }
+double OffscreenRenderer::farPlane() const { return model_.model()->vis.map.zfar * model_.model()->stat.extent; }
 
 void OffscreenRenderer::render(mjData* data, int camera_id, const RenderRequest& request, RenderedImages& out) {
-  if (camera_id < 0 || camera_id >= model_->ncam)
+  if (camera_id < 0 || camera_id >= model_.model()->ncam)
     throw std::out_of_range("camera id " + std::to_string(camera_id) + " out of range (model has " +
-                            std::to_string(model_->ncam) + " cameras)");
+                            std::to_string(model_.model()->ncam) + " cameras)");
   mjvCamera camera;
   mjv_defaultCamera(&camera);
   camera.type = mjCAMERA_FIXED;
@@ -80,7 +111,7 @@ void OffscreenRenderer::render(mjData* data, int camera_id, const RenderRequest&
 void OffscreenRenderer::render(mjData* data, const mjvCamera& camera, const RenderRequest& request,
                                RenderedImages& out) {
   mjvCamera cam = camera;  // mjv_updateScene takes a non-const camera
-  mjv_updateScene(model_, data, &options_, nullptr, &cam, mjCAT_ALL, &scene_);
+  mjv_updateScene(model_.model(), data, &options_, nullptr, &cam, mjCAT_ALL, &scene_);
   const mjrRect viewport{0, 0, settings_.width, settings_.height};
   if (request.rgb || request.depth) {
     scene_.flags[mjRND_SEGMENT] = 0;

@@ -85,7 +85,13 @@ class Data {
 /// included); movable, not copyable. The source Model is not changed.
 class ModelCopy {
  public:
+  /// Whether the copy gets its own mjData (a renderer needs only the model).
+  enum class WithData { Yes, No };
   explicit ModelCopy(const Model& source, const std::function<void(mjModel&)>& tune = {});
+  /// A copy of a raw compiled model (e.g. a scene's), called `name` in messages; without data
+  /// when `with_data` is No (data() is then nullptr).
+  ModelCopy(const mjModel& source, std::string name, const std::function<void(mjModel&)>& tune = {},
+            WithData with_data = WithData::Yes);
   ModelCopy(ModelCopy&&) noexcept = default;
   ModelCopy& operator=(ModelCopy&&) noexcept = default;
 

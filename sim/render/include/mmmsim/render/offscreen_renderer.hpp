@@ -14,6 +14,8 @@
 #include <opencv2/core.hpp>
 #include <vector>
 
+#include "mmmsim/sim/model.hpp"
+
 namespace mmmsim::render {
 
 struct RenderSettings {
@@ -55,7 +57,8 @@ struct RenderedImages {
 class OffscreenRenderer {
  public:
   /// Copies `model`, applies the settings and creates the mjr context. Throws std::runtime_error
-  /// when the offscreen buffer cannot be made (e.g. no GL context is current).
+  /// when the offscreen buffer cannot be made (e.g. no GL context is current, or a size beyond
+  /// the GL limits), std::invalid_argument for a size ≤ 0; everything made so far is freed.
   OffscreenRenderer(const mjModel* model, const RenderSettings& settings = {});
   ~OffscreenRenderer();
   OffscreenRenderer(const OffscreenRenderer&) = delete;
@@ -72,7 +75,7 @@ class OffscreenRenderer {
   /// reads the colour image.
   void renderFilledScene(RenderedImages& out, const std::function<void(const mjrRect&, const mjrContext&)>& overlay = {});
 
-  const mjModel* model() const { return model_; }
+  const mjModel* model() const { return model_.model(); }
   const RenderSettings& settings() const { return settings_; }
   /// Visualisation options; change them to show joints, contacts, … (viewer) before render().
   mjvOption& options() { return options_; }
@@ -88,7 +91,7 @@ class OffscreenRenderer {
   void readSegmentation(RenderedImages& out);
 
   RenderSettings settings_;
-  mjModel* model_ = nullptr;
+  sim::ModelCopy model_;  // tuned (offscreen size, quality, clipping planes) before mjr_makeContext
   mjvOption options_{};
   mjvScene scene_{};
   mjrContext context_{};
