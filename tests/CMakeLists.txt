@@ -95,7 +95,7 @@ mmmsim_test(test_tracker_particle_filter LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_cues LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_partial_skin LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_diagnostics LIBS mmmsim_tracker)
-mmmsim_test(test_tracker_sequence LIBS mmmsim_tracker mmmsim_render DISPLAY)
+mmmsim_test(test_tracker_sequence LIBS mmmsim_tracker mmmsim_render mmmsim_retarget DISPLAY)
 mmmsim_test(test_cli_check LIBS mmmsim_validate GL)  # the HTML report renders the worst frame
 mmmsim_test(test_cli_view LIBS opencv_core opencv_imgcodecs opencv_videoio DISPLAY)
 
