@@ -28,7 +28,7 @@ namespace {
 using namespace mmmsim::tracker;
 
 constexpr int kLoopFrames = 30;
-constexpr double kHeight_m = kDefaultBodyHeight_m;
+constexpr double kHeight_m = mmmsim::kDefaultBodyHeight_m;
 
 struct Input {
   StereoRig rig;
