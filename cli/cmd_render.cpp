@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "command.hpp"
+#include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/render/sequence_renderer.hpp"
 #include "mmmsim/render/stereo_scenario.hpp"
 
@@ -38,7 +39,8 @@ void registerRender(CLI::App& app) {
     options.depth = opt->depth;
     options.segmentation = opt->segmentation;
     options.backend = render::parseGlBackend(opt->gl);
-    options.progress = opt->quiet ? render::ProgressBar::Mode::Never : render::ProgressBar::Mode::Auto;
+    options.progress = opt->quiet ? ProgressBar::Mode::Never : ProgressBar::Mode::Auto;
+    options.to_hmc = [](const Motion& mmm_world) { return converters::mmmToHmc(mmm_world, converters::HmcRanges{}); };
     const render::SequenceSummary summary = render::renderSequence(scenario, options);
     if (!opt->quiet)
       std::cerr << fmt::format("mmmsim render: {} frame pairs of '{}' in {:.1f} s → {}\n", summary.frames, scenario.name,

@@ -1,8 +1,8 @@
 // f2: MMM → ARMAR-III, one frame at a time, allocation-free (see f2_armar.hpp for the rules).
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "fast_rotation.hpp"
 #include "mmm_offsets.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/converters/vector_math.hpp"
@@ -13,7 +13,6 @@ namespace mmmsim::converters {
 namespace {
 
 using Eigen::Matrix3d;
-using detail::composeXZY;
 
 // Below this the root's heading is undefined (R_root is a half turn about a horizontal axis).
 constexpr double kHeadingUndefined = 1e-12;
@@ -83,7 +82,7 @@ void MmmToArmar::convert(const double* mmm, double* armar, F2Flags& flags, const
   const int bit[kGroups] = {kGroupHip, kGroupShoulderL, kGroupShoulderR, kGroupNeck};
   Matrix3d Rx_back;  // Rx(−α_SB)
   Rx_back << 1, 0, 0, 0, cs[3 * kSb], sn[3 * kSb], 0, -sn[3 * kSb], cs[3 * kSb];
-  const Matrix3d target[kGroups] = {detail::rotZ(cos_yaw, sin_yaw).transpose() * R_world_root * R(kPelvis) * R(kVt6),
+  const Matrix3d target[kGroups] = {RzFromCosSin(cos_yaw, sin_yaw).transpose() * R_world_root * R(kPelvis) * R(kVt6),
                                     R(kScL) * R(kSL), R(kScR) * R(kSR), R(kVc7) * R(kSb) * Rx_back};
 
   // Every arc tangent of the frame in one batch: six per group, then the heading.
@@ -126,18 +125,26 @@ void MmmToArmar::convert(const double* mmm, double* armar, F2Flags& flags, const
   }
 }
 
-Motion MmmToArmar::convert(const Motion& mmm, std::vector<F2Flags>* flags) const {
+Motion MmmToArmar::convert(const Motion& mmm, const FrameVisitor& visit) const {
   if (!mmm.layout || mmm.layout->name() != mmmLayout()->name() || mmm.dof() != mmmLayout()->dof())
     throw std::invalid_argument("MmmToArmar: the motion is not in the mmm layout");
   Motion out(models::armar3Layout(), mmm.frameCount());
   out.timestamps_ms = mmm.timestamps_ms;
-  if (flags) flags->assign(static_cast<size_t>(mmm.frameCount()), F2Flags{});
+  double previous[kArmarDof];  // as converted: the visitor may change the row (clamping)
   F2Flags f;
   for (int i = 0; i < mmm.frameCount(); ++i) {
-    convert(mmm.frames.row(i).data(), out.frames.row(i).data(), f, i > 0 ? out.frames.row(i - 1).data() : nullptr);
-    if (flags) (*flags)[static_cast<size_t>(i)] = f;
+    double* row = out.frames.row(i).data();
+    convert(mmm.frames.row(i).data(), row, f, i > 0 ? previous : nullptr);
+    std::copy(row, row + kArmarDof, previous);
+    if (visit) visit(i, row, f);
   }
   return out;
+}
+
+Motion MmmToArmar::convert(const Motion& mmm, std::vector<F2Flags>* flags) const {
+  if (flags) flags->assign(static_cast<size_t>(mmm.frameCount()), F2Flags{});
+  if (!flags) return convert(mmm, FrameVisitor());
+  return convert(mmm, [flags](int frame, double*, F2Flags& f) { (*flags)[static_cast<size_t>(frame)] = f; });
 }
 
 int clampToRanges(const ArmarCorrespondence& c, double* armar, F2Flags& flags, std::vector<Clamp>* clamps) {

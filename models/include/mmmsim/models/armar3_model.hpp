@@ -13,6 +13,7 @@
 #include "mmmsim/core/joint_layout.hpp"
 #include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
+#include "mmmsim/models/robot_profile.hpp"
 
 namespace mmmsim::models {
 
@@ -23,6 +24,8 @@ struct Armar3Params {
   /// Add the generated allowed-collision list (<contact><exclude>) to the model.
   bool allowed_collisions = true;
   AcmOptions acm;  ///< sampling options of that list
+  /// Where the joints' velocity and acceleration limits come from; nullptr = armar3DefaultProfile().
+  const RobotProfile* profile = nullptr;
 };
 
 ModelDescription buildArmar3(const Armar3Params& params = {});
@@ -36,6 +39,10 @@ const std::vector<std::string>& armar3SimoxJointNames();
 
 /// Simox joint name → MJCF joint name, for the 27 joints (for RobotProfile::apply).
 const std::map<std::string, std::string>& armar3JointAliases();
+
+/// MJCF joint name → Simox joint name: the reverse of armar3JointAliases() (for profile lookups
+/// by a model joint, validate::Robot::alias).
+const std::map<std::string, std::string>& armar3SimoxNameOfJoint();
 
 /// '_' for every character outside [A-Za-z0-9_].
 std::string mjcfSafeName(const std::string& name);
