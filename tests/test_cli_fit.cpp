@@ -127,7 +127,7 @@ TEST(CliFit, FramesWithDeletedMarkersStillFitAndProgressIsShown) {
   const auto r = runCli("fit " + file + " --markerset cmu --out " + out + " --report " + report);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // Not a terminal: one progress line per 10 %, ending at 100 %.
-  EXPECT_NE(r.err.find("100% 240/240 frames"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("fit: 100% (240/240)"), std::string::npos) << r.err;
   const nlohmann::json j = readJson(report);
   ASSERT_EQ(j["frames"].size(), 240u);
   EXPECT_EQ(j["summary"]["frames_with_missing_markers"], 60);
