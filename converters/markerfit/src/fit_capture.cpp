@@ -12,6 +12,7 @@
 #include "capture_markers.hpp"
 #include "frame_solver.hpp"
 #include "mmmsim/converters/markerfit/fit.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/joint_layout.hpp"
 #include "mmmsim/core/rotation.hpp"
@@ -316,7 +317,6 @@ namespace {
 constexpr double kLostTrackRms_m = 0.05;
 constexpr double kLostTrackGrowth = 1.5;
 constexpr long kReinitEveryFrames = 30;
-constexpr double kFallbackHeight_m = 1.75;  // when the markers give no height estimate
 
 struct FrameRange {
   long i0 = 0, i1 = 0;  ///< capture frame indices, inclusive
@@ -339,7 +339,7 @@ void chooseHeight(const c3d::Capture& capture, const MarkerSet& set, const Mappe
   if (result.height_m <= 0) {
     result.height_m = estimateHeight(capture, set);
     result.height_estimated = result.height_m > 0;
-    if (result.height_m <= 0) result.height_m = kFallbackHeight_m;
+    if (result.height_m <= 0) result.height_m = kDefaultBodyHeight_m;  // the markers give no estimate
   }
   result.height_estimate_m = result.height_m;
   if (result.height_estimated && opt.search_height && opt.calibrate) {
