@@ -39,7 +39,12 @@ validate::WorstFramePicture deviationPicture(const adapt::AdaptResult& r) {
   Eigen::VectorXd before = qpos0, after = qpos0;
   map.toQpos(r.f2_raw.frames.row(r.frame_largest_deviation).data(), before.data());
   map.toQpos(r.path.frames.row(r.frame_largest_deviation).data(), after.data());
-  return twoPosePicture(*robot.model.get(), before, after, {},
+  // Look at the upper body: between the hands and the head of the adapted pose.
+  sim::Data data(robot.model);
+  data.setQpos(after.data());
+  Eigen::Vector3d lookat_m = Eigen::Vector3d::Zero();
+  for (const char* body : {"Hand_L", "Hand_R", "Head_Tilt"}) lookat_m += Eigen::Map<const Eigen::Vector3d>(data->xpos + 3 * robot.model.requireBody(body)) / 3.0;
+  return twoPosePicture(*robot.model.get(), before, after, lookat_m,
                         fmt::format("frame {} ({:.2f}° largest segment deviation): left f2's output, right adapted", r.frame_largest_deviation,
                                     r.largest_deviation_deg));
 }

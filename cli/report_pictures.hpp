@@ -11,6 +11,6 @@ validate::WorstFramePicture worstFramePicture(const validate::CheckResult& resul
 
 /// Two poses of the same model side by side (front view each), e.g. f2's and the adapted frame.
 validate::WorstFramePicture twoPosePicture(const mjModel& model, const Eigen::VectorXd& qpos_left, const Eigen::VectorXd& qpos_right,
-                                           const std::vector<int>& hot_geoms, const std::string& caption);
+                                           const Eigen::Vector3d& lookat_m, const std::string& caption);
 
 }  // namespace mmmsim::cli

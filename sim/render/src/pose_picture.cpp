@@ -46,7 +46,9 @@ std::string renderPosesPng(const mjModel& model, const std::vector<PoseView>& vi
     mj_comPos(copy.model(), d);
     mj_camlight(copy.model(), d);
     Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-    if (!hot.empty()) {
+    if (view.lookat_m) {
+      centre = *view.lookat_m;
+    } else if (!hot.empty()) {
       for (int g : hot) centre += Eigen::Map<const Eigen::Vector3d>(d->geom_xpos + 3 * g);
       centre /= static_cast<double>(hot.size());
     } else if (model.nbody > 1) {

@@ -4,6 +4,7 @@
 // collision geoms pale and see-through, seen by a free camera; the views are put side by side
 // and PNG-encoded. Needs an OpenGL context (GLFW under X/Xvfb, or EGL surfaceless).
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,9 @@ struct PoseView {
   double azimuth_deg = -90;     ///< MuJoCo free camera: −90 looks along −y, at the robot's front (+y side)
   double elevation_deg = -12;
   double distance_m = 2.4;
-  /// Look at the centre of the hot geoms; with none, at the model's centre of the root body's subtree.
+  /// Where the camera looks [m, world]; without it, at the centre of the hot geoms, and with none
+  /// of those at the centre of mass of the root body's subtree.
+  std::optional<Eigen::Vector3d> lookat_m;
 };
 
 /// The views side by side (each width × height pixels), PNG bytes. Throws std::runtime_error when
