@@ -33,7 +33,7 @@ struct AdaptArgs {
 /// f2 and adapted at the path frame with the largest deviation, side by side.
 validate::WorstFramePicture deviationPicture(const adapt::AdaptResult& r) {
   if (r.frame_largest_deviation < 0) return {std::nullopt, "no frame deviates"};
-  const validate::Robot& robot = *r.output_check.robot;
+  const validate::Robot& robot = *r.input_check.robot;  // set even when no output was made
   const sim::QposMap map(robot.layout, robot.model);
   const Eigen::VectorXd qpos0 = Eigen::Map<const Eigen::VectorXd>(robot.model->qpos0, robot.model.nq());
   Eigen::VectorXd before = qpos0, after = qpos0;

@@ -99,8 +99,9 @@ json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptRep
     timing["iterations"] = r.smooth.iterations;
     timing["converged"] = r.smooth.converged;
     json dev = json::object();
-    for (size_t i = 0; i < r.smooth.max_deviation.size() && i < r.output.layout->joints().size(); ++i)
-      dev[r.output.layout->componentName(static_cast<int>(i))] = {{"max", r.smooth.max_deviation[i]}, {"rms", r.smooth.rms_deviation[i]}};
+    const LayoutPtr& layout = r.f2_raw.layout;  // the robot's (the output may be missing when timing failed)
+    for (size_t i = 0; i < r.smooth.max_deviation.size() && layout && static_cast<int>(i) < layout->dof(); ++i)
+      dev[layout->componentName(static_cast<int>(i))] = {{"max", r.smooth.max_deviation[i]}, {"rms", r.smooth.rms_deviation[i]}};
     timing["tracking_loss"] = dev;
   }
   j["stages"] = {{"filter", filter}, {"retarget", retarget}, {"timing", timing}};
