@@ -276,6 +276,8 @@ FrameOutcome ConstrainedRetarget::solveFrame(const Eigen::VectorXd& q_ref, const
 
 double ConstrainedRetarget::minDistance(const Eigen::VectorXd& q) { return problem_->minDistance(q); }
 
+bool ConstrainedRetarget::inBounds(const Eigen::VectorXd& q) const { return problem_->inBounds(q); }
+
 bool ConstrainedRetarget::feasible(const Eigen::VectorXd& q, double buffer_m) {
   return problem_->inBounds(q) && minDistance(q) >= problem_->options().clearance_m + buffer_m;  // as given: no tolerance
 }

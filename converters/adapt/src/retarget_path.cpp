@@ -52,7 +52,8 @@ FrameMatrix retargetPath(ConstrainedRetarget& retarget, const FrameMatrix& q_ref
     ref = q_ref.row(k).transpose();
     const double d_in = retarget.minDistance(ref);
     r.min_distance_in_m = std::min(r.min_distance_in_m, d_in);
-    const bool keep = !force[static_cast<size_t>(k)] && retarget.feasible(ref, buffer);
+    // Feasible with the buffer (what feasible() tests), from the distance just measured.
+    const bool keep = !force[static_cast<size_t>(k)] && retarget.inBounds(ref) && d_in >= clearance + buffer;
     q = ref;
     FrameOutcome o;
     o.min_distance_m = d_in;

@@ -84,6 +84,8 @@ class ConstrainedRetarget {
   double minDistance(const Eigen::VectorXd& q);
   /// In bounds and every checked pair at least clearance + buffer_m apart.
   bool feasible(const Eigen::VectorXd& q, double buffer_m);
+  /// Inside the planning bounds.
+  bool inBounds(const Eigen::VectorXd& q) const;
 
  private:
   class Problem;
