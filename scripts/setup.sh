@@ -13,6 +13,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libgl-dev xvfb xauth x11-utils
   clang libclang-rt-14-dev
+  bc
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib
+  slurm-wlm munge
 )
 
 missing=()
