@@ -1,12 +1,13 @@
 #include "check_args.hpp"
 
-#include "format_io.hpp"
-#include "layouts.hpp"
+#include "mmmsim/converters/motion_io.hpp"
+#include "mmmsim/converters/layout_names.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/scenarios/scenario.hpp"
 
 namespace mmmsim::cli {
+using namespace mmmsim::converters;  // motion_io, layout_names
 
 void addCheckOptions(CLI::App* sub, CheckArgs& a) {
   validate::CheckOptions& c = a.thresholds;

@@ -13,7 +13,7 @@
 #include <optional>
 
 #include "command.hpp"
-#include "format_io.hpp"
+#include "mmmsim/converters/motion_io.hpp"
 #include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/converters/f3_task6d.hpp"

@@ -7,14 +7,15 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
-#include "format_io.hpp"
-#include "layouts.hpp"
+#include "mmmsim/converters/motion_io.hpp"
+#include "mmmsim/converters/layout_names.hpp"
 #include "mmmsim/converters/bvh.hpp"
 #include "mmmsim/converters/bvh_mapping.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 
 namespace mmmsim::cli {
+using namespace mmmsim::converters;  // motion_io, layout_names
 
 void registerInfo(CLI::App& app) {
   struct Options {

@@ -1,9 +1,9 @@
-#include "format_io.hpp"
+#include "mmmsim/converters/motion_io.hpp"
 
 #include <cctype>
 #include <iostream>
 
-#include "layouts.hpp"
+#include "mmmsim/converters/layout_names.hpp"
 #include "mmmsim/converters/bvh.hpp"
 #include "mmmsim/converters/bvh_mapping.hpp"
 #include "mmmsim/converters/bvh_to_mmm.hpp"
@@ -13,9 +13,8 @@
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 
-namespace mmmsim::cli {
+namespace mmmsim::converters {
 namespace fs = std::filesystem;
-using namespace mmmsim::converters;
 
 MotionFormat motionFormatByName(const std::string& name) {
   if (name == "auto") return MotionFormat::Auto;
@@ -119,4 +118,4 @@ void writeMotionAny(const fs::path& path, const Motion& motion, MotionFormat for
   for (const std::string& w : writeMotionAnyDetailed(path, motion, format, options)) std::cerr << "mmmsim: warning: " << w << "\n";
 }
 
-}  // namespace mmmsim::cli
+}  // namespace mmmsim::converters

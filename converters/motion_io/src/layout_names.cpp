@@ -1,9 +1,9 @@
-#include "layouts.hpp"
+#include "mmmsim/converters/layout_names.hpp"
 
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 
-namespace mmmsim::cli {
+namespace mmmsim::converters {
 
 std::vector<std::string> layoutNames() { return {"mmm", "hmc", "armar3"}; }
 
@@ -14,4 +14,4 @@ LayoutPtr layoutByName(const std::string& name) {
   throw UsageError("unknown layout '" + name + "' (known: mmm, hmc, armar3)");
 }
 
-}  // namespace mmmsim::cli
+}  // namespace mmmsim::converters

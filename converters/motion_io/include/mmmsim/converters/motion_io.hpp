@@ -1,6 +1,6 @@
 #pragma once
-// Reading and writing motions in any supported file format, for the subcommands (info, convert,
-// …): the seed's text format (any layout), KIT MMM XML (legacy) and BVH (both MMM only).
+// Reading and writing motions in any supported file format (the seed's text format in any layout,
+// KIT MMM XML (legacy) and BVH, both MMM only) — for the CLI's subcommands, batch and Python.
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -8,7 +8,7 @@
 
 #include "mmmsim/core/motion.hpp"
 
-namespace mmmsim::cli {
+namespace mmmsim::converters {
 
 enum class MotionFormat { Auto, Text, Kit, Bvh };
 
@@ -45,4 +45,4 @@ std::vector<std::string> writeMotionAnyDetailed(const std::filesystem::path& pat
 Motion readMotionAny(const std::filesystem::path& path, MotionFormat format, const FormatOptions& options = {});
 void writeMotionAny(const std::filesystem::path& path, const Motion& motion, MotionFormat format, const FormatOptions& options = {});
 
-}  // namespace mmmsim::cli
+}  // namespace mmmsim::converters
