@@ -6,10 +6,21 @@
 
 #include "command.hpp"
 #include "mmmsim/converters/f1_hmc.hpp"
+#include "mmmsim/converters/motion_io.hpp"
 #include "mmmsim/render/sequence_renderer.hpp"
 #include "mmmsim/render/stereo_scenario.hpp"
 
 namespace mmmsim::cli {
+namespace {
+
+/// A scenario's `motion.file` in any format `convert` reads (text, KIT XML, BVH through its mapping).
+render::MotionFileContent readScenarioMotionFile(const std::filesystem::path& path) {
+  converters::MotionRead read = converters::readMotionAnyDetailed(path, converters::MotionFormat::Auto);
+  for (const std::string& w : read.warnings) std::cerr << "mmmsim: warning: " << path.string() << ": " << w << "\n";
+  return {std::move(read.motion), read.height_m};
+}
+
+}  // namespace
 
 void registerRender(CLI::App& app) {
   struct Options {
@@ -31,7 +42,7 @@ void registerRender(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "glfw", "egl"}));
   sub->add_flag("--quiet", opt->quiet, "no progress bar or summary");
   addCommand(app, sub, [opt] {
-    const render::StereoScenario scenario = render::loadStereoScenario(opt->scenario);
+    const render::StereoScenario scenario = render::loadStereoScenario(opt->scenario, readScenarioMotionFile);
     render::SequenceOptions options;
     options.out_dir = opt->out;
     options.frames = opt->frames;

@@ -1,6 +1,7 @@
 // Stereo scenario files (JSON; format in scenarios/stereo/README.md).
 #include "mmmsim/render/stereo_scenario.hpp"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <set>
@@ -11,6 +12,7 @@
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/mmm_model.hpp"
 #include "mmmsim/render/keyframe_motion.hpp"
+#include "mmmsim/render/motion_clip.hpp"
 
 namespace mmmsim::render {
 namespace {
@@ -199,10 +201,42 @@ Keyframe readKeyframe(Reader r, const LayoutPtr& layout, double height_m) {
   return k;
 }
 
+/// `motion.file`: a captured motion, cut to [start_s, end_s], played at `speed` and (placement
+/// "recentre", the default) moved to the subject frame's origin facing +y, its root path scaled from
+/// the captured person's height to the subject's; "as_is" keeps the file's root path unchanged.
+Motion readMotionFileSection(Reader& m, const std::filesystem::path& base_dir, const MotionFileReader& read_motion,
+                             double subject_height_m) {
+  std::filesystem::path file = m.text("file", "");
+  if (file.is_relative()) file = base_dir / file;
+  const double start_s = m.number("start_s", 0, 0, 1e6);
+  const double end_s = m.number("end_s", -1, -1, 1e6);
+  const double speed = m.number("speed", 1, 0.05, 20);
+  const std::string placement = m.text("placement", "recentre", {"recentre", "as_is"});
+  if (end_s >= 0 && end_s <= start_s) m.fail("end_s must be greater than start_s");
+  MotionFileContent content = read_motion(file);
+  if (content.mmm.layout->name() != mmmLayout()->name()) m.fail(file.string() + " is not an MMM motion");
+  if (content.mmm.frameCount() == 0) m.fail(file.string() + " holds no frames");
+  const bool window_has_frames = [&] {
+    const double t0_ms = content.mmm.timestamps_ms.front();
+    for (double t_ms : content.mmm.timestamps_ms)
+      if (t_ms - t0_ms >= 1000 * start_s && (end_s < 0 || t_ms - t0_ms <= 1000 * end_s)) return true;
+    return false;
+  }();
+  if (!window_has_frames)
+    m.fail(fmt::format("the window [{}, {}] s holds no frame of {} ({:.2f} s long)", start_s, end_s < 0 ? "end" : fmt::format("{}", end_s),
+                       file.string(), content.mmm.durationMs() / 1000));
+  const Motion clip = clipMotion(content.mmm, 1000 * start_s, end_s < 0 ? -1 : 1000 * end_s, speed);
+  if (placement == "as_is") return clip;
+  const double height_scale = content.height_m ? subject_height_m / *content.height_m : 1.0;
+  return recentreMmmMotion(clip, height_scale);
+}
+
 }  // namespace
 
+MotionFileContent readMmmTextMotion(const std::filesystem::path& path) { return {readMotionText(path, mmmLayout()), std::nullopt}; }
+
 StereoScenario parseStereoScenario(const std::string& json_text, const std::string& source_name,
-                                   const std::filesystem::path& base_dir) {
+                                   const std::filesystem::path& base_dir, const MotionFileReader& read_motion) {
   json root;
   try {
     root = json::parse(json_text);
@@ -225,9 +259,7 @@ StereoScenario parseStereoScenario(const std::string& json_text, const std::stri
   Reader m = r.object("motion");
   const LayoutPtr& layout = mmmLayout();
   if (m.has("file")) {
-    std::filesystem::path file = m.text("file", "");
-    if (file.is_relative()) file = base_dir / file;
-    s.motion = readMotionText(file, layout);
+    s.motion = readMotionFileSection(m, base_dir, read_motion, s.subject.height_m);
   } else if (m.has("keyframes")) {
     const json& list = m.raw("keyframes");
     if (!list.is_array() || list.empty()) m.fail("keyframes: expected a non-empty array");
@@ -248,8 +280,8 @@ StereoScenario parseStereoScenario(const std::string& json_text, const std::stri
   return s;
 }
 
-StereoScenario loadStereoScenario(const std::filesystem::path& path) {
-  return parseStereoScenario(readWholeFile(path), path.string(), path.parent_path());
+StereoScenario loadStereoScenario(const std::filesystem::path& path, const MotionFileReader& read_motion) {
+  return parseStereoScenario(readWholeFile(path), path.string(), path.parent_path(), read_motion);
 }
 
 Motion worldMotion(const StereoScenario& s) {

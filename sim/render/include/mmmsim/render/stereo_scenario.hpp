@@ -5,7 +5,9 @@
 // image noise). The format is documented in scenarios/stereo/README.md.
 #include <Eigen/Core>
 #include <filesystem>
+#include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,11 +79,23 @@ struct StereoScenario {
   int frames = 0;       ///< frame count of the sequence (all of the motion when 0 in the file)
 };
 
+/// A motion file a scenario names, read as an MMM motion, with the height of the person it was
+/// captured on when the format records it (KIT XML, BVH through its mapping).
+struct MotionFileContent {
+  Motion mmm;
+  std::optional<double> height_m;
+};
+/// Reads the motion file of a scenario. sim/render reads only the seed's text format itself
+/// (`readMmmTextMotion`); the CLI passes one that reads every format (converters/motion_io).
+using MotionFileReader = std::function<MotionFileContent(const std::filesystem::path&)>;
+MotionFileContent readMmmTextMotion(const std::filesystem::path& path);
+
 /// Reads and validates a scenario; relative motion-file paths are relative to the scenario file.
 /// Throws InputError "file: where: what" (JSON syntax errors with line and column).
-StereoScenario loadStereoScenario(const std::filesystem::path& path);
+StereoScenario loadStereoScenario(const std::filesystem::path& path, const MotionFileReader& read_motion = readMmmTextMotion);
 StereoScenario parseStereoScenario(const std::string& json_text, const std::string& source_name,
-                                   const std::filesystem::path& base_dir);
+                                   const std::filesystem::path& base_dir,
+                                   const MotionFileReader& read_motion = readMmmTextMotion);
 
 /// The subject's motion in the world frame, sampled at the scenario's frame rate: root position
 /// and orientation moved by the placement (x_m, y_m, yaw_deg); root angles kept continuous.
