@@ -65,14 +65,13 @@ TEST(MotionClip, RecentringStartsAtTheOriginFacingForwardAndKeepsTheMotionRelati
     const Motion m = randomMotion(rng, 40);
     const double scale = std::uniform_real_distribution<double>(0.8, 1.2)(rng);
     const Motion r = recentreMmmMotion(m, scale);
-    const int rt = m.layout->at("RT").offset;
-    // First frame: above the origin, root height scaled, heading 0 (facing +y).
-    EXPECT_NEAR(rootPosition(r, 0).x(), 0, 1e-9);
-    EXPECT_NEAR(rootPosition(r, 0).y(), 0, 1e-9);
+    // Mean horizontal root position at the origin, root height scaled, first frame facing +y.
+    EXPECT_NEAR(r.frames.col(m.layout->at("tRT").offset).mean(), 0, 1e-9);
+    EXPECT_NEAR(r.frames.col(m.layout->at("tRT").offset + 1).mean(), 0, 1e-9);
     EXPECT_NEAR(rootPosition(r, 0).z(), scale * rootPosition(m, 0).z(), 1e-9);
-    EXPECT_NEAR(rootHeadingRad(r.frames(0, rt), r.frames(0, rt + 1), r.frames(0, rt + 2)), 0, 1e-9);
+    EXPECT_NEAR(meanRootHeadingRad(r), 0, 1e-9);
     // One rigid motion about z for every frame (scaled): relative root poses are unchanged.
-    const double yaw = rootHeadingRad(m.frames(0, rt), m.frames(0, rt + 1), m.frames(0, rt + 2));
+    const double yaw = meanRootHeadingRad(m);
     for (int f = 1; f < m.frameCount(); ++f) {
       EXPECT_LT(rotationDistance(rootRotation(r, f), Rz(-yaw) * rootRotation(m, f)), 1e-9);
       const Eigen::Vector3d d_in = rootPosition(m, f) - rootPosition(m, 0), d_out = rootPosition(r, f) - rootPosition(r, 0);
@@ -106,13 +105,13 @@ TEST(MotionClip, ScenarioPlaysAWindowOfARealKitCaptureInFrontOfTheRobot) {
   EXPECT_EQ(s.frames, 31);
   const Motion world = worldMotion(s);
   ASSERT_EQ(world.frameCount(), 31);
-  // The clip's first frame stands where the subject is placed, facing the robot (−y), with the root
-  // height scaled from the captured person to 1.60 m.
-  EXPECT_NEAR(rootPosition(world, 0).x(), 200, 1e-6);
-  EXPECT_NEAR(rootPosition(world, 0).y(), 2500, 1e-6);
-  const int rt = world.layout->at("RT").offset;
-  const double heading = rootHeadingRad(world.frames(0, rt), world.frames(0, rt + 1), world.frames(0, rt + 2));
-  EXPECT_NEAR(std::remainder(heading - M_PI, 2 * M_PI), 0, 1e-9);
+  // The clip's path is centred where the subject is placed (its 30 Hz samples within a few mm of
+  // the 100 Hz mean), it faces the robot (−y) on average, the root height is scaled from the
+  // captured person to 1.60 m.
+  const int wt = world.layout->at("tRT").offset;
+  EXPECT_NEAR(world.frames.col(wt).mean(), 200, 15);
+  EXPECT_NEAR(world.frames.col(wt + 1).mean(), 2500, 15);
+  EXPECT_NEAR(std::remainder(meanRootHeadingRad(world) - M_PI, 2 * M_PI), 0, 0.02);
   const Motion window = clipMotion(kit.mmm, 1000, 3000, 2);
   EXPECT_NEAR(rootPosition(world, 0).z(), rootPosition(window, 0).z() * 1.60 / *kit.height_m, 1e-6);
   // Joint angles are the capture's (sampled at 30 Hz from 100 Hz: frame 0 is the window's first).

@@ -34,20 +34,28 @@ double rootHeadingRad(double rx, double ry, double rz) {
   return std::atan2(-forward.x(), forward.y());
 }
 
+double meanRootHeadingRad(const Motion& mmm) {
+  const JointSpec& RT = mmm.layout->at("RT");
+  double s = 0, c = 0;
+  for (int i = 0; i < mmm.frameCount(); ++i) {
+    const double h = rootHeadingRad(mmm.frames(i, RT.offset), mmm.frames(i, RT.offset + 1), mmm.frames(i, RT.offset + 2));
+    s += std::sin(h), c += std::cos(h);
+  }
+  return std::atan2(s, c);
+}
+
 Motion recentreMmmMotion(const Motion& mmm, double height_scale) {
   if (mmm.frameCount() == 0) throw std::invalid_argument("empty motion");
   if (!(height_scale > 0)) throw std::invalid_argument("height scale must be positive");
   const JointSpec& tRT = mmm.layout->at("tRT");
-  const JointSpec& RT = mmm.layout->at("RT");
   Motion shifted = mmm;
-  const auto first = mmm.frames.row(0);
-  const double x0_mm = first[tRT.offset], y0_mm = first[tRT.offset + 1];
+  const double x0_mm = mmm.frames.col(tRT.offset).mean(), y0_mm = mmm.frames.col(tRT.offset + 1).mean();
   for (int i = 0; i < shifted.frameCount(); ++i) {
     auto row = shifted.frames.row(i);
     row[tRT.offset] -= x0_mm;
     row[tRT.offset + 1] -= y0_mm;
   }
-  const double heading_rad = rootHeadingRad(first[RT.offset], first[RT.offset + 1], first[RT.offset + 2]);
+  const double heading_rad = meanRootHeadingRad(mmm);
   Motion placed = placeMmmMotion(shifted, 0, 0, -heading_rad);
   for (int i = 0; i < placed.frameCount(); ++i)
     for (int c = 0; c < 3; ++c) placed.frames(i, tRT.offset + c) *= height_scale;

@@ -14,9 +14,15 @@ Motion clipMotion(const Motion& mmm, double start_ms, double end_ms, double spee
 /// body's forward axis (+y at zero angles) — 0 = facing +y.
 double rootHeadingRad(double rx, double ry, double rz);
 
-/// The capture moved so that its first frame stands at the subject frame's origin (root above
-/// (0, 0), root height kept) facing +y; then every root position multiplied by `height_scale`
-/// (rendered subject height / captured subject height; the joint angles do not depend on height).
+/// The circular mean of rootHeadingRad over every frame.
+double meanRootHeadingRad(const Motion& mmm);
+
+/// The capture moved so that its root path is centred on the subject frame's origin (the mean
+/// horizontal root position over all frames above (0, 0), heights kept) and its mean heading faces
+/// +y; then every root position multiplied by `height_scale` (rendered subject height / captured
+/// subject height; the joint angles do not depend on height). Means rather than the first frame:
+/// a clip that starts turned away (CMU 131_01 turns 90° before it walks) still faces the camera
+/// and stays around the place the scene puts the subject.
 Motion recentreMmmMotion(const Motion& mmm, double height_scale);
 
 }  // namespace mmmsim::render
