@@ -24,7 +24,6 @@
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/mmm_model.hpp"
-#include "mmmsim/models/robot_profile.hpp"
 
 namespace mmmsim::cli {
 namespace {
@@ -63,15 +62,7 @@ class ConvertContext {
     return *mmm_;
   }
   const std::shared_ptr<const ArmarCorrespondence>& armar() {
-    if (!armar_) {
-      models::Armar3Params params;
-      params.allowed_collisions = false;  // kinematics only
-      models::ModelDescription d = models::buildArmar3(params);
-      if (!opt.profile.empty()) {
-        d = models::RobotProfile::load(opt.profile).apply(d, models::armar3JointAliases());
-      }
-      armar_ = std::make_shared<const ArmarCorrespondence>(d);
-    }
+    if (!armar_) armar_ = kinematicArmarCorrespondence(opt.profile);
     return armar_;
   }
 

@@ -19,6 +19,7 @@ add_library(mmmsim_models
   src/robot_profile.cpp
   src/allowed_collisions.cpp
   src/mujoco_compile.cpp
+  src/model_files.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cpp)
 target_include_directories(mmmsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mmmsim_models

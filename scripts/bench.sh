@@ -14,3 +14,9 @@ for exe in "$here"/build/bench/bench_*; do
   taskset -c 0 "$exe" --benchmark_out="$here/out/bench/$name.json" --benchmark_out_format=json \
     | tee "$here/out/bench/$name.txt"
 done
+# f2 through Python (mmmsim.f2 on 10⁵ frames) against bench_f2 in the same run.
+if [[ -z "${1:-}" || "python_f2" == *"$1"* ]]; then
+  echo "== python_f2"
+  PYTHONPATH="$here/build/python" taskset -c 0 /usr/bin/python3 "$here/python/bench/bench_f2.py" "$here/build/bench/bench_f2" \
+    | tee "$here/out/bench/python_f2.txt"
+fi

@@ -8,6 +8,7 @@
 #include "mmmsim/core/joint_layout.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/forward_kinematics.hpp"
+#include "mmmsim/models/robot_profile.hpp"
 
 namespace mmmsim::converters {
 namespace {
@@ -307,6 +308,14 @@ const SegmentCorrespondence& ArmarCorrespondence::segment(const std::string& nam
   for (const SegmentCorrespondence& s : segments_)
     if (s.segment == name) return s;
   throw std::invalid_argument("no segment correspondence '" + name + "'");
+}
+
+std::shared_ptr<const ArmarCorrespondence> kinematicArmarCorrespondence(const std::string& profile_path) {
+  models::Armar3Params params;
+  params.allowed_collisions = false;  // kinematics only
+  models::ModelDescription d = models::buildArmar3(params);
+  if (!profile_path.empty()) d = models::RobotProfile::load(profile_path).apply(d, models::armar3JointAliases());
+  return std::make_shared<const ArmarCorrespondence>(d);
 }
 
 }  // namespace mmmsim::converters

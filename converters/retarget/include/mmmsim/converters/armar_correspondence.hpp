@@ -13,6 +13,7 @@
 // makes the elbow and wrist maps exact affine maps between angles.
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -108,5 +109,10 @@ class ArmarCorrespondence {
   std::vector<AngleRange> ranges_;
   std::vector<int> undriven_;
 };
+
+/// ARMAR-III's correspondence as the converters use it (`mmmsim convert`, Python's f2): from the
+/// kinematics-only description (no allowed-collision list), with the joint ranges of the robot
+/// profile at `profile_path` when one is given (InputError for a bad profile file).
+std::shared_ptr<const ArmarCorrespondence> kinematicArmarCorrespondence(const std::string& profile_path = {});
 
 }  // namespace mmmsim::converters

@@ -1,0 +1,73 @@
+"""check(...).to_dict() equals `mmmsim check --report`'s JSON: for the demo motion, for
+kitml_00001, for arrays with thresholds; findings are results, bad input raises."""
+import json
+
+import numpy as np
+import pytest
+
+import mmmsim
+from test_motion_io import cli_message
+
+
+def cli_report(cli, tmp_path, *args):
+    report = tmp_path / "report.json"
+    r = cli("check", "--robot", "armar3", *args, "--report", report)
+    assert r.returncode in (0, 1), r.stderr
+    return r, report
+
+
+def test_demo_motion_equals_cli_report(cli, demo_motion, tmp_path):
+    r, report = cli_report(cli, tmp_path, "--from", "mmm", demo_motion)
+    result = mmmsim.check(mmmsim.read_motion(demo_motion))
+    # Nothing ignored: the report names the same file (the Motion's source) and version.
+    assert result.to_dict() == json.loads(report.read_text())
+    assert result.report_json() == report.read_text()
+    assert result.verdict == "fail" and r.returncode == 1  # touch_head runs the hand into the head
+    assert any(v.code == "SELF_COLLISION" for v in result.violations)
+    assert result.summary() == r.stdout
+
+
+def test_kitml_equals_cli_report(cli, kit_path, tmp_path):
+    _, report = cli_report(cli, tmp_path, kit_path)
+    result = mmmsim.check(mmmsim.read_motion(kit_path))
+    expected = json.loads(report.read_text())
+    assert result.to_dict() == expected
+    assert expected["converted_from"] == "mmm"
+    assert [v.code for v in result.violations] == [v["code"] for v in expected["violations"]]
+
+
+def test_array_with_thresholds_equals_cli(cli, kit_path, tmp_path):
+    armar = mmmsim.f2(mmmsim.read_motion(kit_path))
+    head = mmmsim.Motion(armar.q[:200], armar.t_ms[:200], layout="armar3")
+    path = tmp_path / "armar3.txt"
+    mmmsim.write_motion(path, head)
+    _, report = cli_report(cli, tmp_path, path, "--clearance", "8", "--margin", "0.02", "--jump", "0.1")
+    result = mmmsim.check(np.array(head.q), t_ms=np.array(head.t_ms), name=str(path), clearance_mm=8,
+                          margin_rad=0.02, jump_rad=0.1)
+    assert result.to_dict() == json.loads(report.read_text())
+    assert result.motion.layout == "armar3"
+
+
+def test_violations_are_dataclasses_with_units(demo_motion):
+    result = mmmsim.check(mmmsim.read_motion(demo_motion))
+    v = result.violations[0]
+    assert v.code and v.unit in ("rad", "mm", "rad/s", "mm/s", "rad/s^2", "mm/s^2", "ms", "N·m", "N", "")
+    assert v.frame_first <= v.frame_worst <= v.frame_last or v.frame_worst == -1
+    assert not result and not result.passed
+
+
+def test_motion_the_robot_cannot_take_raises_the_cli_message(cli, tmp_path):
+    hmc = tmp_path / "hmc.txt"
+    mmmsim.write_motion(hmc, mmmsim.Motion(np.zeros((5, 14)), layout="hmc"))
+    with pytest.raises(mmmsim.InputError) as e:
+        mmmsim.check(mmmsim.read_motion(hmc, layout="hmc"))
+    assert str(e.value) == cli_message(cli("check", "--robot", "armar3", "--from", "hmc", hmc), "input")
+    with pytest.raises(mmmsim.UsageError) as e:
+        mmmsim.check(mmmsim.read_motion(hmc, layout="hmc"), robot="nao")
+    assert str(e.value) == cli_message(cli("check", "--robot", "nao", hmc), "usage")
+
+
+def test_help_says_what_check_checks():
+    doc = mmmsim.check.__doc__
+    for code in ("JOINT_LIMIT", "VELOCITY", "ACCELERATION", "JUMP", "SELF_COLLISION", "START_STATE", "TIMESTAMP"):
+        assert code in doc

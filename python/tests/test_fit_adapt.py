@@ -1,0 +1,53 @@
+"""fit and adapt through Python equal `mmmsim fit` and `mmmsim adapt`."""
+import json
+
+import mmmsim
+from conftest import CMU_C3D
+
+
+def test_fit_equals_cli_fit(cli, tmp_path):
+    out, report = tmp_path / "cli.txt", tmp_path / "fit.json"
+    cli("fit", CMU_C3D, "--markerset", "cmu", "--frames", "40:79", "--quiet", "--out", out, "--report", report, check_rc=0)
+    motion, py_report = mmmsim.fit(CMU_C3D, markerset="cmu", frames=(40, 79), report=True)
+    assert motion.layout == "mmm" and len(motion) == 40
+    mine = tmp_path / "py.txt"
+    mmmsim.write_motion(mine, motion)
+    assert mine.read_bytes() == out.read_bytes()
+    expected = json.loads(report.read_text())
+    assert set(py_report) == set(expected)
+    for key in expected:  # wall and CPU times differ between runs; everything else is the same
+        if "seconds" not in key:
+            assert py_report[key] == expected[key], key
+
+
+def test_read_motion_of_a_c3d_needs_a_markerset():
+    import pytest
+    with pytest.raises(mmmsim.UsageError, match="markerset"):
+        mmmsim.read_motion(CMU_C3D)
+
+
+def without_times(d):
+    if isinstance(d, dict):
+        return {k: without_times(v) for k, v in d.items() if "seconds" not in k}
+    if isinstance(d, list):
+        return [without_times(v) for v in d]
+    return d
+
+
+def test_adapt_equals_cli_adapt(cli, demo_motion, tmp_path):
+    out, report = tmp_path / "armar3.txt", tmp_path / "adapt.json"
+    r = cli("adapt", "--robot", "armar3", demo_motion, "--out", out, "--report", report)
+    assert r.returncode in (0, 1), r.stderr
+    result = mmmsim.adapt(mmmsim.read_motion(demo_motion))
+    expected = json.loads(report.read_text())
+    mine = result.to_dict()
+    # Legitimately different: the output file name (Python writes none) and the stage timings.
+    expected.pop("output", None)
+    mine.pop("output", None)
+    assert without_times(mine) == without_times(expected)
+    assert result.passed == (r.returncode == 0)
+    if result.passed:
+        written = tmp_path / "py.txt"
+        mmmsim.write_motion(written, result.output)
+        assert written.read_bytes() == out.read_bytes()
+        assert mmmsim.check(result.output).passed
