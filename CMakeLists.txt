@@ -48,10 +48,10 @@ foreach(lib core models converters sim validate scenarios tracker)
   endif()
 endforeach()
 add_subdirectory(cli)
-add_subdirectory(python)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(python)  # import mmmsim, and its pytest suite
 if(MMMSIM_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)

@@ -14,7 +14,8 @@ find_package(pybind11 2.10 CONFIG REQUIRED)
 
 set(MMMSIM_PY_DIR ${CMAKE_CURRENT_BINARY_DIR}/mmmsim)
 file(GLOB MMMSIM_PY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-pybind11_add_module(_mmmsim ${MMMSIM_PY_SOURCES})
+# NO_EXTRAS: no link-time optimisation (the libraries are not LTO objects; it only slowed the link).
+pybind11_add_module(_mmmsim NO_EXTRAS ${MMMSIM_PY_SOURCES})
 target_compile_definitions(_mmmsim PRIVATE MMMSIM_VERSION="${PROJECT_VERSION}")
 target_link_libraries(_mmmsim PRIVATE mmmsim_core mmmsim_models mmmsim_sim mmmsim_render mmmsim_converters
                       mmmsim_validate mmmsim_adapt_pipeline mmmsim_tracker

@@ -55,9 +55,9 @@ struct PyCheck {
 /// through f2 as `check --from mmm` does. Returns the layout it was given in.
 Motion onRobot(const py::object& motion, const py::object& t_ms, const std::string& layout, const validate::Robot& robot,
                std::string& read_as, std::string& source) {
-  const PyMotionPtr in = asMotion(motion, layout.empty() ? robot.layout : (layout == robot.layout->name() ? robot.layout : mmmLayout()), t_ms);
   if (!layout.empty() && layout != "mmm" && layout != robot.layout->name())
     throw UsageError("layout must be mmm or the robot's (" + robot.layout->name() + "), not '" + layout + "'");
+  const PyMotionPtr in = asMotion(motion, layout.empty() || layout == robot.layout->name() ? robot.layout : mmmLayout(), t_ms);
   read_as = in->motion.layout->name();
   source = in->source;
   py::gil_scoped_release release;

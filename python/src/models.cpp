@@ -86,7 +86,10 @@ py::tuple forwardKinematics(const py::object& motion, double height_m) {
     }
   }
   std::vector<std::string> names;
-  for (int b = 1; b <= bodies; ++b) names.emplace_back(mj_id2name(model.get(), mjOBJ_BODY, b));
+  for (int b = 1; b <= bodies; ++b) {
+    const char* name = mj_id2name(model.get(), mjOBJ_BODY, b);
+    names.emplace_back(name ? name : "body" + std::to_string(b));
+  }
   return py::make_tuple(poses, names);
 }
 

@@ -13,11 +13,8 @@ def test_fit_equals_cli_fit(cli, tmp_path):
     mine = tmp_path / "py.txt"
     mmmsim.write_motion(mine, motion)
     assert mine.read_bytes() == out.read_bytes()
-    expected = json.loads(report.read_text())
-    assert set(py_report) == set(expected)
-    for key in expected:  # wall and CPU times differ between runs; everything else is the same
-        if "seconds" not in key:
-            assert py_report[key] == expected[key], key
+    # Wall and CPU times (and rates from them) differ between runs; everything else is the same.
+    assert without_times(py_report) == without_times(json.loads(report.read_text()))
 
 
 def test_read_motion_of_a_c3d_needs_a_markerset():
@@ -27,8 +24,9 @@ def test_read_motion_of_a_c3d_needs_a_markerset():
 
 
 def without_times(d):
+    """The report without its timings: every key naming seconds (fit_seconds, frames_per_cpu_second, …)."""
     if isinstance(d, dict):
-        return {k: without_times(v) for k, v in d.items() if "seconds" not in k}
+        return {k: without_times(v) for k, v in d.items() if "second" not in k}
     if isinstance(d, list):
         return [without_times(v) for v in d]
     return d
@@ -41,7 +39,7 @@ def test_adapt_equals_cli_adapt(cli, demo_motion, tmp_path):
     result = mmmsim.adapt(mmmsim.read_motion(demo_motion))
     expected = json.loads(report.read_text())
     mine = result.to_dict()
-    # Legitimately different: the output file name (Python writes none) and the stage timings.
+    # Legitimately different: the output file name (Python writes none) and the timings.
     expected.pop("output", None)
     mine.pop("output", None)
     assert without_times(mine) == without_times(expected)

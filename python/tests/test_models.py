@@ -17,7 +17,7 @@ def test_write_equals_cli_models(cli, tmp_path):
 def test_mjcf_text():
     xml = mmmsim.models.mjcf("armar3", allowed_collisions=False)
     assert xml.startswith("<") and "<mujoco" in xml and "Shoulder_1_L" in xml
-    assert 'name="mmm"' in mmmsim.models.mjcf("mmm", height_m=1.8, allowed_collisions=False)
+    assert '<mujoco model="mmm">' in mmmsim.models.mjcf("mmm", height_m=1.8, allowed_collisions=False)
 
 
 def test_forward_kinematics_arrays():

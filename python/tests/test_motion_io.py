@@ -106,3 +106,8 @@ def test_usage_errors_carry_the_cli_message(cli, tmp_path):
     with pytest.raises(mmmsim.UsageError) as e:
         mmmsim.read_motion(good, layout="nosuch")
     assert str(e.value) == cli_message(cli("info", good, "--layout", "nosuch"), "usage")
+
+
+def test_the_cli_warnings_become_user_warnings(kit_path):
+    with pytest.warns(UserWarning, match="set to 0: LSCx_joint"):
+        mmmsim.read_motion(kit_path)
