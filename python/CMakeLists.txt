@@ -21,6 +21,10 @@ target_link_libraries(_mmmsim PRIVATE mmmsim_core mmmsim_models mmmsim_sim mmmsi
                       mmmsim_validate mmmsim_adapt_pipeline mmmsim_tracker
                       nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
 set_target_properties(_mmmsim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${MMMSIM_PY_DIR})
+# The static libraries' symbols stay inside the module: calls between them bind directly instead
+# of through the PLT (the f2 loop calls many small out-of-line functions), and they cannot clash
+# with another extension's (e.g. the official mujoco package's).
+target_link_options(_mmmsim PRIVATE -Wl,--exclude-libs,ALL)
 
 file(GLOB MMMSIM_PY_PACKAGE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mmmsim/*.py ${CMAKE_CURRENT_SOURCE_DIR}/mmmsim/*.pyi
      ${CMAKE_CURRENT_SOURCE_DIR}/mmmsim/py.typed)
