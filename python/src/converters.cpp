@@ -40,31 +40,24 @@ void requireLayout(const PyMotion& m, const LayoutPtr& layout, const char* what)
     throw UsageError(std::string(what) + " takes a motion in the " + layout->name() + " layout, not " + m.motion.layout->name());
 }
 
-/// Per-frame flags of f2 as arrays (one entry per frame).
+/// One NumPy array of `get(frame)` over the frames (per-frame flags and reports as arrays).
+template <class T, class Get>
+py::array perFrame(const std::vector<T>& frames, Get get) {
+  using Value = decltype(get(frames.front()));
+  py::array_t<Value> out(static_cast<py::ssize_t>(frames.size()));
+  for (size_t f = 0; f < frames.size(); ++f) out.mutable_at(static_cast<py::ssize_t>(f)) = get(frames[f]);
+  return out;
+}
+
 py::dict flagArrays(const std::vector<F2Flags>& flags) {
-  const auto n = static_cast<py::ssize_t>(flags.size());
-  py::array_t<uint32_t> out_of_limits(n), clamped(n);
-  py::array_t<uint8_t> ambiguous(n), singular(n);
-  py::array_t<bool> heading_undefined(n), marked(n);
-  py::array_t<double> max_violation(n);
-  for (py::ssize_t f = 0; f < n; ++f) {
-    const F2Flags& x = flags[static_cast<size_t>(f)];
-    out_of_limits.mutable_at(f) = x.out_of_limits;
-    clamped.mutable_at(f) = x.clamped;
-    ambiguous.mutable_at(f) = x.ambiguous;
-    singular.mutable_at(f) = x.singular;
-    heading_undefined.mutable_at(f) = x.heading_undefined;
-    marked.mutable_at(f) = x.marked();
-    max_violation.mutable_at(f) = x.max_violation_rad;
-  }
   py::dict d;
-  d["out_of_limits"] = out_of_limits;
-  d["clamped"] = clamped;
-  d["ambiguous"] = ambiguous;
-  d["singular"] = singular;
-  d["heading_undefined"] = heading_undefined;
-  d["marked"] = marked;
-  d["max_violation_rad"] = max_violation;
+  d["out_of_limits"] = perFrame(flags, [](const F2Flags& x) { return x.out_of_limits; });
+  d["clamped"] = perFrame(flags, [](const F2Flags& x) { return x.clamped; });
+  d["ambiguous"] = perFrame(flags, [](const F2Flags& x) { return x.ambiguous; });
+  d["singular"] = perFrame(flags, [](const F2Flags& x) { return x.singular; });
+  d["heading_undefined"] = perFrame(flags, [](const F2Flags& x) { return x.heading_undefined; });
+  d["marked"] = perFrame(flags, [](const F2Flags& x) { return x.marked(); });
+  d["max_violation_rad"] = perFrame(flags, [](const F2Flags& x) { return x.max_violation_rad; });
   return d;
 }
 
@@ -150,21 +143,11 @@ py::object f3(const py::object& task, const py::object& t_ms, const py::object& 
   }
   py::object result = py::cast(wrap(std::move(out)));
   if (!with_reports) return result;
-  const auto n = static_cast<py::ssize_t>(reports.size());
-  py::array_t<bool> reachable(n), outside(n);
-  py::array_t<double> pos_err(n), rot_err(n);
-  for (py::ssize_t f = 0; f < n; ++f) {
-    const F3FrameReport& r = reports[static_cast<size_t>(f)];
-    reachable.mutable_at(f) = r.reachable;
-    outside.mutable_at(f) = r.outside_human_limits;
-    pos_err.mutable_at(f) = r.position_error_mm;
-    rot_err.mutable_at(f) = r.orientation_error_rad;
-  }
   py::dict d;
-  d["reachable"] = reachable;
-  d["outside_human_limits"] = outside;
-  d["position_error_mm"] = pos_err;
-  d["orientation_error_rad"] = rot_err;
+  d["reachable"] = perFrame(reports, [](const F3FrameReport& r) { return r.reachable; });
+  d["outside_human_limits"] = perFrame(reports, [](const F3FrameReport& r) { return r.outside_human_limits; });
+  d["position_error_mm"] = perFrame(reports, [](const F3FrameReport& r) { return r.position_error_mm; });
+  d["orientation_error_rad"] = perFrame(reports, [](const F3FrameReport& r) { return r.orientation_error_rad; });
   return py::make_tuple(result, d);
 }
 
