@@ -20,6 +20,7 @@ import numpy as np
 import mmmsim
 
 FRAMES = 100_000
+first_call = (0.0, 0.0)  # frames/s (CPU, wall) of the first large call, set by python_rate
 
 
 def smooth_mmm(frames: int) -> "mmmsim.Motion":
@@ -37,7 +38,11 @@ def python_rate(motion: "mmmsim.Motion", repeat: int) -> Tuple[float, float]:
     """(frames per CPU second, frames per wall second), each the best of `repeat` calls. CPU time
     of this thread (f2 runs in it, the GIL released) is what Google Benchmark rates by default,
     so the CPU figure is the like-for-like one on a shared machine."""
-    mmmsim.f2(motion)  # builds and caches the correspondence, warms the caches
+    mmmsim.f2(smooth_mmm(10))  # builds and caches the correspondence
+    c0, w0 = time.thread_time(), time.perf_counter()
+    mmmsim.f2(motion)  # the first large call: its output pages are new to the process
+    global first_call
+    first_call = (len(motion) / (time.thread_time() - c0), len(motion) / (time.perf_counter() - w0))
     best_cpu = best_wall = float("inf")
     for _ in range(repeat):
         c0, w0 = time.thread_time(), time.perf_counter()
@@ -68,6 +73,8 @@ def main() -> None:
     print(f"C++  bench_f2 BM_F2_MmmToArmar_SmoothMotion: {cpp / 1e6:.3f} / {cpp_after / 1e6:.3f} M frames/s (before / after)")
     print(f"Python mmmsim.f2 on {FRAMES} frames (best of {a.repeat}): {py / 1e6:.3f} M frames per CPU second, "
           f"{py_wall / 1e6:.3f} M frames per wall second")
+    print(f"  first call (fresh output memory, page faults included): {first_call[0] / 1e6:.3f} M frames per CPU second, "
+          f"{first_call[1] / 1e6:.3f} M frames per wall second")
     print(f"ratio Python / C++ (CPU time, as Google Benchmark rates): {100 * py / cpp_mean:.1f} %  (goal ≥ 80 %)")
 
 

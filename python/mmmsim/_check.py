@@ -12,8 +12,8 @@ from . import _mmmsim as _native
 class Violation:
     """One finding of the check (one entry of the report's "violations", docs/report_schema.md).
 
-    code: JOINT_LIMIT, VELOCITY, ACCELERATION, JUMP, SELF_COLLISION, START_STATE, TIMESTAMP,
-    NON_FINITE, CHECK_ERROR, …; frames frame_first…frame_last (times in ms); joint or the two
+    code: JOINT_LIMIT, VELOCITY_LIMIT, ACCELERATION_LIMIT, TORQUE_LIMIT, JUMP, SELF_COLLISION,
+    START_STATE, TIMESTAMP, NONFINITE, CHECK_ERROR; frames frame_first…frame_last (times in ms); joint or the two
     geoms/bodies; value and limit in ``unit`` (rad, mm, rad/s, mm/s, rad/s^2, mm/s^2, ms, …) at
     frame_worst.
     """
@@ -125,13 +125,15 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", profile: str =
 
     The trajectory is replayed on the robot's compiled model and every check runs:
     JOINT_LIMIT (each joint inside its range shrunk by the margin: ``margin_rad`` for hinges,
-    ``margin_m`` for slides; default the profile's, else 0.005), VELOCITY and ACCELERATION
-    (finite differences against the profile's limits), JUMP (|Δq| between frames above
+    ``margin_m`` for slides; default the profile's, else 0.005), VELOCITY_LIMIT and
+    ACCELERATION_LIMIT (finite differences against the profile's limits; TORQUE_LIMIT is a
+    reserved code, no torque check runs yet), JUMP (|Δq| between frames above
     ``jump_rad`` / ``jump_m``), SELF_COLLISION (any two geoms not on the allowed-collision list
     closer than ``clearance_mm``, at the frames and — unless between_frames=False — in states
     between them no more than ``collision_step_rad`` apart), START_STATE (first frame within
     ``start_tolerance_rad`` of ``start``, only when given: a Motion, array or robot-layout text
-    file), TIMESTAMP (increasing, steps within ``timestamp_tolerance`` of the median), NON_FINITE.
+    file), TIMESTAMP (increasing, steps within ``timestamp_tolerance`` of the median), NONFINITE
+    (NaN or infinite values); any check that throws reports CHECK_ERROR (fail-closed).
 
     motion: a Motion in the robot's layout ("armar3", mm / rad / ms), an MMM Motion (brought
     onto ARMAR-III with f2 first, as ``check --from mmm``), or a frames × DoF array in the

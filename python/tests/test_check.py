@@ -67,7 +67,10 @@ def test_motion_the_robot_cannot_take_raises_the_cli_message(cli, tmp_path):
     assert str(e.value) == cli_message(cli("check", "--robot", "nao", hmc), "usage")
 
 
-def test_help_says_what_check_checks():
+def test_help_says_what_check_checks(demo_motion):
     doc = mmmsim.check.__doc__
-    for code in ("JOINT_LIMIT", "VELOCITY", "ACCELERATION", "JUMP", "SELF_COLLISION", "START_STATE", "TIMESTAMP"):
-        assert code in doc
+    codes = mmmsim.check(mmmsim.read_motion(demo_motion)).to_dict()["summary"]  # every reason code
+    assert len(codes) >= 9
+    for code in codes:
+        assert code in doc, code
+    assert "mm" in doc and "rad" in doc
