@@ -81,3 +81,27 @@ def test_converters_refuse_the_wrong_layout():
         mmmsim.f2(mmmsim.Motion(np.zeros((2, 27)), layout="armar3"))
     with pytest.raises(mmmsim.UsageError, match="frames × 14"):
         mmmsim.f1(np.zeros((2, 52)))
+
+
+def test_f2_releases_the_gil_while_it_converts():
+    import threading
+    import time
+    rng = np.random.default_rng(9)
+    motion = mmmsim.Motion(rng.uniform(-0.5, 0.5, size=(60_000, 52)))
+    call = {}
+
+    def work():
+        call["start"] = time.perf_counter()
+        mmmsim.f2(motion)
+        call["end"] = time.perf_counter()
+
+    worker = threading.Thread(target=work)
+    worker.start()
+    ticks = []
+    while worker.is_alive():
+        ticks.append(time.perf_counter())
+    worker.join()
+    # With the GIL held for the whole call no Python tick could fall inside it.
+    start, end = call["start"], call["end"]
+    middle = [t for t in ticks if start + 0.1 * (end - start) < t < end - 0.1 * (end - start)]
+    assert len(middle) > 100, (len(ticks), end - start)

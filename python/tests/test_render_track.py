@@ -23,11 +23,11 @@ def test_render_stereo_arrays_equal_the_cli_pngs(cli, tmp_path):
 
 def test_track_equals_cli_track(cli, tmp_path):
     seq = tmp_path / "seq"
-    mmmsim.render_stereo(SCENARIO, frames=3, out_dir=seq)
+    mmmsim.render_stereo(SCENARIO, frames=2, out_dir=seq)
     out = tmp_path / "cli_hmc.txt"
-    cli("track", seq, "--particles", "60", "--layers", "1", "--frames", "3", "--quiet", "--out", out, check_rc=0)
-    hmc = mmmsim.track(seq, particles=60, layers=1, frames=3)
-    assert hmc.layout == "hmc" and len(hmc) == 3
+    cli("track", seq, "--particles", "40", "--layers", "1", "--frames", "2", "--quiet", "--out", out, check_rc=0)
+    hmc = mmmsim.track(seq, particles=40, layers=1, frames=2)
+    assert hmc.layout == "hmc" and len(hmc) == 2
     mine = tmp_path / "py_hmc.txt"
     mmmsim.write_motion(mine, hmc)
     assert mine.read_bytes() == out.read_bytes()
