@@ -5,6 +5,11 @@
 #
 # Debian's python3 carries python3-numpy and python3-pytest; an interpreter earlier on PATH
 # (pyenv, a venv) usually does not, so Debian's is used unless Python3_EXECUTABLE is given.
+if(MMMSIM_SANITIZE)
+  # An ASan-instrumented extension loads only into an ASan interpreter (the runtime must come first).
+  message(STATUS "python/: not built with MMMSIM_SANITIZE (the C++ tests cover the libraries there)")
+  return()
+endif()
 if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
