@@ -5,6 +5,8 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The libraries are linked into the Python module (python/), a shared object, as well as the CLI.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -49,6 +51,7 @@ add_subdirectory(cli)
 
 enable_testing()
 add_subdirectory(tests)
+add_subdirectory(python)  # import mmmsim, and its pytest suite
 if(MMMSIM_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
