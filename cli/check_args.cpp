@@ -42,7 +42,8 @@ std::vector<std::filesystem::path> checkInputs(const CheckArgs& a) {
   return inputs;
 }
 
-Motion readCheckInput(const std::string& path_text, const std::string& from, const LayoutPtr& default_layout, std::string& read_as) {
+Motion readCheckInput(const std::string& path_text, const std::string& from, const LayoutPtr& default_layout, std::string& read_as,
+                      std::vector<std::string>* warnings) {
   const std::filesystem::path path = path_text;
   std::string ext = path.extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
@@ -55,7 +56,10 @@ Motion readCheckInput(const std::string& path_text, const std::string& from, con
   if (ext == ".xml" || ext == ".bvh") {  // KIT MMM XML and BVH hold MMM motions
     if (!from.empty() && from != "mmm") throw UsageError(path_text + " is an MMM motion; --from " + from + " does not apply");
     read_as = "mmm";
-    return readMotionAny(path, MotionFormat::Auto);
+    if (!warnings) return readMotionAny(path, MotionFormat::Auto);
+    MotionRead r = readMotionAnyDetailed(path, MotionFormat::Auto);
+    warnings->insert(warnings->end(), r.warnings.begin(), r.warnings.end());
+    return std::move(r.motion);
   }
   read_as = from.empty() ? default_layout->name() : from;
   return readMotionText(path, read_as == default_layout->name() ? default_layout : layoutByName(read_as));

@@ -30,6 +30,8 @@ std::vector<std::filesystem::path> checkInputs(const CheckArgs& args);
 /// MOTION as the checker reads it: a scenario .json (its MMM keyframes), KIT MMM XML or BVH
 /// (MMM), or the seed's text format in layout `from` (a layout name; empty: `default_layout`).
 /// `read_as` receives the layout name. A C3D file is refused with a pointer to `mmmsim fit`.
-Motion readCheckInput(const std::string& path, const std::string& from, const LayoutPtr& default_layout, std::string& read_as);
+/// Reading warnings go to `warnings` when given, else to stderr ("mmmsim: warning: …").
+Motion readCheckInput(const std::string& path, const std::string& from, const LayoutPtr& default_layout, std::string& read_as,
+                      std::vector<std::string>* warnings = nullptr);
 
 }  // namespace mmmsim::cli

@@ -17,5 +17,6 @@ inline void registerAll(CLI::App& app) {
   registerRenderModel(app);
   registerView(app);
   registerTrack(app);
+  registerBatch(app);
 }
 }  // namespace mmmsim::cli

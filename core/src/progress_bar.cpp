@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace mmmsim {
 
@@ -39,8 +40,13 @@ void ProgressBar::draw(long done) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   std::string bar(static_cast<size_t>(filled), '#');
   bar.append(static_cast<size_t>(kWidth - filled), '.');
-  std::fprintf(stream_, "\r%s [%s] %ld/%ld  %.1f frames/s", label_.c_str(), bar.c_str(), done, total_,
-               seconds > 0 ? static_cast<double>(done) / seconds : 0.0);
+  const double rate = seconds > 0 ? static_cast<double>(done) / seconds : 0.0;
+  std::string eta;
+  if (rate > 0 && done < total_) {
+    const long left_s = std::lround(static_cast<double>(total_ - done) / rate);
+    eta = left_s >= 60 ? "  ETA " + std::to_string(left_s / 60) + "m" + std::to_string(left_s % 60) + "s" : "  ETA " + std::to_string(left_s) + "s";
+  }
+  std::fprintf(stream_, "\r%s [%s] %ld/%ld  %.1f %s/s%s   ", label_.c_str(), bar.c_str(), done, total_, rate, unit_.c_str(), eta.c_str());
   std::fflush(stream_);
 }
 
@@ -48,8 +54,8 @@ void ProgressBar::finish() {
   if (!enabled_) return;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (live_) std::fputc('\n', stream_);
-  std::fprintf(stream_, "%s: %ld frames in %.1f s (%.1f frames/s)\n", label_.c_str(), done_, seconds,
-               seconds > 0 ? static_cast<double>(done_) / seconds : 0.0);
+  std::fprintf(stream_, "%s: %ld %s in %.1f s (%.1f %s/s)\n", label_.c_str(), done_, unit_.c_str(), seconds,
+               seconds > 0 ? static_cast<double>(done_) / seconds : 0.0, unit_.c_str());
   std::fflush(stream_);
 }
 

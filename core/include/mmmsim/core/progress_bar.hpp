@@ -1,7 +1,7 @@
 #pragma once
 // A one-line progress bar on stderr for long loops: "label [#####.....] 12/60  8.3 frames/s",
 // the one progress display of the project (render, fit, ...). On a terminal (or when forced) the
-// bar is redrawn in place at most 10 times a second; elsewhere (logs, pipes) it prints one line
+// bar is redrawn in place at most 10 times a second, with the estimated time left; elsewhere (logs, pipes) it prints one line
 // per `line_every_percent` % if that is > 0, else nothing until finish(). finish() prints the
 // final line either way unless the bar is disabled.
 #include <chrono>
@@ -19,10 +19,13 @@ class ProgressBar {
   void update(long done);
   /// Prints the final line ("label: 60 frames in 7.2 s (8.3 frames/s)").
   void finish();
+  /// What is counted ("frames" unless set; batch counts "items").
+  void setUnit(std::string unit) { unit_ = std::move(unit); }
 
  private:
   void draw(long done);
   std::string label_;
+  std::string unit_ = "frames";
   long total_;
   bool live_;
   bool enabled_;
