@@ -61,7 +61,7 @@ std::vector<Item> itemsFromDir(const fs::path& dir) {
       continue;
     }
     if (!it->is_regular_file()) continue;
-    const std::string input = fs::relative(it->path(), dir).generic_string();
+    const std::string input = it->path().lexically_relative(dir).generic_string();
     items.push_back({input, it->path(), keyOf(input)});
   }
   std::sort(items.begin(), items.end(), [](const Item& a, const Item& b) { return a.input < b.input; });
