@@ -125,3 +125,7 @@ endif()
 mmmsim_test(test_cli_adapt LIBS mmmsim_core nlohmann_json::nlohmann_json)
 mmmsim_test(test_batch LIBS mmmsim_batch)
 mmmsim_test(test_cli_batch LIBS mmmsim_core nlohmann_json::nlohmann_json)
+# A real one-node Slurm cluster (munged, slurmctld, slurmd on localhost) runs `mmmsim batch check`
+# as an array of 4 shards plus the merge; skipped (77) only where Slurm cannot start.
+add_test(NAME SlurmBatch.ArrayOfFourEqualsOneProcess COMMAND ${MMMSIM_SOURCE_DIR}/scripts/slurm/test_slurm.sh $<TARGET_FILE:mmmsim> ${MMMSIM_SHARED_DIR})
+set_tests_properties(SlurmBatch.ArrayOfFourEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
