@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <iostream>
 
-#include "check_args.hpp"
+#include "adapt_command.hpp"
 #include "command.hpp"
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/error.hpp"
@@ -22,13 +22,6 @@
 namespace mmmsim::cli {
 namespace {
 
-struct AdaptArgs {
-  std::string motion, out, robot = "armar3", report, html, timing = "stretch";
-  CheckArgs check;
-  double filter_hz = 6.0, buffer_mm = 2.0;
-  int filter_order = 4, max_rounds = 6;
-  bool no_retarget = false, no_picture = false;
-};
 
 /// f2 and adapted at the path frame with the largest deviation, side by side.
 validate::WorstFramePicture deviationPicture(const adapt::AdaptResult& r) {
@@ -55,11 +48,21 @@ int runAdapt(const CLI::App& sub, const AdaptArgs& a) {
   for (const std::string& out : {a.out, a.report, a.html})
     if (!out.empty()) ensureNotAnInput(out, inputs);
   if (a.out == a.report || a.out == a.html || (!a.report.empty() && a.report == a.html)) throw UsageError("--out, --report and --html must name different files");
+  const AdaptOutcome o = adaptMotionFile(sub, a, adaptCommandRobot(a), !a.report.empty(), !a.html.empty());
+  std::cout << o.summary;
+  writeFilesAtomically({{o.result.pass ? a.out : std::string(), o.trajectory}, {a.report, o.json}, {a.html, o.html}});
+  return o.exit_code();
+}
+
+}  // namespace
+
+std::shared_ptr<const validate::Robot> adaptCommandRobot(const AdaptArgs& a) { return validate::robotByName(a.robot); }
+
+AdaptOutcome adaptMotionFile(const CLI::App& sub, const AdaptArgs& a, const std::shared_ptr<const validate::Robot>& robot, bool want_json,
+                             bool want_html) {
   if (a.timing != "stretch" && a.timing != "keep") throw UsageError("--timing is stretch or keep, not '" + a.timing + "'");
   if (!(a.filter_hz >= 0) || !std::isfinite(a.filter_hz)) throw UsageError("--filter-hz must be ≥ 0 (0: off)");
   if (!(a.buffer_mm >= 0) || a.buffer_mm > 30) throw UsageError("--buffer must be within 0–30 mm");
-  const auto robot = validate::robotByName(a.robot);
-
   std::string read_as;
   const Motion mmm = readCheckInput(a.motion, "mmm", mmmLayout(), read_as);
   adapt::AdaptOptions options;
@@ -70,30 +73,20 @@ int runAdapt(const CLI::App& sub, const AdaptArgs& a) {
   options.timing = a.timing == "keep" ? adapt::TimingMode::Keep : adapt::TimingMode::Stretch;
   options.max_rounds = a.max_rounds;
   options.check = checkSettings(sub, a.check, *robot);
-  const adapt::AdaptResult result = adapt::adaptMotion(mmm, robot, options);
-
+  AdaptOutcome o{adapt::adaptMotion(mmm, robot, options), {}, {}, {}, {}};
+  const adapt::AdaptResult& result = o.result;
   const adapt::AdaptReportInfo info{robot->name, a.motion, a.out, a.check.profile, MMMSIM_VERSION};
-  std::string traj, json, html;
-  if (result.pass) traj = formatMotionText(result.output);
-  if (!a.report.empty()) json = adapt::adaptReportJson(result, options, info).dump(2) + "\n";
-  if (!a.html.empty())
-    html = adapt::adaptReportHtml(result, options, info, a.no_picture ? validate::WorstFramePicture{std::nullopt, "not rendered (--no-picture)"} : deviationPicture(result));
-  std::cout << adapt::adaptSummary(result, options, info);
-  writeFilesAtomically({{result.pass ? a.out : std::string(), traj}, {a.report, json}, {a.html, html}});
-  return result.pass ? 0 : 1;
+  if (result.pass) o.trajectory = formatMotionText(result.output);
+  if (want_json) o.json = adapt::adaptReportJson(result, options, info).dump(2) + "\n";
+  if (want_html)
+    o.html = adapt::adaptReportHtml(result, options, info, a.no_picture ? validate::WorstFramePicture{std::nullopt, "not rendered (--no-picture)"} : deviationPicture(result));
+  o.summary = adapt::adaptSummary(result, options, info);
+  return o;
 }
 
-}  // namespace
-
-void registerAdapt(CLI::App& app) {
-  auto a = std::make_shared<AdaptArgs>();
-  CLI::App* sub = app.add_subcommand("adapt", "Human MMM motion → a robot trajectory that passes `check` (exit 0 written, 1 not satisfiable, 2 input error)");
-  sub->add_option("MOTION", a->motion, "the human motion: MMM seed text, KIT MMM XML, BVH, or a scenario .json (a C3D: `mmmsim fit` first)")
-      ->required();
-  sub->add_option("--out", a->out, "write the robot trajectory here (seed text format, robot layout; only when it passes)")->required();
+void addAdaptOptions(CLI::App* sub, AdaptArgs& args) {
+  AdaptArgs* a = &args;
   sub->add_option("--robot", a->robot, "robot: armar3")->capture_default_str();
-  sub->add_option("--report", a->report, "write the JSON report (docs/adapt_report_schema.md) here");
-  sub->add_option("--html", a->html, "write the self-contained HTML report here");
   sub->add_option("--timing", a->timing, "stretch: re-time under the velocity/acceleration limits; keep: keep timestamps, smooth")->capture_default_str();
   sub->add_option("--filter-hz", a->filter_hz, "capture-noise low-pass cutoff [Hz] (zero-phase Butterworth; 0: off)")->capture_default_str();
   sub->add_option("--filter-order", a->filter_order, "Butterworth order of one pass")->capture_default_str();
@@ -102,6 +95,17 @@ void registerAdapt(CLI::App& app) {
   sub->add_flag("--no-retarget", a->no_retarget, "skip the constrained retargeting (f2's output, filtered and timed)");
   sub->add_flag("--no-picture", a->no_picture, "HTML report without the rendered frame");
   addCheckOptions(sub, a->check);
+}
+
+void registerAdapt(CLI::App& app) {
+  auto a = std::make_shared<AdaptArgs>();
+  CLI::App* sub = app.add_subcommand("adapt", "Human MMM motion → a robot trajectory that passes `check` (exit 0 written, 1 not satisfiable, 2 input error)");
+  sub->add_option("MOTION", a->motion, "the human motion: MMM seed text, KIT MMM XML, BVH, or a scenario .json (a C3D: `mmmsim fit` first)")
+      ->required();
+  sub->add_option("--out", a->out, "write the robot trajectory here (seed text format, robot layout; only when it passes)")->required();
+  sub->add_option("--report", a->report, "write the JSON report (docs/adapt_report_schema.md) here");
+  sub->add_option("--html", a->html, "write the self-contained HTML report here");
+  addAdaptOptions(sub, *a);
   addCommand(app, sub, [sub, a] { return runAdapt(*sub, *a); });
 }
 

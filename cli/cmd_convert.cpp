@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "command.hpp"
+#include "convert_command.hpp"
 #include "mmmsim/converters/motion_io.hpp"
 #include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
@@ -33,18 +34,6 @@ namespace fs = std::filesystem;
 using json = nlohmann::ordered_json;
 using namespace mmmsim::converters;
 
-struct ConvertOptions {
-  std::string from, to, input, output;
-  std::string side = "right";
-  std::string torso;          // task6d: MMM motion giving the torso pose
-  std::string euler = "ZYX";  // task6d: Euler convention of the hand orientation
-  bool clamp = false;         // armar3: clamp to the joint ranges (reported)
-  std::string flags;          // JSON file for per-frame notes
-  std::string profile;        // armar3: robot profile overriding ranges
-  std::string bvh_mapping;    // bvh: skeleton mapping (built-in name or JSON); empty = detect
-  std::string bvh_unit;       // bvh: length unit of the file
-  std::optional<double> height_m, mass_kg;  // MMM body; default: the input's (KIT, BVH) or 1.75 m / 70 kg
-};
 
 // What the conversion saw, frame by frame, plus lazily built models.
 class ConvertContext {
@@ -95,6 +84,7 @@ class ConvertContext {
   int clamp_count = 0;
   int continuity_choices = 0;  // f2 frames where a second solution was within limits too
   std::vector<std::string> stages;  // e.g. "task6d → mmm (f3)", "mmm → armar3 (f2)"
+  std::vector<std::string> warnings;  // "FILE: what" from reading and writing
 
  private:
   std::unique_ptr<models::ModelDescription> mmm_;
@@ -170,7 +160,7 @@ FormatOptions formatOptions(const ConvertContext& ctx) {
 
 Motion readOther(const fs::path& p, ConvertContext& ctx, MotionFormat format, const char* stage) {
   MotionRead r = readMotionAnyDetailed(p, format, formatOptions(ctx));
-  for (const std::string& w : r.warnings) std::cerr << "mmmsim: warning: " << p.string() << ": " << w << "\n";
+  for (const std::string& w : r.warnings) ctx.warnings.push_back(p.string() + ": " + w);
   ctx.source_height_m = r.height_m;
   ctx.source_mass_kg = r.mass_kg;
   ctx.stages.push_back(stage);
@@ -184,8 +174,7 @@ void writeOther(const Motion& mmm, const fs::path& p, ConvertContext& ctx, Motio
   io.height_m = ctx.heightM();
   io.mass_kg = ctx.massKg();
   ctx.stages.push_back(stage);
-  for (const std::string& w : writeMotionAnyDetailed(p, mmm, format, io))
-    std::cerr << "mmmsim: warning: " << p.string() << ": " << w << "\n";
+  for (const std::string& w : writeMotionAnyDetailed(p, mmm, format, io)) ctx.warnings.push_back(p.string() + ": " + w);
 }
 void writeKit(const Motion& mmm, const fs::path& p, ConvertContext& ctx) { writeOther(mmm, p, ctx, MotionFormat::Kit, "mmm → kit (KIT MMM XML)"); }
 void writeBvh(const Motion& mmm, const fs::path& p, ConvertContext& ctx) { writeOther(mmm, p, ctx, MotionFormat::Bvh, "mmm → bvh"); }
@@ -279,66 +268,81 @@ std::string formatHelp() {
 
 }  // namespace
 
-void registerConvert(CLI::App& app) {
-  auto opt = std::make_shared<ConvertOptions>();
-  CLI::App* sub = app.add_subcommand("convert", "Convert a motion between formats and models, through the MMM" + formatHelp());
+void addConvertOptions(CLI::App* sub, ConvertOptions& o) {
+  ConvertOptions* opt = &o;
   sub->add_option("--from", opt->from, "format of IN")->required();
   sub->add_option("--to", opt->to, "format of OUT")->required();
-  sub->add_option("IN", opt->input, "input motion")->required();
-  sub->add_option("OUT", opt->output, "output motion (written atomically; never over an input)")->required();
   sub->add_option("--side", opt->side, "task6d: which arm the hand poses belong to (left|right)")->capture_default_str();
   sub->add_option("--torso", opt->torso, "task6d: MMM motion giving the torso pose (1 frame, or one per hand pose); default standing");
   sub->add_option("--euler", opt->euler, "task6d: Euler sequence of the hand orientation (intrinsic)")->capture_default_str();
   sub->add_flag("--clamp", opt->clamp, "armar3: clamp joints to their ranges (every clamp is reported)");
-  sub->add_option("--flags", opt->flags, "write per-frame notes (marked/clamped/unreachable frames) to this JSON file");
   sub->add_option("--profile", opt->profile, "armar3: robot profile JSON overriding joint ranges");
   sub->add_option("--bvh-mapping", opt->bvh_mapping, "bvh: skeleton mapping: cmu, threejs, mmm or a .json file (default: detect)");
   sub->add_option("--bvh-unit", opt->bvh_unit, "bvh: length unit: auto, mm, cm, m, inch, cmu (default: the mapping's; written: cm)");
   sub->add_option("--height", opt->height_m, fmt::format("MMM body height [m] (default: the input's, else {})", kDefaultBodyHeight_m))->check(CLI::Range(0.5, 2.5));
   sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg] (default: the input's, else 70)")->check(CLI::Range(5.0, 300.0));
+}
+
+ConvertOutcome convertMotionFile(const ConvertOptions& o) {
+  const ConvertOptions* opt = &o;
+  const Format& from = formatByName(opt->from, true);
+  const Format& to = formatByName(opt->to, false);
+  std::vector<fs::path> inputs{opt->input};
+  if (!opt->torso.empty()) inputs.push_back(opt->torso);
+  if (!opt->profile.empty()) inputs.push_back(opt->profile);
+  ensureNotAnInput(opt->output, inputs);
+  if (!opt->flags.empty()) {
+    ensureNotAnInput(opt->flags, inputs);
+    if (fs::path(opt->flags) == fs::path(opt->output)) throw UsageError("--flags and OUT name the same file");
+  }
+  if (from.name != "task6d" && (!opt->torso.empty() || opt->side != "right" || opt->euler != "ZYX"))
+    throw UsageError("--side, --torso and --euler apply to --from task6d only");
+  if (opt->clamp && to.name != "armar3") throw UsageError("--clamp applies to --to armar3 only");
+  if ((!opt->bvh_mapping.empty() || !opt->bvh_unit.empty()) && from.name != "bvh" && to.name != "bvh")
+    throw UsageError("--bvh-mapping and --bvh-unit apply to bvh files only");
+
+  ConvertContext ctx(*opt);
+  const Motion mmm = from.read(opt->input, ctx);
+  to.write(mmm, opt->output, ctx);
+
+  ConvertOutcome r;
+  r.frames = mmm.frameCount();
+  r.marked = static_cast<int>(ctx.marked_frames.size());
+  r.clamped = ctx.clamp_count;
+  r.warnings = std::move(ctx.warnings);
+  json& j = r.flags;
+  j["input"] = opt->input;
+  j["output"] = opt->output;
+  j["from"] = from.name;
+  j["to"] = to.name;
+  j["stages"] = ctx.stages;
+  j["frames"] = r.frames;
+  j["marked_frames"] = r.marked;
+  j["clamped_joints"] = ctx.clamp_count;
+  j["frames_decided_by_continuity"] = ctx.continuity_choices;
+  j["notes"] = ctx.notes;
+  const int frames = r.frames, marked = r.marked;
+  std::string chain;
+  for (const std::string& s : ctx.stages) chain += (chain.empty() ? "" : "; ") + s;
+  r.summary = fmt::format("{}: {} frames {} → {}{}{}: {} marked ({:.1f} %){}{}\n", opt->output, frames, from.name, to.name,
+                           chain.empty() ? "" : " — ", chain, marked, frames ? 100.0 * marked / frames : 0.0,
+                           ctx.clamp_count ? fmt::format(", {} joint values clamped", ctx.clamp_count) : "",
+                           opt->flags.empty() ? "" : fmt::format("; notes in {}", opt->flags));
+  return r;
+}
+
+void registerConvert(CLI::App& app) {
+  auto opt = std::make_shared<ConvertOptions>();
+  CLI::App* sub = app.add_subcommand("convert", "Convert a motion between formats and models, through the MMM" + formatHelp());
+  sub->add_option("IN", opt->input, "input motion")->required();
+  sub->add_option("OUT", opt->output, "output motion (written atomically; never over an input)")->required();
+  sub->add_option("--flags", opt->flags, "write per-frame notes (marked/clamped/unreachable frames) to this JSON file");
+  addConvertOptions(sub, *opt);
   addCommand(app, sub, [opt] {
-    const Format& from = formatByName(opt->from, true);
-    const Format& to = formatByName(opt->to, false);
-    std::vector<fs::path> inputs{opt->input};
-    if (!opt->torso.empty()) inputs.push_back(opt->torso);
-    if (!opt->profile.empty()) inputs.push_back(opt->profile);
-    ensureNotAnInput(opt->output, inputs);
-    if (!opt->flags.empty()) {
-      ensureNotAnInput(opt->flags, inputs);
-      if (fs::path(opt->flags) == fs::path(opt->output)) throw UsageError("--flags and OUT name the same file");
-    }
-    if (from.name != "task6d" && (!opt->torso.empty() || opt->side != "right" || opt->euler != "ZYX"))
-      throw UsageError("--side, --torso and --euler apply to --from task6d only");
-    if (opt->clamp && to.name != "armar3") throw UsageError("--clamp applies to --to armar3 only");
-    if ((!opt->bvh_mapping.empty() || !opt->bvh_unit.empty()) && from.name != "bvh" && to.name != "bvh")
-      throw UsageError("--bvh-mapping and --bvh-unit apply to bvh files only");
-
-    ConvertContext ctx(*opt);
-    const Motion mmm = from.read(opt->input, ctx);
-    to.write(mmm, opt->output, ctx);
-
-    const int frames = mmm.frameCount();
-    const int marked = static_cast<int>(ctx.marked_frames.size());
-    if (!opt->flags.empty()) {
-      json j;
-      j["input"] = opt->input;
-      j["output"] = opt->output;
-      j["from"] = from.name;
-      j["to"] = to.name;
-      j["stages"] = ctx.stages;
-      j["frames"] = frames;
-      j["marked_frames"] = marked;
-      j["clamped_joints"] = ctx.clamp_count;
-      j["frames_decided_by_continuity"] = ctx.continuity_choices;
-      j["notes"] = ctx.notes;
-      writeFileAtomically(opt->flags, j.dump(2) + "\n");
-    }
-    std::string chain;
-    for (const std::string& s : ctx.stages) chain += (chain.empty() ? "" : "; ") + s;
-    std::cout << fmt::format("{}: {} frames {} → {}{}{}: {} marked ({:.1f} %){}{}\n", opt->output, frames, from.name, to.name,
-                             chain.empty() ? "" : " — ", chain, marked, frames ? 100.0 * marked / frames : 0.0,
-                             ctx.clamp_count ? fmt::format(", {} joint values clamped", ctx.clamp_count) : "",
-                             opt->flags.empty() ? "" : fmt::format("; notes in {}", opt->flags));
+    const ConvertOutcome r = convertMotionFile(*opt);
+    for (const std::string& w : r.warnings) std::cerr << "mmmsim: warning: " << w << "\n";
+    if (!opt->flags.empty()) writeFileAtomically(opt->flags, r.flags.dump(2) + "\n");
+    std::cout << r.summary;
     return 0;
   });
 }

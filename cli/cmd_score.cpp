@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.hpp"
+#include "score_command.hpp"
 #include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
@@ -24,68 +25,77 @@ json summaryJson(const validate::Summary& s) { return {{"mean", s.mean}, {"media
 
 }  // namespace
 
-void registerScore(CLI::App& app) {
-  struct Options {
-    std::string from = "mmm", to = "armar3", motion, profile;
-    bool json = false, per_frame = false, clamp = false;
-    double height_m = kDefaultBodyHeight_m, mass_kg = 70.0;
-  };
-  auto opt = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("score", "Score a converter in MuJoCo: per-segment orientation errors and hand positions between the models");
+void addScoreOptions(CLI::App* sub, ScoreOptions& o) {
+  ScoreOptions* opt = &o;
   sub->add_option("--from", opt->from, "source model of MOTION (mmm)")->capture_default_str();
   sub->add_option("--to", opt->to, "target model (armar3)")->capture_default_str();
-  sub->add_option("MOTION", opt->motion, "source motion in the seed's text format")->required();
-  sub->add_flag("--json", opt->json, "print one JSON object (keys: docs/score.md)");
   sub->add_flag("--per-frame", opt->per_frame, "with --json: include the per-frame errors");
   sub->add_flag("--clamp", opt->clamp, "score the clamped conversion (as `convert --clamp` writes it)");
   sub->add_option("--profile", opt->profile, "robot profile JSON overriding the ARMAR-III joint ranges");
   sub->add_option("--height", opt->height_m, "MMM body height [m]")->capture_default_str();
   sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg]")->capture_default_str();
-  addCommand(app, sub, [opt] {
-    if (opt->from != "mmm" || opt->to != "armar3")
-      throw UsageError("score supports --from mmm --to armar3 (got --from " + opt->from + " --to " + opt->to + ")");
-    const Motion mmm = readMotionText(opt->motion, mmmLayout());
-    models::Armar3Params armar_params;
-    armar_params.allowed_collisions = false;  // kinematics only: no contacts are evaluated
-    models::ModelDescription armar = models::buildArmar3(armar_params);
-    if (!opt->profile.empty()) {
-      armar = models::RobotProfile::load(opt->profile).apply(armar, models::armar3JointAliases());
-    }
-    models::MmmParams mmm_params;
-    mmm_params.height_m = opt->height_m;
-    mmm_params.mass_kg = opt->mass_kg;
-    mmm_params.allowed_collisions = false;
-    const models::ModelDescription human = models::buildMmm(mmm_params);
-    const validate::ConverterScore s = validate::scoreMmmToArmar(mmm, human, armar, {opt->clamp});
+}
 
+validate::ConverterScore scoreMotionFile(const ScoreOptions& o) {
+  const ScoreOptions* opt = &o;
+  if (opt->from != "mmm" || opt->to != "armar3")
+    throw UsageError("score supports --from mmm --to armar3 (got --from " + opt->from + " --to " + opt->to + ")");
+  const Motion mmm = readMotionText(opt->motion, mmmLayout());
+  models::Armar3Params armar_params;
+  armar_params.allowed_collisions = false;  // kinematics only: no contacts are evaluated
+  models::ModelDescription armar = models::buildArmar3(armar_params);
+  if (!opt->profile.empty()) {
+    armar = models::RobotProfile::load(opt->profile).apply(armar, models::armar3JointAliases());
+  }
+  models::MmmParams mmm_params;
+  mmm_params.height_m = opt->height_m;
+  mmm_params.mass_kg = opt->mass_kg;
+  mmm_params.allowed_collisions = false;
+  const models::ModelDescription human = models::buildMmm(mmm_params);
+  return validate::scoreMmmToArmar(mmm, human, armar, {opt->clamp});
+}
+
+nlohmann::ordered_json scoreJson(const validate::ConverterScore& s, const ScoreOptions& o) {
+  const ScoreOptions* opt = &o;
+  json j;
+  j["motion"] = opt->motion;
+  j["from"] = s.from;
+  j["to"] = s.to;
+  j["frames"] = s.frames;
+  j["clamped"] = s.clamped;
+  j["marked_frames"] = s.marked_frames;
+  j["marked_share"] = s.marked_share;
+  j["clamped_frames"] = s.clamped_frames;
+  json segs = json::object();
+  for (const validate::SegmentScore& g : s.segments) {
+    json e{{"mmm_body", g.mmm_body}, {"armar_body", g.armar_body}, {"exact_by_structure", g.exact_by_structure},
+           {"orientation_error_deg", summaryJson(g.summary)}};
+    if (opt->per_frame) e["per_frame_deg"] = g.error_deg;
+    segs[g.segment] = e;
+  }
+  j["segments"] = segs;
+  json hands = json::object();
+  for (const validate::HandScore& h : s.hands) {
+    json e{{"position_error_normalised", summaryJson(h.summary)},
+           {"mmm_arm_length_mm", h.mmm_arm_length_mm},
+           {"armar_arm_length_mm", h.armar_arm_length_mm}};
+    if (opt->per_frame) e["per_frame"] = h.error;
+    hands[h.side] = e;
+  }
+  j["hands"] = hands;
+  return j;
+}
+
+void registerScore(CLI::App& app) {
+  auto opt = std::make_shared<ScoreOptions>();
+  CLI::App* sub = app.add_subcommand("score", "Score a converter in MuJoCo: per-segment orientation errors and hand positions between the models");
+  sub->add_option("MOTION", opt->motion, "source motion in the seed's text format")->required();
+  sub->add_flag("--json", opt->json, "print one JSON object (keys: docs/score.md)");
+  addScoreOptions(sub, *opt);
+  addCommand(app, sub, [opt] {
+    const validate::ConverterScore s = scoreMotionFile(*opt);
     if (opt->json) {
-      json j;
-      j["motion"] = opt->motion;
-      j["from"] = s.from;
-      j["to"] = s.to;
-      j["frames"] = s.frames;
-      j["clamped"] = s.clamped;
-      j["marked_frames"] = s.marked_frames;
-      j["marked_share"] = s.marked_share;
-      j["clamped_frames"] = s.clamped_frames;
-      json segs = json::object();
-      for (const validate::SegmentScore& g : s.segments) {
-        json e{{"mmm_body", g.mmm_body}, {"armar_body", g.armar_body}, {"exact_by_structure", g.exact_by_structure},
-               {"orientation_error_deg", summaryJson(g.summary)}};
-        if (opt->per_frame) e["per_frame_deg"] = g.error_deg;
-        segs[g.segment] = e;
-      }
-      j["segments"] = segs;
-      json hands = json::object();
-      for (const validate::HandScore& h : s.hands) {
-        json e{{"position_error_normalised", summaryJson(h.summary)},
-               {"mmm_arm_length_mm", h.mmm_arm_length_mm},
-               {"armar_arm_length_mm", h.armar_arm_length_mm}};
-        if (opt->per_frame) e["per_frame"] = h.error;
-        hands[h.side] = e;
-      }
-      j["hands"] = hands;
-      std::cout << j.dump(2) << "\n";
+      std::cout << scoreJson(s, *opt).dump(2) << "\n";
       return 0;
     }
     std::cout << fmt::format("{}: {} frames mmm → armar3{}; {} marked ({:.1f} %){}\n", opt->motion, s.frames, s.clamped ? " (clamped)" : "",

@@ -109,7 +109,7 @@ TEST(CliBatch, EveryItemHasOneLineAndMalformedItemsAreErrors) {
   EXPECT_NE(r.err.find("batch check 0-of-1: 100% (200/200)"), std::string::npos) << "plain progress lines when not a terminal: " << r.err;
 
   // A sample against single `mmmsim check` processes (two at a time): every malformed item and
-  // real capture, and every 20th scenario. (All 200: scripts/bench_batch.sh compares them too.)
+  // real capture, and every 20th scenario. (All 200: bench/bench_batch.sh compares them too.)
   std::vector<std::string> sample;
   int k = 0;
   for (const auto& [input, l] : items)
@@ -218,4 +218,46 @@ TEST(CliBatch, ShardsMergedEqualOneProcess) {
   EXPECT_EQ(mmmsim::test::runCli("batch check --out " + d.file("x")).exit_code, 2);  // neither --list nor --dir
   EXPECT_EQ(mmmsim::test::runCli(common + d.file("x") + " --shard 3/3").exit_code, 2);
   EXPECT_EQ(mmmsim::test::runCli("batch merge " + d.file("nothing_here")).exit_code, 2);
+}
+
+TEST(CliBatch, ConvertScoreAndAdaptGiveWhatTheSingleCommandsGive) {
+  TempDir d;
+  const fs::path db = d.path / "db";
+  fs::create_directories(db);
+  for (const char* name : {"real_cmu_131_01.bvh", "real_threejs_pirouette.bvh", "bad_garbage.bvh"})
+    fs::copy(database() / name, db / name, fs::copy_options::copy_symlinks);
+  const auto c = mmmsim::test::runCli("batch convert --from bvh --to mmm --dir " + db.string() + " --out " + d.file("cv") + " --progress none");
+  ASSERT_EQ(c.exit_code, 0) << c.err;
+  const auto converted = byInput(lines(d.path / "cv" / "results-0-of-1.jsonl"));
+  ASSERT_EQ(converted.size(), 3u);
+  EXPECT_EQ(converted.at("bad_garbage.bvh")["verdict"], "error");
+  fs::create_directories(d.path / "mmm");
+  for (const char* name : {"real_cmu_131_01.bvh", "real_threejs_pirouette.bvh"}) {
+    const json& l = converted.at(name);
+    ASSERT_EQ(l["verdict"], "ok") << l.dump();
+    const std::string single = d.file(std::string(name) + ".txt");
+    ASSERT_EQ(mmmsim::test::runCli("convert --from bvh --to mmm " + (db / name).string() + " " + single).exit_code, 0);
+    const fs::path batch_out = d.path / "cv" / l["outputs"]["output"].get<std::string>();
+    EXPECT_EQ(readWholeFile(batch_out), readWholeFile(single)) << name;
+    fs::copy(batch_out, d.path / "mmm" / (std::string(name) + ".txt"));
+  }
+  // score over the converted MMM motions, against `score --json`
+  ASSERT_EQ(mmmsim::test::runCli("batch score --dir " + d.file("mmm") + " --out " + d.file("sc") + " --progress none").exit_code, 0);
+  for (const json& l : lines(d.path / "sc" / "results-0-of-1.jsonl")) {
+    ASSERT_EQ(l["verdict"], "ok") << l.dump();
+    const auto single = mmmsim::test::runCli("score --json " + (d.path / "mmm" / l["input"].get<std::string>()).string());
+    json a = json::parse(single.out), b = json::parse(readWholeFile(d.path / "sc" / l["outputs"]["report"].get<std::string>()));
+    a.erase("motion");
+    b.erase("motion");
+    EXPECT_EQ(a, b) << l["input"];
+  }
+  // adapt of a scenario that passes, against `adapt --out`
+  fs::create_directories(d.path / "ad_in");
+  fs::copy(fs::path(MMMSIM_SOURCE_DIR) / "scenarios" / "data" / "bow.json", d.path / "ad_in" / "bow.json");
+  ASSERT_EQ(mmmsim::test::runCli("batch adapt --dir " + d.file("ad_in") + " --out " + d.file("ad") + " --progress none").exit_code, 0);
+  const auto adapted = lines(d.path / "ad" / "results-0-of-1.jsonl");
+  ASSERT_EQ(adapted.size(), 1u);
+  ASSERT_EQ(adapted[0]["verdict"], "pass") << adapted[0].dump();
+  ASSERT_EQ(mmmsim::test::runCli("adapt " + (d.path / "ad_in" / "bow.json").string() + " --out " + d.file("bow.txt")).exit_code, 0);
+  EXPECT_EQ(readWholeFile(d.path / "ad" / adapted[0]["outputs"]["output"].get<std::string>()), readWholeFile(d.file("bow.txt")));
 }
