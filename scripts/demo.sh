@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job, end to end: set-up (Debian packages when root) and build like scripts/test.sh,
+# The main job, end to end: set-up (Debian packages when root) and build of the CLI only,
 # then a bundled scenario's MMM motion (minimum-jerk keyframes) is written as an MMM file,
 # converted on the fly to ARMAR-III with f2 and pre-flight checked in MuJoCo; then `mmmsim adapt`
 # makes a trajectory of it that ARMAR-III can run, and that trajectory is checked again.
@@ -12,7 +12,8 @@
 #       not the expected one, 2 on a usage/input error (then no report is written).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$here/scripts/setup.sh" "$here/build" Release
+# Only the CLI: a fresh clone's first demo need not build the test suite and the benchmarks.
+MMMSIM_BUILD_TARGETS=mmmsim "$here/scripts/setup.sh" "$here/build" Release
 
 scenario="${1:-$here/scenarios/data/touch_head.json}"
 out="$here/out/demo"

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages mmmsim needs (when run as root and something is missing),
-# then configures and builds with CMake.  Usage: scripts/setup.sh [BUILD_DIR] [CMAKE_BUILD_TYPE]
+# then configures and builds with CMake.  Usage: scripts/setup.sh [BUILD_DIR] [CMAKE_BUILD_TYPE] [cmake args…]
+# MMMSIM_BUILD_TARGETS="mmmsim …" builds only those targets (scripts/demo.sh: the CLI, not the tests).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$here/build}"
@@ -36,4 +37,5 @@ fi
 
 shift $(( $# < 2 ? $# : 2 ))
 cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE="$type" "$@" >/dev/null
-cmake --build "$build" -j"$(nproc)"
+# shellcheck disable=SC2086  # a list of target names
+cmake --build "$build" -j"$(nproc)" ${MMMSIM_BUILD_TARGETS:+--target $MMMSIM_BUILD_TARGETS}
