@@ -6,24 +6,14 @@
 #include <cmath>
 
 #include "mmmsim/batch/merge.hpp"
+#include "mmmsim/validate/svg.hpp"
 
 namespace mmmsim::batch {
 using json = nlohmann::ordered_json;
 namespace {
 
-std::string esc(const std::string& s) {
-  std::string o;
-  for (char c : s) {
-    switch (c) {
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '&': o += "&amp;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
-    }
-  }
-  return o;
-}
+// The reports' one HTML escaping (&, <, >, ").
+std::string esc(const std::string& s) { return validate::svg::escape(s); }
 
 std::string str(const json& j) { return j.is_string() ? j.get<std::string>() : j.dump(); }
 
