@@ -141,10 +141,19 @@ std::string writeMjcf(const ModelDescription& d) {
   option->SetAttribute("timestep", num(d.spec().timestep_s).c_str());
   option->SetAttribute("gravity", vec(d.spec().gravity).c_str());
   root->InsertEndChild(option);
-  if (d.spec().nconmax > 0 || d.spec().njmax > 0) {
+  {
+    // Sized to the model unless the spec says otherwise: room in the contact list for every contact
+    // a pose can make (8 per collision geom, as box–box pairs give; the rule of sim's contact
+    // tuning), and constraint rows for a quarter of those at 4 rows each (condim 3, pyramidal)
+    // plus both limits of every joint. MuJoCo warns if a simulation ever needs more.
+    int collision_geoms = 0;
+    for (int i = 0; i < d.bodyCount(); ++i)
+      for (const GeomDesc& g : d.body(i).geoms) collision_geoms += g.role == GeomRole::Collision;
+    const int nconmax = d.spec().nconmax > 0 ? d.spec().nconmax : 8 * collision_geoms + 64;
+    const int njmax = d.spec().njmax > 0 ? d.spec().njmax : nconmax + 2 * d.dof();
     XMLElement* size = doc.NewElement("size");
-    if (d.spec().nconmax > 0) size->SetAttribute("nconmax", d.spec().nconmax);
-    if (d.spec().njmax > 0) size->SetAttribute("njmax", d.spec().njmax);
+    size->SetAttribute("nconmax", nconmax);
+    size->SetAttribute("njmax", njmax);
     root->InsertEndChild(size);
   }
 

@@ -109,9 +109,11 @@ struct ModelSpec {
   std::vector<BodyDesc> bodies;
   std::vector<ContactExclude> excludes;
   double timestep_s = 0.002;
-  /// MuJoCo 2.2.2 <size nconmax njmax>: room for contacts and constraint rows (0 = MuJoCo's default).
-  int nconmax = 500;
-  int njmax = 2000;
+  /// MuJoCo 2.2.2 <size nconmax njmax>: room for contacts and constraint rows. 0 = sized to the
+  /// model by the MJCF writer (sizedContacts): MuJoCo's stack grows with njmax², and the old fixed
+  /// njmax 2000 made every compile clear 160 MB (≈ 180 ms of CPU per model).
+  int nconmax = 0;
+  int njmax = 0;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};
 };
 
