@@ -202,6 +202,7 @@ TEST(BatchRunner, AnItemStartedTwiceWithoutFinishingIsAnErrorNotARun) {
   started.append(marker);
   // …and a temporary file a killed write left.
   write(o.out / "reports" / ".a.json.tmp.Xy12Zq", "half");
+  write(o.out / "reports" / ".a.flags.json.tmp.Ab34Cd", "half");
   write(o.out / "reports" / ".other.json.tmp.Xy12Zq", "another shard's");
   bool called = false;
   runBatch(items, o, [&](const Item&) {
@@ -214,6 +215,7 @@ TEST(BatchRunner, AnItemStartedTwiceWithoutFinishingIsAnErrorNotARun) {
   EXPECT_EQ(lines[0]["verdict"], "error");
   EXPECT_NE(lines[0]["error"].get<std::string>().find("started 2 times"), std::string::npos);
   EXPECT_FALSE(fs::exists(o.out / "reports" / ".a.json.tmp.Xy12Zq"));
+  EXPECT_FALSE(fs::exists(o.out / "reports" / ".a.flags.json.tmp.Ab34Cd"));
   EXPECT_TRUE(fs::exists(o.out / "reports" / ".other.json.tmp.Xy12Zq"));
 }
 

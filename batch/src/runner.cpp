@@ -34,9 +34,12 @@ void removeStaleTemporaries(const fs::path& out, const std::vector<Item>& items)
     const std::string name = it->path().filename().string();
     const size_t tmp = name.rfind(".tmp.");
     if (name.size() < 2 || name[0] != '.' || tmp == std::string::npos) continue;
-    const std::string target = name.substr(1, tmp - 1);  // ".<key>.<ext>.tmp.XXXXXX" → "<key>.<ext>"
-    const size_t dot = target.rfind('.');
-    if (keys.count(target.substr(0, dot))) fs::remove(it->path(), ec);
+    const std::string target = name.substr(1, tmp - 1);  // ".<key>.<ext…>.tmp.XXXXXX" → "<key>.<ext…>"
+    for (size_t dot = target.find('.'); dot != std::string::npos; dot = target.find('.', dot + 1))
+      if (keys.count(target.substr(0, dot))) {
+        fs::remove(it->path(), ec);
+        break;
+      }
   }
 }
 
