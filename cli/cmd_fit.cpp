@@ -66,6 +66,7 @@ void registerFit(CLI::App& app) {
     if (!opt->report.empty()) ensureNotAnInput(opt->report, {opt->file, opt->out});
     const markerfit::MarkerSet set = markerfit::loadMarkerSet(opt->markerset);
     const c3d::Capture capture = c3d::readC3d(opt->file);
+    for (const std::string& w : capture.warnings) std::cerr << "mmmsim: warning: " << opt->file << ": " << w << "\n";
     markerfit::FitOptions fo;
     fo.height_m = opt->height_m;
     fo.calibrate = !opt->no_calibrate;

@@ -29,6 +29,7 @@ void registerMarkers(CLI::App& app) {
   addCommand(app, sub, [opt] {
     if (!opt->subject.empty() && opt->strip_prefixes) throw UsageError("use either --subject or --strip-prefixes");
     c3d::Capture capture = c3d::readC3d(opt->file);
+    for (const std::string& w : capture.warnings) std::cerr << "mmmsim: warning: " << opt->file << ": " << w << "\n";
     if (!opt->subject.empty()) capture = c3d::selectSubject(capture, opt->subject);
     if (opt->strip_prefixes) capture = c3d::stripSubjectPrefixes(capture);
     if (capture.frameCount() == 0) throw InputError(opt->file, 0, 0, "the file holds no frames");

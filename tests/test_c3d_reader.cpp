@@ -523,3 +523,28 @@ TEST(C3dReaderMutations, MutatedRealFilesParseOrThrowInputError) {
     EXPECT_EQ(outcomes, 300);
   }
 }
+
+// An Optotrak export's quirk: the header says frames 1-1149, POINT:FRAMES says 29 and the data
+// section holds exactly 29 frames. Read as 29 frames with a warning naming both counts; any
+// other disagreement stays an error. The file is the writer's, with header word 5 then damaged.
+TEST(C3dReader, HeaderFrameRangeBeyondPointFramesAndDataReadsPointFramesWithAWarning) {
+  Capture c = readC3d(kDir + "c3dorg_sample01_Eb015pi.c3d");
+  c.samples.resize(static_cast<std::size_t>(29) * c.labels.size());
+  c.first_frame = 1;
+  c.last_frame = 29;
+  std::string bytes = encodeC3d(c);  // Intel, float: header words are little-endian
+  ASSERT_TRUE(parseC3d(std::string_view(bytes), "clean.c3d").warnings.empty());
+  bytes[8] = static_cast<char>(1149 & 0xff);
+  bytes[9] = static_cast<char>(1149 >> 8);
+  const Capture read = parseC3d(std::string_view(bytes), "optotrak.c3d");
+  EXPECT_EQ(read.frameCount(), 29);
+  EXPECT_EQ(read.last_frame, 29);
+  ASSERT_EQ(read.warnings.size(), 1u);
+  EXPECT_NE(read.warnings[0].find("1-1149 (1149 frames)"), std::string::npos) << read.warnings[0];
+  EXPECT_NE(read.warnings[0].find("POINT:FRAMES (29)"), std::string::npos) << read.warnings[0];
+  for (long f = 0; f < 29; ++f)
+    for (int p = 0; p < c.pointCount(); ++p) EXPECT_EQ(read.sample(f, p).p_lab_mm, c.sample(f, p).p_lab_mm);
+  // More complete frames than POINT:FRAMES (the "more.c3d" case above), or fewer: still errors.
+  expectInputError(bytes + std::string(2048, '\0'), "more.c3d", "truncated data section");
+  expectInputError(bytes.substr(0, bytes.size() - 600), "less.c3d", "truncated data section");
+}

@@ -170,7 +170,7 @@ Capture parseC3d(std::span<const std::uint8_t> bytes, const std::string& source)
     failAt(source, "header words 4-5: the last frame (" + std::to_string(capture.last_frame) + ") comes before the first frame (" +
                        std::to_string(capture.first_frame) + ")");
   capture.max_interpolation_gap = header.max_gap;
-  const long frames = capture.frameCount();
+  long frames = capture.frameCount();
 
   // Rate.
   capture.rate_hz = header.rate_hz;
@@ -202,7 +202,27 @@ Capture parseC3d(std::span<const std::uint8_t> bytes, const std::string& source)
   layout.offset = static_cast<std::size_t>(data_block - 1) * kBlockBytes;
   const std::size_t word_bytes = capture.storage == Storage::Float ? 4 : 2;
   layout.frame_bytes = (static_cast<std::size_t>(points) * 4 + static_cast<std::size_t>(analog_values)) * word_bytes;
-  const std::size_t needed = static_cast<std::size_t>(frames) * layout.frame_bytes;
+  std::size_t needed = static_cast<std::size_t>(frames) * layout.frame_bytes;
+  // An exporter quirk (an Optotrak export that ezc3d reads): the header's frame range says more
+  // frames than POINT:FRAMES, and the data section holds exactly POINT:FRAMES complete frames
+  // (padding shorter than a frame may follow). Then POINT:FRAMES is right, with a warning naming
+  // both; any other disagreement stays the error below.
+  if (layout.offset <= bytes.size() && needed > bytes.size() - layout.offset && layout.frame_bytes > 0) {
+    const double point_frames = numberOf(params, "POINT", "FRAMES");
+    const std::size_t available = bytes.size() - layout.offset;
+    if (std::isfinite(point_frames) && point_frames >= 1 && point_frames < static_cast<double>(frames) && point_frames == std::floor(point_frames)) {
+      const std::size_t data_bytes = static_cast<std::size_t>(point_frames) * layout.frame_bytes;
+      if (available / layout.frame_bytes == static_cast<std::size_t>(point_frames)) {
+        capture.warnings.push_back("the header's frame range " + std::to_string(capture.first_frame) + "-" + std::to_string(capture.last_frame) +
+                                   " (" + std::to_string(frames) + " frames) disagrees with POINT:FRAMES (" +
+                                   std::to_string(static_cast<long>(point_frames)) + "), which the data section holds: read " +
+                                   std::to_string(static_cast<long>(point_frames)) + " frames");
+        frames = static_cast<long>(point_frames);
+        capture.last_frame = capture.first_frame + frames - 1;
+        needed = data_bytes;
+      }
+    }
+  }
   if (layout.offset > bytes.size() || needed > bytes.size() - layout.offset) {
     const std::size_t available = layout.offset > bytes.size() ? 0 : bytes.size() - layout.offset;
     in.fail(std::min(layout.offset, bytes.size()),

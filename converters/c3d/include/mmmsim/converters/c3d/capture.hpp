@@ -50,6 +50,9 @@ struct Capture {
   int analog_channels = 0;            ///< analog channels stored per sample (skipped)
   int analog_samples_per_frame = 0;   ///< analog samples per point frame (header word 10)
   ParameterSet parameters;
+  /// What the reader tolerated and the user should hear (e.g. a header frame range that
+  /// disagrees with POINT:FRAMES); the CLI prints them as "mmmsim: warning: …".
+  std::vector<std::string> warnings;
 
   int pointCount() const { return static_cast<int>(labels.size()); }
   long frameCount() const { return last_frame - first_frame + 1; }
