@@ -25,5 +25,6 @@ void registerRenderModel(CLI::App& app);
 void registerView(CLI::App& app);
 void registerTrack(CLI::App& app);
 void registerRenderSuite(CLI::App& app);
+void registerBatch(CLI::App& app);
 
 }  // namespace mmmsim::cli

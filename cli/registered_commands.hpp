@@ -18,5 +18,6 @@ inline void registerAll(CLI::App& app) {
   registerView(app);
   registerTrack(app);
   registerRenderSuite(app);
+  registerBatch(app);
 }
 }  // namespace mmmsim::cli
