@@ -40,7 +40,7 @@ set(MMMSIM_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared/ fo
 set(MMMSIM_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
 # One library per folder; each folder's CMakeLists.txt says what it builds.
-foreach(lib core models converters sim validate scenarios tracker)
+foreach(lib core models converters sim recognition validate scenarios tracker)
   if(EXISTS "${CMAKE_SOURCE_DIR}/${lib}/CMakeLists.txt")
     add_subdirectory(${lib})
   endif()

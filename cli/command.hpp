@@ -24,5 +24,6 @@ void registerRender(CLI::App& app);
 void registerRenderModel(CLI::App& app);
 void registerView(CLI::App& app);
 void registerTrack(CLI::App& app);
+void registerRecognize(CLI::App& app);
 
 }  // namespace mmmsim::cli

@@ -17,5 +17,6 @@ inline void registerAll(CLI::App& app) {
   registerRenderModel(app);
   registerView(app);
   registerTrack(app);
+  registerRecognize(app);
 }
 }  // namespace mmmsim::cli

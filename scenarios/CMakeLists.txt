@@ -1,8 +1,10 @@
-# scenarios: scenario files (data/), their loader, minimum-jerk synthesis and the runner that
-# converts, checks and compares with the expected verdict.
+# scenarios: scenario files (data/), their loader, minimum-jerk synthesis, the runner that
+# converts, checks and compares with the expected verdict, and the labelled action library for
+# recognition (data/ and actions/ under random variation).
 add_library(mmmsim_scenarios
   src/min_jerk.cpp
   src/scenario.cpp
-  src/runner.cpp)
+  src/runner.cpp
+  src/action_library.cpp)
 target_include_directories(mmmsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mmmsim_scenarios PUBLIC mmmsim_core mmmsim_validate PRIVATE mmmsim_retarget nlohmann_json::nlohmann_json)
+target_link_libraries(mmmsim_scenarios PUBLIC mmmsim_core mmmsim_validate PRIVATE mmmsim_retarget mmmsim_models mmmsim_recognition nlohmann_json::nlohmann_json fmt::fmt)

@@ -1,0 +1,24 @@
+#pragma once
+// Reading motions for recognition and directories of labelled motions.
+//
+// A labelled directory holds motion files and `labels.json`, an object mapping each file (path
+// relative to the directory) to its class: {"wave_000.txt": "wave", "walk.bvh": "walk", …}.
+// Any format converters/motion_io reads; HMC motions (text, layout hmc) go through f1 first.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "mmmsim/converters/motion_io.hpp"
+#include "mmmsim/recognition/model.hpp"
+
+namespace mmmsim::recognition {
+
+/// Reads a motion and brings it to the MMM: layout "mmm" as is, "hmc" through f1 (the tracker's
+/// output). Throws InputError for an unreadable file or another layout (naming the file).
+Motion readMotionForRecognition(const std::filesystem::path& path, const converters::FormatOptions& options = {});
+
+/// The labelled motions of `dir` in the order of labels.json's keys (sorted). Throws InputError
+/// for a missing or malformed labels.json, a label that is not a non-empty string, or a bad file.
+std::vector<LabelledMotion> readLabelledDirectory(const std::filesystem::path& dir, const converters::FormatOptions& options = {});
+
+}  // namespace mmmsim::recognition
