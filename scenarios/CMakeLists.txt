@@ -7,4 +7,4 @@ add_library(mmmsim_scenarios
   src/runner.cpp
   src/action_library.cpp)
 target_include_directories(mmmsim_scenarios PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(mmmsim_scenarios PUBLIC mmmsim_core mmmsim_validate PRIVATE mmmsim_retarget mmmsim_models mmmsim_recognition nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(mmmsim_scenarios PUBLIC mmmsim_core mmmsim_validate PRIVATE mmmsim_retarget mmmsim_recognition nlohmann_json::nlohmann_json fmt::fmt)
