@@ -1,8 +1,8 @@
 // mmmsim recognize MOTION [--model M] [--json] [--online]     the class of a motion (or its intervals)
-// mmmsim recognize train DIR --out MODEL.json [--method dtw|dba] [--joints …] [--weight P=W] …
-// mmmsim recognize train --library SEED --out MODEL.json     (the generated action library, in memory)
+// mmmsim recognize train [DIR [--labels L]] [--library SEED] --out MODEL.json [--method dtw|dba] [--joints …] [--weight P=W] …
+//                        (DIR: labelled motions; --library: the generated action library, in memory; or both)
 // mmmsim recognize generate --out DIR [--seed S] [--per-class N] [--actions DIR …]
-// mmmsim recognize eval DIR [--model M] [--json R] [--png P] [--html H]
+// mmmsim recognize eval DIR [--labels L] [--model M] [--json R] [--png P] [--html H]
 // Action recognition from the MMM through its converter module (recognition/). Without --model
 // the default model built with mmmsim (recognition_default_model.json beside the executable).
 #include <fmt/format.h>
@@ -89,7 +89,7 @@ void registerRecognize(CLI::App& app) {
     bool json = false, online = false;
     double step_s = 0.25;
     // train
-    std::string dir, out, method = "dtw", joints = "arms,trunk,head";
+    std::string dir, labels, out, method = "dtw", joints = "arms,trunk,head";
     std::vector<std::string> weights, actions;
     double rate_hz = 20, band = 0.15;
     int length = 40, per_class = 30;
@@ -111,7 +111,8 @@ void registerRecognize(CLI::App& app) {
 
   CLI::App* train = sub->add_subcommand("train", "Train a model from a labelled directory (labels.json: file → class)");
   train->add_option("DIR", o->dir, "directory with labels.json and the motion files");
-  train->add_option("--library", o->library_seed, "instead of DIR: the generated action library with this seed (in memory)");
+  train->add_option("--labels", o->labels, "labels file instead of DIR/labels.json (paths relative to DIR)");
+  train->add_option("--library", o->library_seed, "the generated action library with this seed (in memory; with or without DIR)");
   train->add_option("--per-class", o->per_class, "with --library: variants per class")->check(CLI::PositiveNumber);
   train->add_option("--actions", o->actions, "with --library: action directories (default scenarios/data, scenarios/actions)");
   train->add_option("--out", o->out, "model JSON to write")->required();
@@ -132,6 +133,7 @@ void registerRecognize(CLI::App& app) {
 
   CLI::App* eval = sub->add_subcommand("eval", "Accuracy and confusion matrix of a model on a labelled directory");
   eval->add_option("DIR", o->dir, "directory with labels.json")->required();
+  eval->add_option("--labels", o->labels, "labels file instead of DIR/labels.json (paths relative to DIR)");
   eval->add_option("--model", o->model, "model JSON (default: the built-in one)");
   eval->add_option("--layout", o->layout, "layout of text motions: mmm or hmc")->check(CLI::IsMember({"mmm", "hmc"}));
   eval->add_option("--json", o->report, "write the results as JSON");
@@ -163,16 +165,14 @@ void registerRecognize(CLI::App& app) {
       options.band = o->band;
       options.mirror_invariant = !o->no_mirror;
       std::vector<rec::LabelledMotion> motions;
+      if (o->dir.empty() && o->library_seed < 0) throw UsageError("recognize train: give DIR (with labels.json) and/or --library SEED");
+      if (!o->dir.empty()) motions = rec::readLabelledDirectory(o->dir, fo, o->labels);
       if (o->library_seed >= 0) {
-        if (!o->dir.empty()) throw UsageError("recognize train: give DIR or --library, not both");
         scenarios::LibraryOptions lo;
         lo.seed = static_cast<std::uint64_t>(o->library_seed);
         lo.per_class = o->per_class;
         for (scenarios::LibraryItem& item : scenarios::generateActionLibrary(actionsFrom(o->actions), lo))
           motions.push_back({std::move(item.motion), item.label, item.file});
-      } else {
-        if (o->dir.empty()) throw UsageError("recognize train: give DIR (with labels.json) or --library SEED");
-        motions = rec::readLabelledDirectory(o->dir, fo);
       }
       const rec::Model model = rec::train(motions, options);
       rec::writeModel(o->out, model);
@@ -193,8 +193,8 @@ void registerRecognize(CLI::App& app) {
     const rec::Recognizer recognizer(loadModel(o->model));
     if (eval->parsed()) {
       for (const std::string& out : {o->report, o->png, o->html})
-        if (!out.empty()) ensureNotAnInput(out, {fs::path(o->dir) / "labels.json"});
-      const rec::Evaluation e = rec::evaluate(recognizer, rec::readLabelledDirectory(o->dir, fo));
+        if (!out.empty()) ensureNotAnInput(out, {o->labels.empty() ? fs::path(o->dir) / "labels.json" : fs::path(o->labels)});
+      const rec::Evaluation e = rec::evaluate(recognizer, rec::readLabelledDirectory(o->dir, fo, o->labels));
       const std::vector<unsigned char> png = rec::confusionPng(e, fmt::format("{}: {:.1f} % ({} of {})", o->title, 100 * e.accuracy(), e.correct(), e.motions.size()));
       std::vector<std::pair<fs::path, std::string>> files;
       if (!o->report.empty()) files.emplace_back(o->report, rec::evaluationJson(e).dump(2) + "\n");

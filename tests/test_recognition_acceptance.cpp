@@ -8,6 +8,7 @@
 
 #include "cli_runner.hpp"
 #include "mmmsim/core/motion_text.hpp"
+#include "mmmsim/recognition/labelled_set.hpp"
 #include "mmmsim/recognition/recognizer.hpp"
 #include "mmmsim/scenarios/action_library.hpp"
 
@@ -43,6 +44,22 @@ TEST(RecognitionAcceptance, DefaultModelRecognisesTheCheckScenariosWarpedScaledA
         EXPECT_EQ(nlohmann::json::parse(cli.out)["class"], a.name);
       }
     }
+}
+
+TEST(RecognitionAcceptance, RealCapturesOfOtherActionsAreRejectedByTheDefaultModel) {
+  // The captures of others, labelled by what they show (recognition/data/external_labels.json):
+  // two walks and a pirouette, none of the library's eleven actions. Each scores far above the
+  // model's reject score, and online mode finds no action in them.
+  const Recognizer recognizer(readModel(kDefaultModel));
+  const std::vector<LabelledMotion> real = readLabelledDirectory(MMMSIM_SHARED_DIR "/data/external", {},
+                                                                 MMMSIM_SOURCE_DIR "/recognition/data/external_labels.json");
+  ASSERT_EQ(real.size(), 3u);
+  for (const LabelledMotion& m : real) {
+    const Recognition r = recognizer.recognize(m.motion);
+    EXPECT_FALSE(r.accepted) << m.source << ": " << r.label << " " << r.score;
+    EXPECT_GT(r.score, 3 * recognizer.model().reject_score) << m.source;
+    EXPECT_TRUE(recognizer.segment(m.motion).empty()) << m.source;
+  }
 }
 
 }  // namespace

@@ -22,8 +22,9 @@ Motion readMotionForRecognition(const std::filesystem::path& path, const convert
   return m;
 }
 
-std::vector<LabelledMotion> readLabelledDirectory(const std::filesystem::path& dir, const converters::FormatOptions& options) {
-  const std::filesystem::path labels_path = dir / "labels.json";
+std::vector<LabelledMotion> readLabelledDirectory(const std::filesystem::path& dir, const converters::FormatOptions& options,
+                                                  const std::filesystem::path& labels_file) {
+  const std::filesystem::path labels_path = labels_file.empty() ? dir / "labels.json" : labels_file;
   if (!std::filesystem::exists(labels_path)) throw InputError(labels_path.string() + ": missing (a labelled directory needs labels.json: file → class)");
   nlohmann::json labels;
   try {

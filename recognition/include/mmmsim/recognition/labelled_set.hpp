@@ -17,8 +17,11 @@ namespace mmmsim::recognition {
 /// output). Throws InputError for an unreadable file or another layout (naming the file).
 Motion readMotionForRecognition(const std::filesystem::path& path, const converters::FormatOptions& options = {});
 
-/// The labelled motions of `dir` in the order of labels.json's keys (sorted). Throws InputError
-/// for a missing or malformed labels.json, a label that is not a non-empty string, or a bad file.
-std::vector<LabelledMotion> readLabelledDirectory(const std::filesystem::path& dir, const converters::FormatOptions& options = {});
+/// The labelled motions of `dir` in the order of the labels file's keys (sorted). The labels file is
+/// `dir`/labels.json unless `labels` is given (a read-only directory of others' captures gets its
+/// labels from elsewhere); its paths are relative to `dir`. Throws InputError for a missing or
+/// malformed labels file, a label that is not a non-empty string, or a bad motion file.
+std::vector<LabelledMotion> readLabelledDirectory(const std::filesystem::path& dir, const converters::FormatOptions& options = {},
+                                                  const std::filesystem::path& labels = {});
 
 }  // namespace mmmsim::recognition
