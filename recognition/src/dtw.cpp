@@ -46,10 +46,13 @@ double lbKeogh(const FrameMatrix& query, const Envelope& env, const double* w, d
     const double* q = query.row(i).data();
     const double* u = env.upper.row(i).data();
     const double* l = env.lower.row(i).data();
+    double row = 0;
     for (Eigen::Index d = 0; d < dims; ++d) {
-      const double e = q[d] > u[d] ? q[d] - u[d] : (q[d] < l[d] ? l[d] - q[d] : 0.0);
-      sum += w[d] * e * e;
+      // Branch-free (at most one of the two is non-zero), so the loop vectorises.
+      const double e = std::max(q[d] - u[d], 0.0) + std::max(l[d] - q[d], 0.0);
+      row += w[d] * e * e;
     }
+    sum += row;
     if (sum > abandon_above) return sum;
   }
   return sum;
