@@ -33,17 +33,18 @@ std::vector<double> Model::dimWeights() const {
 FrameMatrix canonicalTrajectory(const FeatureSequence& features, const RecognizerOptions& options, bool* was_mirrored) {
   bool mirror = false;
   if (options.mirror_invariant) {
-    // Path length of the left and of the right points: the more active side becomes the right.
+    // Spread (standard deviation over time, summed over x, y, z) of the left and of the right
+    // points: the side that moves more becomes the right. Not the path length, which the tracker's
+    // frame-to-frame jitter inflates on an arm that does not move.
     double left = 0, right = 0;
+    const double n = features.frameCount();
     for (size_t k = 0; k < features.points.size(); ++k) {
       const char side = features.points[k][0];
       if (features.points[k].size() < 2 || features.points[k][1] != '_' || (side != 'l' && side != 'r')) continue;
-      double path = 0;
-      for (int i = 1; i < features.frameCount(); ++i)
-        path += (features.values.block<1, 3>(i, 3 * static_cast<Eigen::Index>(k)) -
-                 features.values.block<1, 3>(i - 1, 3 * static_cast<Eigen::Index>(k)))
-                    .norm();
-      (side == 'l' ? left : right) += path;
+      const auto p = features.values.middleCols<3>(3 * static_cast<Eigen::Index>(k));
+      const Eigen::RowVector3d mean = p.colwise().sum() / n;
+      const double spread = ((p.rowwise() - mean).array().square().colwise().sum() / n).sqrt().sum();
+      (side == 'l' ? left : right) += spread;
     }
     mirror = left > right;
   }
