@@ -26,5 +26,6 @@ void registerView(CLI::App& app);
 void registerTrack(CLI::App& app);
 void registerRenderSuite(CLI::App& app);
 void registerBatch(CLI::App& app);
+void registerRecognize(CLI::App& app);
 
 }  // namespace mmmsim::cli

@@ -19,5 +19,6 @@ inline void registerAll(CLI::App& app) {
   registerTrack(app);
   registerRenderSuite(app);
   registerBatch(app);
+  registerRecognize(app);
 }
 }  // namespace mmmsim::cli

@@ -131,3 +131,8 @@ mmmsim_test(test_cli_batch LIBS mmmsim_core nlohmann_json::nlohmann_json)
 # as an array of 4 shards plus the merge; skipped (77) only where Slurm cannot start.
 add_test(NAME SlurmBatch.ArrayOfFourEqualsOneProcess COMMAND ${MMMSIM_SOURCE_DIR}/scripts/slurm/test_slurm.sh $<TARGET_FILE:mmmsim> ${MMMSIM_SHARED_DIR})
 set_tests_properties(SlurmBatch.ArrayOfFourEqualsOneProcess PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+mmmsim_test(test_recognition_features LIBS mmmsim_recognition mmmsim_models)
+mmmsim_test(test_recognition_dtw LIBS mmmsim_recognition)
+mmmsim_test(test_recognition LIBS mmmsim_recognition mmmsim_scenarios)
+mmmsim_test(test_recognition_acceptance LIBS mmmsim_recognition mmmsim_scenarios)
+mmmsim_test(test_cli_recognize LIBS mmmsim_core nlohmann_json::nlohmann_json)
