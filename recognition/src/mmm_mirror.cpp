@@ -27,7 +27,9 @@ const MirrorMap& mirrorMap() {
       const bool sided = (joint.name[0] == 'L' || joint.name[0] == 'R') && joint.name != "RT";
       const JointSpec* partner = &joint;
       if (sided) {
-        partner = layout.find((joint.name[0] == 'L' ? "R" : "L") + joint.name.substr(1));
+        std::string partner_name = joint.name;
+        partner_name[0] = joint.name[0] == 'L' ? 'R' : 'L';
+        partner = layout.find(partner_name);
         if (!partner || partner->dof() != joint.dof()) throw std::logic_error("mirrorMmm: no partner for joint " + joint.name);
       }
       for (int c = 0; c < joint.dof(); ++c) {
