@@ -3,16 +3,13 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <optional>
 #include <opencv2/imgcodecs.hpp>
 
 #include "command.hpp"
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
-#include "mmmsim/models/armar3_model.hpp"
-#include "mmmsim/models/hmc_model.hpp"
-#include "mmmsim/models/mmm_model.hpp"
+#include "mmmsim/models/model_files.hpp"
 #include "mmmsim/render/model_picture.hpp"
 
 namespace mmmsim::cli {
@@ -36,31 +33,15 @@ void registerRenderModel(CLI::App& app) {
   sub->add_option("--elevation", opt->elevation, "camera elevation [deg]");
   sub->add_option("--gl", opt->gl, "OpenGL back end: auto, glfw, egl")->check(CLI::IsMember({"auto", "glfw", "egl"}));
   addCommand(app, sub, [opt] {
-    std::optional<models::ModelDescription> description;
-    if (opt->model == "mmm") {
-      models::MmmParams p;
-      p.height_m = opt->height_m;
-      p.mass_kg = opt->mass_kg;
-      p.allowed_collisions = false;  // a picture needs no contact list
-      description.emplace(models::buildMmm(p));
-    } else if (opt->model == "armar3") {
-      models::Armar3Params p;
-      p.allowed_collisions = false;
-      description.emplace(models::buildArmar3(p));
-    } else {
-      models::HmcParams p;
-      p.height_m = opt->height_m;
-      p.mass_kg = opt->mass_kg;
-      p.allowed_collisions = false;
-      description.emplace(models::buildHmc(p));
-    }
+    // A picture needs no allowed-collision list.
+    const models::ModelDescription description = models::buildModelByName(opt->model, opt->height_m, opt->mass_kg, false);
     render::PictureOptions options;
     options.width = opt->width;
     options.height = opt->pixels_high;
     options.azimuth_deg = opt->azimuth;
     options.elevation_deg = opt->elevation;
     options.backend = render::parseGlBackend(opt->gl);
-    const cv::Mat picture = render::renderModelPicture(*description, options);
+    const cv::Mat picture = render::renderModelPicture(description, options);
     std::vector<unsigned char> png;
     if (!cv::imencode(".png", picture, png)) throw std::runtime_error("cannot encode the PNG");
     writeFileAtomically(opt->out, std::string(png.begin(), png.end()));

@@ -56,9 +56,8 @@ validate::ConverterScore scoreMotionFile(const ScoreOptions& o) {
 }
 
 nlohmann::ordered_json scoreJson(const validate::ConverterScore& s, const ScoreOptions& o) {
-  const ScoreOptions* opt = &o;
   json j;
-  j["motion"] = opt->motion;
+  j["motion"] = o.motion;
   j["from"] = s.from;
   j["to"] = s.to;
   j["frames"] = s.frames;
@@ -70,7 +69,7 @@ nlohmann::ordered_json scoreJson(const validate::ConverterScore& s, const ScoreO
   for (const validate::SegmentScore& g : s.segments) {
     json e{{"mmm_body", g.mmm_body}, {"armar_body", g.armar_body}, {"exact_by_structure", g.exact_by_structure},
            {"orientation_error_deg", summaryJson(g.summary)}};
-    if (opt->per_frame) e["per_frame_deg"] = g.error_deg;
+    if (o.per_frame) e["per_frame_deg"] = g.error_deg;
     segs[g.segment] = e;
   }
   j["segments"] = segs;
@@ -79,7 +78,7 @@ nlohmann::ordered_json scoreJson(const validate::ConverterScore& s, const ScoreO
     json e{{"position_error_normalised", summaryJson(h.summary)},
            {"mmm_arm_length_mm", h.mmm_arm_length_mm},
            {"armar_arm_length_mm", h.armar_arm_length_mm}};
-    if (opt->per_frame) e["per_frame"] = h.error;
+    if (o.per_frame) e["per_frame"] = h.error;
     hands[h.side] = e;
   }
   j["hands"] = hands;

@@ -12,6 +12,29 @@
 
 namespace mmmsim::models {
 
+ModelDescription buildModelByName(const std::string& name, double height_m, double mass_kg, bool allowed_collisions) {
+  if (name == "mmm") {
+    MmmParams p;
+    p.height_m = height_m;
+    p.mass_kg = mass_kg;
+    p.allowed_collisions = allowed_collisions;
+    return buildMmm(p);
+  }
+  if (name == "armar3") {
+    Armar3Params p;
+    p.allowed_collisions = allowed_collisions;
+    return buildArmar3(p);
+  }
+  if (name == "hmc") {
+    HmcParams p;
+    p.height_m = height_m;
+    p.mass_kg = mass_kg;
+    p.allowed_collisions = allowed_collisions;
+    return buildHmc(p);
+  }
+  throw UsageError("unknown model '" + name + "' (known: mmm, armar3, hmc)");
+}
+
 ModelFilesSummary writeModelFiles(const std::filesystem::path& dir, const ModelFilesOptions& o) {
   if (!(o.height_m >= 0.5 && o.height_m <= 2.5)) throw UsageError(fmt::format("--height {} m: expected 0.5 … 2.5", o.height_m));
   if (!(o.mass_kg >= 10 && o.mass_kg <= 300)) throw UsageError(fmt::format("--mass {} kg: expected 10 … 300", o.mass_kg));

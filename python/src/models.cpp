@@ -9,10 +9,7 @@
 
 #include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
-#include "mmmsim/models/armar3_model.hpp"
-#include "mmmsim/models/hmc_model.hpp"
 #include "mmmsim/models/mjcf_writer.hpp"
-#include "mmmsim/models/mmm_model.hpp"
 #include "mmmsim/models/model_files.hpp"
 #include "mmmsim/sim/model.hpp"
 #include "mmmsim/sim/qpos_map.hpp"
@@ -21,31 +18,6 @@
 namespace mmmsim::python {
 namespace {
 
-/// "mmm", "armar3" or "hmc" as a description (no allowed-collision list unless asked: its
-/// sampling takes seconds; FK does not need it).
-models::ModelDescription describe(const std::string& name, double height_m, double mass_kg, bool allowed_collisions) {
-  if (name == "mmm") {
-    models::MmmParams p;
-    p.height_m = height_m;
-    p.mass_kg = mass_kg;
-    p.allowed_collisions = allowed_collisions;
-    return models::buildMmm(p);
-  }
-  if (name == "armar3") {
-    models::Armar3Params p;
-    p.allowed_collisions = allowed_collisions;
-    return models::buildArmar3(p);
-  }
-  if (name == "hmc") {
-    models::HmcParams p;
-    p.height_m = height_m;
-    p.mass_kg = mass_kg;
-    p.allowed_collisions = allowed_collisions;
-    return models::buildHmc(p);
-  }
-  throw UsageError("unknown model '" + name + "' (known: mmm, armar3, hmc)");
-}
-
 /// The compiled kinematic model of a layout (the layout's name is the model's), built once per height.
 const sim::Model& compiledFor(const std::string& name, double height_m) {
   static std::mutex mutex;
@@ -53,7 +25,7 @@ const sim::Model& compiledFor(const std::string& name, double height_m) {
   const std::lock_guard<std::mutex> lock(mutex);
   const auto key = std::make_pair(name, name == "armar3" ? 0.0 : height_m);
   auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, sim::Model::fromDescription(describe(name, height_m, 70.0, false))).first;
+  if (it == cache.end()) it = cache.emplace(key, sim::Model::fromDescription(models::buildModelByName(name, height_m, 70.0, false))).first;
   return it->second;
 }
 
@@ -122,7 +94,7 @@ void bindModels(py::module_& m) {
       "mjcf",
       [](const std::string& name, double height_m, double mass_kg, bool allowed_collisions) {
         py::gil_scoped_release release;
-        return models::writeMjcf(describe(name, height_m, mass_kg, allowed_collisions));
+        return models::writeMjcf(models::buildModelByName(name, height_m, mass_kg, allowed_collisions));
       },
       py::arg("name"), py::kw_only(), py::arg("height_m") = kDefaultBodyHeight_m, py::arg("mass_kg") = 70.0,
       py::arg("allowed_collisions") = true);

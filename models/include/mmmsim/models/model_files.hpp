@@ -8,6 +8,7 @@
 
 #include "mmmsim/core/body_height.hpp"
 #include "mmmsim/models/allowed_collisions.hpp"
+#include "mmmsim/models/model_description.hpp"
 
 namespace mmmsim::models {
 
@@ -29,6 +30,11 @@ struct ModelFilesSummary {
   std::vector<ModelFileSummary> models;  ///< mmm, armar3, hmc
   std::filesystem::path profile;         ///< armar3_profile.json
 };
+
+/// "mmm", "armar3" or "hmc" built as a description (height and mass apply to mmm and hmc; the
+/// allowed-collision list is sampled only when asked: it takes seconds, pictures and FK need none).
+/// Throws UsageError for any other name.
+ModelDescription buildModelByName(const std::string& name, double height_m, double mass_kg, bool allowed_collisions);
 
 /// Writes every file into `dir` (created if missing), each atomically. Throws UsageError for
 /// options outside their ranges or a folder that cannot be created.
