@@ -14,6 +14,7 @@
 
 #include "command.hpp"
 #include "convert_command.hpp"
+#include "mmmsim/converters/bvh_mapping.hpp"
 #include "mmmsim/converters/motion_io.hpp"
 #include "mmmsim/converters/f1_hmc.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
@@ -268,7 +269,7 @@ void addConvertOptions(CLI::App* sub, ConvertOptions& o) {
   sub->add_option("--euler", opt->euler, "task6d: Euler sequence of the hand orientation (intrinsic)")->capture_default_str();
   sub->add_flag("--clamp", opt->clamp, "armar3: clamp joints to their ranges (every clamp is reported)");
   sub->add_option("--profile", opt->profile, "armar3: robot profile JSON overriding joint ranges");
-  sub->add_option("--bvh-mapping", opt->bvh_mapping, "bvh: skeleton mapping: cmu, threejs, mmm or a .json file (default: detect)");
+  sub->add_option("--bvh-mapping", opt->bvh_mapping, "bvh: skeleton mapping: " + converters::builtinBvhMappingList() + " or a .json file (default: detect from the joint names)");
   sub->add_option("--bvh-unit", opt->bvh_unit, "bvh: length unit: auto, mm, cm, m, inch, cmu (default: the mapping's; written: cm)");
   sub->add_option("--height", opt->height_m, fmt::format("MMM body height [m] (default: the input's, else {})", kDefaultBodyHeight_m))->check(CLI::Range(0.5, 2.5));
   sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg] (default: the input's, else 70)")->check(CLI::Range(5.0, 300.0));

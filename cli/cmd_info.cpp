@@ -31,7 +31,7 @@ void registerInfo(CLI::App& app) {
   sub->add_option("FILE", opt->file, "motion: the seed's text format, KIT MMM XML (.xml) or BVH (.bvh)")->required();
   sub->add_option("--layout", opt->layout, "joint layout of a text file: mmm, hmc, armar3")->capture_default_str();
   sub->add_option("--format", opt->format, "file format: auto (by extension), text, kit, bvh")->capture_default_str();
-  sub->add_option("--bvh-mapping", opt->bvh_mapping, "BVH skeleton mapping: cmu, threejs, mmm or a .json file (default: detect)");
+  sub->add_option("--bvh-mapping", opt->bvh_mapping, "BVH skeleton mapping: " + converters::builtinBvhMappingList() + " or a .json file (default: detect from the joint names)");
   sub->add_option("--bvh-unit", opt->bvh_unit, "BVH length unit: auto, mm, cm, m, inch, cmu, unknown (default: the mapping's)");
   sub->add_option("--height", opt->height_m, "BVH: MMM body height in m (default: fitted to the BVH skeleton)");
   sub->add_flag("--json", opt->json, "print one JSON object instead of text");
@@ -77,7 +77,13 @@ void registerInfo(CLI::App& app) {
       facts.push_back(fmt::format("KIT MMM XML: height {} m, mass {} kg", read.height_m ? fmt::format("{}", *read.height_m) : "?",
                                   read.mass_kg ? fmt::format("{}", *read.mass_kg) : "?"));
     }
-    if (format == MotionFormat::Bvh && read.height_m) extra["bvh"]["mmm_height_m"] = *read.height_m;
+    if (format == MotionFormat::Bvh) {
+      extra["bvh"]["mapping"] = read.bvh_mapping;
+      extra["bvh"]["mapping_detected"] = read.bvh_mapping_detected;
+      if (read.height_m) extra["bvh"]["mmm_height_m"] = *read.height_m;
+      facts.push_back(fmt::format("BVH → MMM: skeleton mapping '{}' ({}), MMM height {:.3f} m", read.bvh_mapping,
+                                  read.bvh_mapping_detected ? "detected from the joint names" : "given", read.height_m.value_or(0.0)));
+    }
     const LayoutPtr layout = read.motion.layout;
     const Motion& motion = read.motion;
     const TimingInfo timing = timingOf(motion);

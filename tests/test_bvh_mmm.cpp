@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <cstring>
 #include <fstream>
+#include <map>
+#include <set>
 
 #include "mmmsim/converters/bvh.hpp"
 #include "mmmsim/converters/bvh_fk.hpp"
@@ -195,6 +198,13 @@ TEST(BvhToMmm, MappingErrorsNameTheFile) {
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()), "builtin:threejs: the mapping names BVH joint 'hip', which cmu_131_01.bvh does not have");
   }
+  // Alternatives are all named.
+  try {
+    bvhToMmm(bvh, builtinBvhMapping("mixamo"), {}, "cmu_131_01.bvh");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "builtin:mixamo: the mapping names BVH joint 'mixamorig:Hips', which cmu_131_01.bvh does not have");
+  }
   // Malformed JSON: line and column.
   try {
     parseBvhMapping("{\n  \"name\": \"x\",\n  \"joints\": [\n    {\"mmm\": \"RT\" \"bvh\": \"Hips\"}\n  ]\n}\n", "map.json");
@@ -217,12 +227,140 @@ TEST(BvhToMmm, MappingErrorsNameTheFile) {
 }
 
 TEST(BvhToMmm, ShippedMappingFilesParse) {
-  for (const char* name : {"cmu", "threejs", "mmm"}) {
+  for (const char* name : {"cmu", "threejs", "mmm", "mixamo", "hips"}) {
     const BvhSkeletonMapping from_file = readBvhMapping(fs::path(MMMSIM_SOURCE_DIR) / "converters/bvh/mappings" / (std::string(name) + ".json"));
     const BvhSkeletonMapping built_in = builtinBvhMapping(name);
     EXPECT_EQ(from_file.joints.size(), built_in.joints.size()) << name;
+    EXPECT_EQ(from_file.joints.front().bvh, built_in.joints.front().bvh) << name;
     EXPECT_EQ(from_file.R_mmm_bvh, built_in.R_mmm_bvh) << name;
     // y up, facing +z: BVH x is the subject's left, so MMM x (right) = −BVH x.
     EXPECT_EQ(built_in.R_mmm_bvh * Eigen::Vector3d::UnitX(), Eigen::Vector3d(-1, 0, 0)) << name;
   }
+}
+
+namespace {
+
+// The real files renamed into other exporters' namings (same skeleton, same motion): cmu_131_01
+// is exactly CMU's MotionBuilder-friendly BVH with cgspeed's other names; the three.js pirouette
+// (T-pose rest, cm) becomes a Mixamo rig.
+const std::map<std::string, std::string> kCmuToHipsNames = {
+    {"LeftHip", "LeftUpLeg"},       {"LeftKnee", "LeftLeg"},          {"LeftAnkle", "LeftFoot"},     {"LeftToe", "LeftToeBase"},
+    {"RightHip", "RightUpLeg"},     {"RightKnee", "RightLeg"},        {"RightAnkle", "RightFoot"},   {"RightToe", "RightToeBase"},
+    {"lowerback", "LowerBack"},     {"Chest", "Spine"},               {"Chest2", "Spine1"},          {"lowerneck", "Neck"},
+    {"Neck", "Neck1"},              {"LeftCollar", "LeftShoulder"},   {"LeftShoulder", "LeftArm"},   {"LeftElbow", "LeftForeArm"},
+    {"LeftWrist", "LeftHand"},      {"lhand", "LeftFingerBase"},      {"LFingers", "LeftHandIndex1"}, {"RightCollar", "RightShoulder"},
+    {"RightShoulder", "RightArm"},  {"RightElbow", "RightForeArm"},   {"RightWrist", "RightHand"},   {"rhand", "RightFingerBase"},
+    {"RFingers", "RightHandIndex1"}};
+const std::map<std::string, std::string> kThreejsToMixamoNames = {
+    {"hip", "Hips"},          {"abdomen", "Spine"},     {"chest", "Spine1"},         {"neck", "Neck"},
+    {"head", "Head"},         {"lCollar", "LeftShoulder"}, {"lShldr", "LeftArm"},    {"lForeArm", "LeftForeArm"},
+    {"lHand", "LeftHand"},    {"lMid1", "LeftHandMiddle1"}, {"rCollar", "RightShoulder"}, {"rShldr", "RightArm"},
+    {"rForeArm", "RightForeArm"}, {"rHand", "RightHand"}, {"rMid1", "RightHandMiddle1"}, {"lThigh", "LeftUpLeg"},
+    {"lShin", "LeftLeg"},     {"lFoot", "LeftFoot"},    {"rThigh", "RightUpLeg"},    {"rShin", "RightLeg"},
+    {"rFoot", "RightFoot"}};
+
+// Renames through the file text, so the reader builds its own index of the new names.
+BvhMotion renamed(const fs::path& file, const std::map<std::string, std::string>& names, const std::string& prefix) {
+  std::ifstream in(file);
+  std::string line, text;
+  while (std::getline(in, line)) {
+    for (const char* keyword : {"ROOT ", "JOINT "}) {
+      const size_t k = line.find(keyword);
+      if (k == std::string::npos) continue;
+      const size_t start = k + std::strlen(keyword);
+      std::string name = line.substr(start);
+      while (!name.empty() && (name.back() == '\r' || name.back() == ' ')) name.pop_back();
+      const auto it = names.find(name);
+      line = line.substr(0, start) + prefix + (it == names.end() ? name : it->second);
+    }
+    text += line + "\n";
+  }
+  return parseBvh(text, file.filename().string() + " (renamed)");
+}
+
+// Converting the renamed file with the detected mapping gives the original's motion: every MMM
+// angle equal (1e-9) except those of `differing` joints, and the FK agreement within tolerance_mm.
+void expectSameConversion(const BvhMotion& original, const std::string& original_mapping, const BvhMotion& renamed_bvh,
+                          const std::string& expected_mapping, const std::set<std::string>& differing, double tolerance_mm) {
+  const BvhSkeletonMapping m0 = builtinBvhMapping(original_mapping);
+  const BvhSkeletonMapping m1 = detectBvhMapping(renamed_bvh.skeleton, "renamed.bvh");
+  ASSERT_EQ(m1.name, expected_mapping);
+  const BvhToMmmResult r0 = bvhToMmm(original, m0), r1 = bvhToMmm(renamed_bvh, m1, {}, "renamed.bvh");
+  EXPECT_NEAR(r1.height_m, r0.height_m, 1e-9);
+  ASSERT_EQ(r1.motion.frameCount(), r0.motion.frameCount());
+  const LayoutPtr& layout = mmmLayout();
+  for (const JointSpec& joint : layout->joints()) {
+    if (differing.count(joint.name)) continue;
+    for (int c = joint.offset; c < joint.offset + joint.dof(); ++c)
+      EXPECT_LT((r1.motion.frames.col(c) - r0.motion.frames.col(c)).cwiseAbs().maxCoeff(), 1e-9) << layout->componentName(c);
+  }
+  const BvhMmmAgreement a0 = compareBvhWithMmm(original, m0, r0), a1 = compareBvhWithMmm(renamed_bvh, m1, r1);
+  report(expected_mapping + " (renamed " + original_mapping + ")", a1);
+  ASSERT_EQ(a1.names, a0.names);
+  for (size_t i = 0; i < a0.names.size(); ++i) EXPECT_NEAR(a1.rms_mm[i], a0.rms_mm[i], tolerance_mm) << a0.names[i];
+}
+
+}  // namespace
+
+TEST(BvhMappings, HipsNamingOfTheCmuWalkIsDetectedAndConvertsLikeTheCmuMapping) {
+  const BvhMotion cmu = readBvh(kBvhDir / "cmu_131_01.bvh");
+  const BvhMotion hips = renamed(kBvhDir / "cmu_131_01.bvh", kCmuToHipsNames, "");
+  ASSERT_EQ(hips.skeleton.find("LeftForeArm"), cmu.skeleton.find("LeftElbow"));
+  // The head is aligned "none" in the hips mapping, "bone" in the CMU one; everything else is the same.
+  expectSameConversion(cmu, "cmu", hips, "hips", {"SB"}, 15.0);
+}
+
+TEST(BvhMappings, MixamoRigIsDetectedByItsPrefixAndConvertsLikeTheThreejsMapping) {
+  const BvhMotion threejs = readBvh(kBvhDir / "threejs_pirouette.bvh");
+  const BvhMotion mixamo = renamed(kBvhDir / "threejs_pirouette.bvh", kThreejsToMixamoNames, "mixamorig:");
+  ASSERT_EQ(mixamo.skeleton.joints[0].name, "mixamorig:Hips");
+  // Same skeleton and alignment choices (the chest Spine1 stands in for the missing Spine2).
+  expectSameConversion(threejs, "threejs", mixamo, "mixamo", {}, 1e-6);
+  // Without the prefix the same file is the hips naming.
+  EXPECT_EQ(detectBvhMapping(renamed(kBvhDir / "threejs_pirouette.bvh", kThreejsToMixamoNames, "").skeleton, "x").name, "hips");
+}
+
+TEST(BvhMappings, AnUnmappableSkeletonNamesTheJointsItLacks) {
+  std::map<std::string, std::string> names = kThreejsToMixamoNames;
+  names["lForeArm"] = "LeftLowerArm";
+  names["rForeArm"] = "RightLowerArm";
+  const BvhMotion bvh = renamed(kBvhDir / "threejs_pirouette.bvh", names, "mixamorig:");
+  try {
+    detectBvhMapping(bvh.skeleton, "lower_arm.bvh");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "lower_arm.bvh: no built-in skeleton mapping fits this BVH skeleton (root 'mixamorig:Hips'): the nearest, 'mixamo', "
+              "needs mixamorig:LeftForeArm, mixamorig:RightForeArm; give a mapping file (see converters/bvh/mappings/)");
+  }
+  const std::vector<std::string> unprefixed = missingBvhPoints(builtinBvhMapping("hips"), bvh.skeleton);  // all lack the prefix
+  ASSERT_EQ(unprefixed.size(), 21u);
+  EXPECT_EQ(unprefixed[0], "Hips");
+  EXPECT_EQ(unprefixed[1], "LowerBack|Spine");
+}
+
+TEST(BvhMappings, ARestPoseThatIsNotUprightIsRefused) {
+  // LAFAN1-like: the zero pose with every bone along its joint's x axis (legs and spine alike).
+  BvhMotion bvh = renamed(kBvhDir / "threejs_pirouette.bvh", kThreejsToMixamoNames, "");
+  for (BvhJoint& j : bvh.skeleton.joints)
+    if (j.offset.norm() > 0) j.offset = Eigen::Vector3d(j.offset.norm(), 0, 0);
+  try {
+    bvhToMmm(bvh, detectBvhMapping(bvh.skeleton, "lafan_like.bvh"), {}, "lafan_like.bvh");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("lafan_like.bvh: the BVH rest pose is not upright: root → head (Head) is 90° from up", 0), 0u)
+        << e.what();
+  }
+}
+
+TEST(BvhMappings, ExtendsAndPrefixAndAlternativesAreChecked) {
+  const BvhSkeletonMapping m = parseBvhMapping(R"({"name": "studio", "extends": "hips", "prefix": "Char1:"})", "studio.json");
+  EXPECT_EQ(m.name, "studio");
+  ASSERT_EQ(m.joints.size(), builtinBvhMapping("hips").joints.size());
+  EXPECT_EQ(m.joints[1].bvh, (BvhNames{"Char1:LowerBack", "Char1:Spine"}));
+  EXPECT_EQ(m.joints[8].end, (BvhNames{"Char1:LeftHandMiddle1", "Char1:LeftHandIndex1", "Char1:LeftHand/End Site"}));
+  for (const char* bad : {R"({"name": "x", "extends": "nope"})", R"({"name": "x", "extends": 3})",
+                          R"({"name": "x", "joints": [{"mmm": "RT", "bvh": []}]})", R"({"name": "x", "joints": [{"mmm": "RT", "bvh": ["a", 1]}]})",
+                          R"({"name": "x", "joints": [{"mmm": "RT", "bvh": [""]}]})"})
+    EXPECT_THROW(parseBvhMapping(bad, "bad.json"), InputError) << bad;
 }

@@ -261,3 +261,44 @@ TEST(CliBatch, ConvertScoreAndAdaptGiveWhatTheSingleCommandsGive) {
   ASSERT_EQ(mmmsim::test::runCli("adapt " + (d.path / "ad_in" / "bow.json").string() + " --out " + d.file("bow.txt")).exit_code, 0);
   EXPECT_EQ(readWholeFile(d.path / "ad" / adapted[0]["outputs"]["output"].get<std::string>()), readWholeFile(d.file("bow.txt")));
 }
+
+// Other exporters' skeletons in a database: a Hips-named BVH (the CMU walk renamed to CMU's
+// MotionBuilder-friendly names) is converted with the detected "hips" mapping; one whose forearms
+// no mapping knows is that item's error, naming the joints.
+TEST(CliBatch, BvhSkeletonsAreDetectedAndAnUnmappableOneIsAnItemErrorNamingItsJoints) {
+  TempDir d;
+  const fs::path db = d.path / "db";
+  fs::create_directories(db);
+  std::string cmu = readWholeFile(database() / "real_cmu_131_01.bvh");
+  const auto rename = [](std::string text, const std::vector<std::pair<std::string, std::string>>& names) {
+    for (const auto& [from, to] : names)  // the whole name: followed by the line end (CR LF here)
+      for (size_t at = text.find("JOINT " + from); at != std::string::npos; at = text.find("JOINT " + from, at + 1))
+        if (const char next = text[at + 6 + from.size()]; next == '\r' || next == '\n') text.replace(at + 6, from.size(), to);
+    return text;
+  };
+  // Parents before children, so that no new name is renamed again.
+  std::ofstream(db / "hips_walk.bvh") << rename(cmu, {{"LeftHip", "LeftUpLeg"}, {"RightHip", "RightUpLeg"}, {"LeftKnee", "LeftLeg"},
+                                                      {"RightKnee", "RightLeg"}, {"LeftAnkle", "LeftFoot"}, {"RightAnkle", "RightFoot"},
+                                                      {"lowerback", "LowerBack"}, {"Chest", "Spine"}, {"Chest2", "Spine1"},
+                                                      {"Neck", "Neck1"}, {"lowerneck", "Neck"}, {"LeftShoulder", "LeftArm"},
+                                                      {"RightShoulder", "RightArm"}, {"LeftCollar", "LeftShoulder"},
+                                                      {"RightCollar", "RightShoulder"}, {"LeftElbow", "LeftForeArm"},
+                                                      {"RightElbow", "RightForeArm"}, {"LeftWrist", "LeftHand"},
+                                                      {"RightWrist", "RightHand"}, {"LFingers", "LeftHandIndex1"},
+                                                      {"RFingers", "RightHandIndex1"}});
+  std::ofstream(db / "lower_arm.bvh") << rename(cmu, {{"LeftElbow", "LeftLowerArm"}, {"RightElbow", "RightLowerArm"}});
+  const auto r = mmmsim::test::runCli("batch convert --from bvh --to mmm --dir " + db.string() + " --out " + d.file("cv") + " --progress none");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto items = byInput(lines(d.path / "cv" / "results-0-of-1.jsonl"));
+  ASSERT_EQ(items.size(), 2u);
+  EXPECT_EQ(items.at("hips_walk.bvh")["verdict"], "ok") << items.at("hips_walk.bvh").dump();
+  const json& bad = items.at("lower_arm.bvh");
+  EXPECT_EQ(bad["verdict"], "error");
+  EXPECT_NE(bad["error"].get<std::string>().find("the nearest, 'cmu', needs LeftElbow, RightElbow"), std::string::npos) << bad.dump();
+  // The detected mapping's conversion equals the single command's.
+  const std::string single = d.file("single.txt");
+  const auto s = mmmsim::test::runCli("convert --from bvh --to mmm " + (db / "hips_walk.bvh").string() + " " + single);
+  ASSERT_EQ(s.exit_code, 0) << s.err;
+  EXPECT_NE(s.err.find("BVH skeleton mapping 'hips'"), std::string::npos) << s.err;
+  EXPECT_EQ(readWholeFile(d.path / "cv" / items.at("hips_walk.bvh")["outputs"]["output"].get<std::string>()), readWholeFile(single));
+}

@@ -75,3 +75,30 @@ TEST(CliInfo, UsageErrorsExitTwo) {
   EXPECT_EQ(v.exit_code, 0);
   EXPECT_NE(v.out.find("mmmsim 0."), std::string::npos);
 }
+
+// A BVH file: info says which skeleton mapping it chose, and why; an unmappable one is still
+// described, with the joints the nearest mapping lacks.
+TEST(CliInfo, BvhNamesTheDetectedSkeletonMapping) {
+  const fs::path cmu = fs::path(MMMSIM_SHARED_DIR) / "data/external/bvh/cmu_131_01.bvh";
+  auto r = runCli("info " + cmu.string() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["bvh"]["mapping"], "cmu");
+  EXPECT_EQ(j["bvh"]["mapping_detected"], true);
+  r = runCli("info " + cmu.string() + " --bvh-mapping cmu");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("BVH → MMM: skeleton mapping 'cmu' (given)"), std::string::npos) << r.out;
+
+  // The same file with its forearms renamed: no mapping fits.
+  std::ifstream in(cmu);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  for (const std::string from : {"JOINT LeftElbow", "JOINT RightElbow"}) text.replace(text.find(from), from.size(), from + "X");
+  const auto p = writeTemp("elbow_x.bvh", text);
+  r = runCli("info " + p.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("the nearest, 'cmu', needs LeftElbow, RightElbow"), std::string::npos) << r.out;
+  r = runCli("convert --from bvh --to mmm " + p.string() + " " + (fs::temp_directory_path() / "mmmsim_info_elbow_x.txt").string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find(p.string() + ": no built-in skeleton mapping fits"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(fs::temp_directory_path() / "mmmsim_info_elbow_x.txt"));
+}

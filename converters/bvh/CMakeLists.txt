@@ -1,7 +1,7 @@
 # BVH: reader, forward kinematics, BVH → MMM (skeleton-mapping files in mappings/, embedded at
 # build time) and the MMM → BVH writer. The MMM side (zero-pose geometry, forward kinematics)
 # comes from models/ (buildMmm); angle-branch choice is shared with kitxml (nearestEulerAngles).
-foreach(mapping mmm cmu threejs)
+foreach(mapping mmm cmu threejs mixamo hips)
   file(READ ${CMAKE_CURRENT_SOURCE_DIR}/mappings/${mapping}.json MMMSIM_BVH_MAPPING_${mapping})
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mappings/${mapping}.json)
 endforeach()

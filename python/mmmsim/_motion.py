@@ -17,8 +17,9 @@ def read_motion(path: PathLike, *, format: str = "auto", layout: str = "mmm", bv
     format: "auto" (by extension: ``.xml`` KIT MMM XML, ``.bvh`` BVH, ``.c3d`` markers, anything
     else the seed's text format), "text", "kit" or "bvh".
     layout: the text format's joint layout ("mmm", "hmc", "armar3"); KIT XML and BVH are MMM.
-    bvh_mapping / bvh_unit: BVH → MMM skeleton mapping ("cmu", "threejs", "mmm" or a JSON file;
-    empty: detect) and length unit ("auto", "mm", "cm", "m", "inch", "cmu").
+    bvh_mapping / bvh_unit: BVH → MMM skeleton mapping ("mmm", "cmu", "threejs", "mixamo", "hips"
+    or a JSON file; empty: detect from the joint names) and length unit ("auto", "mm", "cm", "m",
+    "inch", "cmu").
     height_m: BVH → MMM body height [m]. kit_motion: which <Motion> of a KIT file (default the first).
     markerset: a C3D file (marker trajectories) is fitted with :func:`fit` using this marker set.
 

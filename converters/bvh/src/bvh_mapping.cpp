@@ -1,5 +1,6 @@
 #include "mmmsim/converters/bvh_mapping.hpp"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -74,6 +75,56 @@ void onlyKeys(const json& j, std::initializer_list<const char*> keys, const std:
   }
 }
 
+// A BVH point or its alternatives: "Name" or ["Name", "Other"], each with the mapping's prefix.
+BvhNames namesField(const json& j, const char* key, const std::string& where, const std::string& source, bool required,
+                    const std::string& prefix) {
+  const auto it = j.find(key);
+  if (it == j.end()) {
+    if (required) throw InputError(source, 0, 0, cat(where, ": missing \"", key, "\""));
+    return {};
+  }
+  const auto bad = [&] { return InputError(source, 0, 0, cat(where, ": \"", key, "\" must be a joint name or a non-empty list of them")); };
+  BvhNames names;
+  if (it->is_string()) {
+    names.push_back(it->get<std::string>());
+  } else if (it->is_array() && !it->empty()) {
+    for (const json& n : *it) {
+      if (!n.is_string()) throw bad();
+      names.push_back(n.get<std::string>());
+    }
+  } else {
+    throw bad();
+  }
+  for (std::string& n : names) {
+    if (n.empty()) throw bad();
+    n = prefix + n;
+  }
+  return names;
+}
+
+std::string joinNames(const BvhNames& names, const char* separator) {
+  std::string s;
+  for (const std::string& n : names) s += (s.empty() ? "" : separator) + n;
+  return s;
+}
+
+// "extends": the built-in base's keys, replaced by the file's own (one level: bases extend nothing).
+json withBase(const json& j, const std::string& source) {
+  const auto it = j.find("extends");
+  if (it == j.end()) return j;
+  if (!it->is_string()) throw InputError(source, 0, 0, "mapping: \"extends\" must be the name of a built-in mapping");
+  const std::string base_name = it->get<std::string>();
+  for (const auto& [name, text] : detail::embeddedBvhMappings()) {
+    if (name != base_name) continue;
+    json merged = json::parse(text);
+    if (merged.contains("extends")) throw InputError(source, 0, 0, cat("mapping: the base '", base_name, "' extends another mapping"));
+    for (auto k = j.begin(); k != j.end(); ++k)
+      if (k.key() != "extends") merged[k.key()] = k.value();
+    return merged;
+  }
+  throw InputError(source, 0, 0, cat("mapping: \"extends\": no built-in mapping '", base_name, "'"));
+}
+
 }  // namespace
 
 BvhSkeletonMapping parseBvhMapping(std::string_view text, const std::string& source) {
@@ -85,7 +136,9 @@ BvhSkeletonMapping parseBvhMapping(std::string_view text, const std::string& sou
     throw InputError(source, line, col, cat("malformed JSON: ", e.what()));
   }
   if (!j.is_object()) throw InputError(source, 0, 0, "a skeleton mapping must be a JSON object");
-  onlyKeys(j, {"name", "description", "units", "up", "forward", "joints", "compare"}, "mapping", source);
+  onlyKeys(j, {"name", "description", "units", "up", "forward", "prefix", "extends", "joints", "compare"}, "mapping", source);
+  j = withBase(j, source);
+  const std::string prefix = stringField(j, "prefix", "mapping", source, false);
   BvhSkeletonMapping m;
   m.source = source;
   m.name = stringField(j, "name", "mapping", source, true);
@@ -125,8 +178,8 @@ BvhSkeletonMapping parseBvhMapping(std::string_view text, const std::string& sou
     onlyKeys(e, {"mmm", "bvh", "end", "align"}, where, source);
     BvhJointMap jm;
     jm.mmm = stringField(e, "mmm", where, source, true);
-    jm.bvh = stringField(e, "bvh", where, source, true);
-    jm.end = stringField(e, "end", where, source, false);
+    jm.bvh = namesField(e, "bvh", where, source, true, prefix);
+    jm.end = namesField(e, "end", where, source, false, prefix);
     const JointSpec* spec = layout->find(jm.mmm);
     if (!spec || spec->kind != JointKind::Rotation)
       throw InputError(source, 0, 0, cat(where, ": \"", jm.mmm, "\" is not a rotational MMM joint (RT, SB, VC7, P, VT6, LSC, LS, LE, LW, RSC, …, RA)"));
@@ -150,7 +203,7 @@ BvhSkeletonMapping parseBvhMapping(std::string_view text, const std::string& sou
       const std::string where = cat("compare[", std::to_string(i), "]");
       if (!e.is_object()) throw InputError(source, 0, 0, cat(where, " must be an object"));
       onlyKeys(e, {"name", "bvh", "mmm"}, where, source);
-      m.compare.push_back({stringField(e, "name", where, source, true), stringField(e, "bvh", where, source, true),
+      m.compare.push_back({stringField(e, "name", where, source, true), namesField(e, "bvh", where, source, true, prefix),
                            stringField(e, "mmm", where, source, true)});
     }
   }
@@ -165,12 +218,12 @@ std::vector<std::string> builtinBvhMappingNames() {
   return names;
 }
 
+std::string builtinBvhMappingList() { return joinNames(builtinBvhMappingNames(), ", "); }
+
 BvhSkeletonMapping builtinBvhMapping(const std::string& name) {
   for (const auto& [n, text] : detail::embeddedBvhMappings())
     if (n == name) return parseBvhMapping(text, "builtin:" + n);
-  std::string known;
-  for (const std::string& n : builtinBvhMappingNames()) known += (known.empty() ? "" : ", ") + n;
-  throw UsageError(cat("unknown BVH skeleton mapping '", name, "' (built in: ", known, "; or give a .json path)"));
+  throw UsageError(cat("unknown BVH skeleton mapping '", name, "' (built in: ", builtinBvhMappingList(), "; or give a .json path)"));
 }
 
 BvhSkeletonMapping bvhMappingByNameOrPath(const std::string& name_or_path) {
@@ -179,20 +232,9 @@ BvhSkeletonMapping bvhMappingByNameOrPath(const std::string& name_or_path) {
   return readBvhMapping(name_or_path);
 }
 
-BvhSkeletonMapping detectBvhMapping(const BvhSkeleton& skeleton, const std::string& source) {
-  for (const char* name : {"mmm", "cmu", "threejs"}) {
-    BvhSkeletonMapping m = builtinBvhMapping(name);
-    bool all = true;
-    for (const BvhJointMap& jm : m.joints) all = all && skeleton.find(jm.bvh) >= 0;
-    if (all) return m;
-  }
-  throw InputError(source, 0, 0, cat("no built-in skeleton mapping fits this BVH skeleton (root '",
-                                     skeleton.joints.empty() ? std::string() : skeleton.joints[0].name,
-                                     "'); give one with a mapping file (see converters/bvh/mappings/)"));
-}
-
-BvhPointRef resolveBvhPoint(const BvhSkeleton& skeleton, const std::string& point, const std::string& mapping_source,
-                            const std::string& bvh_source) {
+namespace {
+// Joint index and End Site index of one name ("Joint" or "Joint/End Site"); joint −1 when absent.
+BvhPointRef findBvhPoint(const BvhSkeleton& skeleton, const std::string& point) {
   BvhPointRef ref;
   std::string joint = point;
   bool site = false;
@@ -202,14 +244,56 @@ BvhPointRef resolveBvhPoint(const BvhSkeleton& skeleton, const std::string& poin
     site = true;
   }
   ref.joint = skeleton.find(joint);
-  if (ref.joint < 0)
-    throw InputError(mapping_source, 0, 0, cat("the mapping names BVH joint '", joint, "', which ", bvh_source, " does not have"));
-  if (site) {
+  if (ref.joint >= 0 && site) {
     ref.end_site = bvhEndSiteIndex(skeleton, ref.joint);
-    if (ref.end_site < 0)
-      throw InputError(mapping_source, 0, 0, cat("the mapping names '", point, "', but joint '", joint, "' of ", bvh_source, " has no End Site"));
+    if (ref.end_site < 0) ref.joint = -1;
   }
   return ref;
+}
+}  // namespace
+
+std::vector<std::string> missingBvhPoints(const BvhSkeletonMapping& mapping, const BvhSkeleton& skeleton) {
+  std::vector<std::string> missing;
+  const auto check = [&](const BvhNames& names) {
+    if (names.empty()) return;
+    for (const std::string& n : names)
+      if (findBvhPoint(skeleton, n).joint >= 0) return;
+    std::string name = joinNames(names, "|");
+    if (std::find(missing.begin(), missing.end(), name) == missing.end()) missing.push_back(std::move(name));
+  };
+  for (const BvhJointMap& jm : mapping.joints) {
+    check(jm.bvh);
+    check(jm.end);
+  }
+  for (const BvhPointPair& p : mapping.compare) check(p.bvh);
+  return missing;
+}
+
+BvhSkeletonMapping detectBvhMapping(const BvhSkeleton& skeleton, const std::string& source) {
+  std::string nearest;
+  std::vector<std::string> nearest_missing;
+  for (const char* name : {"mmm", "cmu", "threejs", "mixamo", "hips"}) {
+    BvhSkeletonMapping m = builtinBvhMapping(name);
+    std::vector<std::string> missing = missingBvhPoints(m, skeleton);
+    if (missing.empty()) return m;
+    if (nearest.empty() || missing.size() < nearest_missing.size()) {
+      nearest = name;
+      nearest_missing = std::move(missing);
+    }
+  }
+  throw InputError(source, 0, 0, cat("no built-in skeleton mapping fits this BVH skeleton (root '",
+                                     skeleton.joints.empty() ? std::string() : skeleton.joints[0].name, "'): the nearest, '",
+                                     nearest, "', needs ", joinNames(nearest_missing, ", "),
+                                     "; give a mapping file (see converters/bvh/mappings/)"));
+}
+
+BvhPointRef resolveBvhPoint(const BvhSkeleton& skeleton, const BvhNames& point, const std::string& mapping_source,
+                            const std::string& bvh_source) {
+  for (const std::string& n : point)
+    if (const BvhPointRef ref = findBvhPoint(skeleton, n); ref.joint >= 0) return ref;
+  std::string names;
+  for (size_t i = 0; i < point.size(); ++i) names += cat(i == 0 ? "" : (i + 1 == point.size() ? " or " : ", "), "'", point[i], "'");
+  throw InputError(mapping_source, 0, 0, cat("the mapping names BVH joint ", names, ", which ", bvh_source, " does not have"));
 }
 
 }  // namespace mmmsim::converters

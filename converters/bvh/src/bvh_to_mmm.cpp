@@ -1,8 +1,10 @@
 #include "mmmsim/converters/bvh_to_mmm.hpp"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <set>
+#include <tuple>
 
 #include "mmm_geometry.hpp"
 #include "mmmsim/core/body_height.hpp"
@@ -78,6 +80,30 @@ double fittedHeightUnits(const MmmGeometry& g, double height_m, const RestPoints
   return den > 0 ? num / den : 0.0;
 }
 
+// Segments are aligned in the rest pose, so it must stand along the mapping's up axis (a T- or
+// A-pose). Some exporters' zero pose is no human pose (LAFAN1: every bone along its joint's x
+// axis, legs and spine pointing the same way); converting from it gives nonsense, so refuse.
+void requireUprightRest(const MmmGeometry& g, const RestPoints& rest, const Matrix3d& R_mmm_bvh, const BvhSkeleton& sk,
+                        const std::string& mapping_name, const std::string& source) {
+  constexpr double kMaxTiltDeg = 45;
+  const auto tiltDeg = [&](const char* from, const char* to, double sign) {
+    const int a = g.segment(from), b = g.segment(to);
+    if (rest.maps[a].bvh < 0 || rest.maps[b].bvh < 0) return 0.0;
+    const Vector3d v = R_mmm_bvh * (rest.at(b) - rest.at(a));
+    if (v.norm() <= 0) return 0.0;
+    return std::acos(std::clamp(sign * v.normalized().z(), -1.0, 1.0)) * 180.0 / M_PI;
+  };
+  for (const auto& [from, to, sign, what] : {std::tuple{"RT", "SB", 1.0, "root → head"}, {"LH", "LA", -1.0, "left hip → ankle"},
+                                             {"RH", "RA", -1.0, "right hip → ankle"}}) {
+    const double tilt = tiltDeg(from, to, sign);
+    if (tilt > kMaxTiltDeg)
+      throw InputError(source, 0, 0, cat("the BVH rest pose is not upright: ", what, " (", sk.joints[rest.maps[g.segment(to)].bvh].name, ") is ",
+                                         formatNumber(std::round(tilt)), "° from ", sign > 0 ? "up" : "down", " in mapping '", mapping_name,
+                                         "'; segments are aligned in the rest pose, which must be a standing T- or A-pose "
+                                         "(re-export with such a rest pose, or give a mapping with the file's up and forward axes)"));
+  }
+}
+
 }  // namespace
 
 BvhToMmmResult bvhToMmm(const BvhMotion& bvh, const BvhSkeletonMapping& mapping, const BvhToMmmOptions& options,
@@ -113,6 +139,7 @@ BvhToMmmResult bvhToMmm(const BvhMotion& bvh, const BvhSkeletonMapping& mapping,
   BvhPose pose;
   bvhForwardKinematics(sk, nullptr, pose);
   const RestPoints rest{pose, maps, rt, lh, rh, hips};
+  requireUprightRest(g, rest, mapping.R_mmm_bvh, sk, mapping.name, source);
 
   // Height and scale: the BVH is scaled so that its fitted height is the MMM's.
   double fitted_units = fittedHeightUnits(g, kDefaultBodyHeight_m, rest);

@@ -74,6 +74,8 @@ MotionRead readMotionAnyDetailed(const fs::path& path, MotionFormat format, cons
       BvhToMmmResult out = bvhToMmm(bvh, mapping, o, path.string());
       r.motion = std::move(out.motion);
       r.height_m = out.height_m;
+      r.bvh_mapping = mapping.name;
+      r.bvh_mapping_detected = options.bvh_mapping.empty();
       r.warnings = std::move(out.warnings);
       r.warnings.insert(r.warnings.begin(), "BVH skeleton mapping '" + mapping.name + "', unit " + bvhUnitName(out.unit) + ", " +
                                                 formatNumber(out.mm_per_unit) + " mm per file unit, MMM height " +

@@ -14,6 +14,11 @@
 //     "compare": [{"name": "left wrist", "bvh": "LeftWrist", "mmm": "score_LW"}, …]
 //   }
 //
+// A "bvh" or "end" may be a list of alternatives, ["Spine2", "Spine1"]: the first one the file
+// has is taken (one mapping then covers the variants of a naming). "prefix" is put in front of
+// every BVH name ("mixamorig:"); "extends": "<built-in name>" starts from that mapping, and the
+// file's own keys replace the base's (mixamo.json is hips.json with a prefix).
+//
 // "bvh" is the joint whose frame gives the MMM segment's orientation. "end" is a BVH point
 // ("Joint" or "Joint/End Site") at the far end of that segment: with "align": "bone" (the default
 // when "end" is given) the rest pose is aligned by turning the MMM segment onto the BVH bone, and
@@ -33,16 +38,19 @@ namespace mmmsim::converters {
 
 enum class BvhAlign { Bone, None };
 
+/// A BVH point named in a mapping: alternatives, the first one a file has is used.
+using BvhNames = std::vector<std::string>;
+
 struct BvhJointMap {
   std::string mmm;  ///< MMM joint (layout name: "RT", "P", "VT6", "LS", …)
-  std::string bvh;  ///< BVH joint whose frame gives the segment's orientation
-  std::string end;  ///< "Joint" or "Joint/End Site"; empty = none
+  BvhNames bvh;     ///< BVH joint whose frame gives the segment's orientation
+  BvhNames end;     ///< "Joint" or "Joint/End Site"; empty = none
   BvhAlign align = BvhAlign::None;
 };
 
 struct BvhPointPair {
   std::string name;      ///< e.g. "left wrist"
-  std::string bvh;       ///< "Joint" or "Joint/End Site"
+  BvhNames bvh;          ///< "Joint" or "Joint/End Site"
   std::string mmm_site;  ///< a site of models::buildMmm, e.g. "score_LW"
 };
 
@@ -62,25 +70,33 @@ struct BvhSkeletonMapping {
 BvhSkeletonMapping parseBvhMapping(std::string_view json, const std::string& source);
 BvhSkeletonMapping readBvhMapping(const std::filesystem::path& path);
 
-/// The mappings shipped in converters/bvh/mappings/ (embedded at build time): "cmu" (CMU
-/// database, cgspeed's BVH), "threejs" (the three.js / Daz-style skeleton of pirouette.bvh) and
-/// "mmm" (files written by writeMmmAsBvh).
+/// The mappings shipped in converters/bvh/mappings/ (embedded at build time): "mmm" (files
+/// written by writeMmmAsBvh), "cmu" (CMU database, cgspeed's BVH with lowerback/Chest names),
+/// "threejs" (the three.js / Daz-style skeleton of pirouette.bvh), "mixamo" (mixamorig:Hips …)
+/// and "hips" (the common Hips/Spine/LeftUpLeg/LeftArm/LeftForeArm naming: LAFAN1, Truebones,
+/// CMU's MotionBuilder-friendly BVH, many exporters).
 std::vector<std::string> builtinBvhMappingNames();
+/// The same names as one list for messages and help: "mmm, cmu, threejs, mixamo, hips".
+std::string builtinBvhMappingList();
 /// Throws UsageError for an unknown name.
 BvhSkeletonMapping builtinBvhMapping(const std::string& name);
 /// A built-in name, or otherwise a path to a mapping file.
 BvhSkeletonMapping bvhMappingByNameOrPath(const std::string& name_or_path);
-/// The first built-in mapping whose BVH joints all exist in `skeleton` (trying mmm, cmu,
-/// threejs); throws InputError naming `source` when none fits.
+/// The first built-in mapping whose BVH points all exist in `skeleton` (trying mmm, cmu, threejs,
+/// mixamo, hips); throws InputError naming `source`, the nearest mapping and the joints it
+/// misses when none fits.
 BvhSkeletonMapping detectBvhMapping(const BvhSkeleton& skeleton, const std::string& source);
+/// The mapping's BVH points that `skeleton` lacks ("A" or "A|B" for alternatives), each once, in mapping order.
+std::vector<std::string> missingBvhPoints(const BvhSkeletonMapping& mapping, const BvhSkeleton& skeleton);
 
-/// Resolves "Joint" / "Joint/End Site" in a skeleton: joint index and End Site index
-/// (bvhEndSiteIndex numbering) or −1. Throws InputError naming both files when unknown.
+/// Resolves the first of the alternatives ("Joint" / "Joint/End Site") the skeleton has: joint
+/// index and End Site index (bvhEndSiteIndex numbering) or −1. Throws InputError naming both files
+/// when it has none of them.
 struct BvhPointRef {
   int joint = -1;
   int end_site = -1;  ///< −1: the joint itself
 };
-BvhPointRef resolveBvhPoint(const BvhSkeleton& skeleton, const std::string& point, const std::string& mapping_source,
+BvhPointRef resolveBvhPoint(const BvhSkeleton& skeleton, const BvhNames& point, const std::string& mapping_source,
                             const std::string& bvh_source);
 
 }  // namespace mmmsim::converters

@@ -33,6 +33,8 @@ struct MotionRead {
   MotionFormat format = MotionFormat::Text;
   std::optional<double> height_m, mass_kg;  ///< from the file (KIT) or the conversion (BVH)
   std::vector<std::string> warnings;        ///< things the user should be told (dropped joints, units, …)
+  std::string bvh_mapping;                  ///< BVH: the skeleton mapping used (given or detected)
+  bool bvh_mapping_detected = false;        ///< BVH: chosen from the joint names
 };
 
 /// Reads a motion; throws InputError for bad files, UsageError for bad options.
