@@ -1,8 +1,9 @@
-// mmmsim track DIR [--particles N] [--layers L] [--no-ik] --out hmc.txt [--mmm mmm.txt]
+// mmmsim track DIR [--particles N] [--layers L] [--no-ik] [--no-recovery] --out hmc.txt [--mmm mmm.txt]
 //                  [--eval report.json] [--diagnostics frames.csv] [--seed S] [--threads T] [--height H] [--init-from-gt]
 // The markerless stereo tracker on a rendered (or any calibrated) stereo sequence directory.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <iostream>
 
 #include "command.hpp"
@@ -22,7 +23,8 @@ void registerTrack(CLI::App& app) {
     int particles = 0, layers = 0, threads = 2, frames = 0;
     std::uint64_t seed = 1;
     double height_m = 0;
-    bool no_ik = false, init_from_gt = false, quiet = false;
+    bool no_ik = false, init_from_gt = false, quiet = false, no_recovery = false;
+    double recovery_gap_m = tracker::RecoveryOptions{}.head_gap_m;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("track", "Track the 14-DoF hmc model in a calibrated stereo sequence (SPEC §8)");
@@ -38,6 +40,10 @@ void registerTrack(CLI::App& app) {
   sub->add_option("--particles", opt->particles, "particle count (default: the tracker's)")->check(CLI::PositiveNumber);
   sub->add_option("--layers", opt->layers, "annealing layers per frame (default: the tracker's)")->check(CLI::PositiveNumber);
   sub->add_flag("--no-ik", opt->no_ik, "no inverse-kinematics proposals from the measured hands");
+  sub->add_flag("--no-recovery", opt->no_recovery, "never re-initialise when the estimate has lost the head");
+  sub->add_option("--recovery-gap", opt->recovery_gap_m, "head gap (m) that counts as lost (prior-free head blob to the model's head)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   sub->add_option("--seed", opt->seed, "random seed (same seed → same output)");
   sub->add_option("--threads", opt->threads, "threads for the particle evaluation")->check(CLI::PositiveNumber);
   sub->add_option("--height", opt->height_m, "subject height in m (default: estimated on the first frame)")
@@ -61,6 +67,8 @@ void registerTrack(CLI::App& app) {
     if (opt->particles > 0) t.particles = opt->particles;
     if (opt->layers > 0) t.layers = opt->layers;
     t.ik_sampling = !opt->no_ik;
+    t.recovery.enabled = !opt->no_recovery;
+    t.recovery.head_gap_m = opt->recovery_gap_m;
     t.seed = opt->seed;
     t.threads = opt->threads;
     if (opt->height_m > 0) t.height_m = opt->height_m;
@@ -72,9 +80,10 @@ void registerTrack(CLI::App& app) {
     if (!opt->mmm.empty()) writeMotionText(opt->mmm, converters::hmcToMmm(run.hmc));
     if (!opt->quiet)
       std::cerr << fmt::format("mmmsim track: {} frames, {} particles × {} layers, {:.1f} frames/s (tracking), {:.1f} frames/s with PNG "
-                               "decoding, height {:.3f} m\n",
+                               "decoding, height {:.3f} m, {} recoveries\n",
                                run.frames.size(), t.particles, t.layers, run.fps(),
-                               run.frames.size() / std::max(1e-9, run.track_seconds + run.io_seconds), run.geometry.height_m);
+                               run.frames.size() / std::max(1e-9, run.track_seconds + run.io_seconds), run.geometry.height_m,
+                               std::count_if(run.frames.begin(), run.frames.end(), [](const tracker::FrameResult& r) { return r.recovered; }));
     if (seq.truth) {
       const tracker::Evaluation ev = tracker::evaluateRun(run.poses, *seq.truth);
       if (!opt->quiet) {

@@ -2,7 +2,8 @@
 // (scenarios/stereo/wave_2m.json, the right arm rising into the wave) rendered offscreen, tracked
 // from the first-frame search, scored against the ground truth, and tracked a second time with the
 // same seed (identical HMC output) and with another thread count (also identical: the random
-// numbers are drawn per particle from a counter-based generator).
+// numbers are drawn per particle from a counter-based generator); then started from a wrong state,
+// it finds itself lost and recovers.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -81,6 +82,27 @@ TEST(TrackerSequence, TracksTheWaveWithinBoundsDeterministically) {
   const tracker::TrackRun other = track(2, 2);
   EXPECT_FALSE(run.hmc.frames == other.hmc.frames);
   EXPECT_LT(tracker::evaluateRun(other.poses, *seq.truth).group("hands").mean_mm, 40.0);
+
+  // Loss recovery: started 0.6 m to the side of the subject (the model's head on no skin), the
+  // tracker notices within RecoveryOptions::frames, searches again, and from then on keeps the
+  // head within 100 mm; without recovery it stays lost.
+  tracker::RunOptions corrupted;
+  corrupted.init_from_ground_truth = true;
+  corrupted.init_offset_m = Eigen::Vector3d(0.6, 0, 0);
+  const tracker::TrackRun recovered = tracker::trackSequence(seq, corrupted);
+  const tracker::Evaluation recovered_ev = tracker::evaluateRun(recovered.poses, *seq.truth);
+  const std::vector<double>& head_mm = recovered_ev.group("head").per_frame_mm;
+  EXPECT_GT(head_mm[0], 400.0) << "the start is not wrong";
+  int first_recovery = -1;
+  for (int f = 0; f < kFrames && first_recovery < 0; ++f)
+    if (recovered.frames[static_cast<size_t>(f)].recovered) first_recovery = f;
+  ASSERT_GE(first_recovery, 0) << "never recovered";
+  EXPECT_LE(first_recovery, corrupted.tracker.recovery.frames + 1);
+  EXPECT_GT(recovered.frames[static_cast<size_t>(first_recovery)].head_gap_m, corrupted.tracker.recovery.head_gap_m);
+  for (int f = first_recovery; f < kFrames; ++f) EXPECT_LT(head_mm[static_cast<size_t>(f)], 100.0) << "frame " << f;
+  corrupted.tracker.recovery.enabled = false;
+  const tracker::TrackRun stays_lost = tracker::trackSequence(seq, corrupted);
+  EXPECT_GT(tracker::evaluateRun(stays_lost.poses, *seq.truth).group("head").per_frame_mm.back(), 300.0);
 
   fs::remove_all(sequenceDir());
 }

@@ -58,7 +58,9 @@ TrackRun trackSequence(const StereoSequence& seq, const RunOptions& o) {
     if (!seq.truth_hmc || !seq.subject_height_m)
       throw UsageError("--init-from-gt needs groundtruth/hmc.txt and subject_height_m in sequence.json");
     Eigen::Matrix<double, kHmcDof, 1> v = seq.truth_hmc->frames.row(0).transpose();
-    tracker.initialiseFrom(fromHmcFileVector(v), *seq.subject_height_m);
+    HmcState q = fromHmcFileVector(v);
+    q.head<3>() += o.init_offset_m;
+    tracker.initialiseFrom(q, *seq.subject_height_m);
   }
   run.hmc = Motion(hmcLayout(), frames);
   using Clock = std::chrono::steady_clock;
@@ -157,6 +159,10 @@ nlohmann::ordered_json evaluationJson(const Evaluation& ev, const TrackRun& run,
     per_frame.push_back(row);
   }
   j["per_frame"] = per_frame;
+  nlohmann::ordered_json recoveries = nlohmann::ordered_json::array();
+  for (int f = 0; f < static_cast<int>(run.frames.size()); ++f)
+    if (run.frames[static_cast<size_t>(f)].recovered) recoveries.push_back(f);
+  j["recoveries"] = recoveries;  // frames where the tracker found itself lost and searched again
   return j;
 }
 

@@ -1,6 +1,7 @@
 #include "mmmsim/tracker/tracker.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -40,7 +41,7 @@ constexpr double kFirstArmSigma_rad = 0.4;
 constexpr double kFirstLayerNoiseDecay = 0.8;
 
 // Streams of the counter-based generator.
-enum Stream : std::uint64_t { kStreamPredict = 1, kStreamIk = 2, kStreamResample = 3, kStreamLayer = 16, kStreamInit = 1000 };
+enum Stream : std::uint64_t { kStreamPredict = 1, kStreamIk = 2, kStreamResample = 3, kStreamLayer = 16, kStreamInit = 1000, kStreamRecover = 2000 };
 
 Eigen::Matrix3d yawFrameFacing(const Eigen::Vector3d& forward_world) {
   Eigen::Vector3d f = forward_world;
@@ -493,7 +494,7 @@ void Tracker::scatterFirstParticles(const HmcState& q0, const Measurement& m) {
   const int n_init = std::max(options_.init_particles, options_.particles);
   particles_.assign(static_cast<size_t>(n_init), q0);
   for (int i = 0; i < n_init; ++i) {
-    CounterRng rng(options_.seed, 0, kStreamInit, static_cast<std::uint64_t>(i));
+    CounterRng rng(options_.seed, static_cast<std::uint64_t>(frame_), kStreamInit, static_cast<std::uint64_t>(i));
     HmcState& q = particles_[static_cast<size_t>(i)];
     q[kTx] += kFirstTranslationSigma_m * rng.normal();
     q[kTy] += kFirstTranslationSigma_m * rng.normal();
@@ -524,6 +525,11 @@ void Tracker::searchFirstFrame() {
   const Measurement& m = obs_.measurement;
   if (!options_.height_m) setGeometry(estimateHeight(m));
   geometry_.updateSkinCentroids(options_.short_sleeves ? *options_.short_sleeves : sleevesLookShort(m));
+  searchFromMeasurement();
+}
+
+void Tracker::searchFromMeasurement() {
+  const Measurement& m = obs_.measurement;
   scatterFirstParticles(standingHypothesis(m), m);
   // Wide search first: the noise of the first layers is larger than in tracking.
   anneal(options_.init_layers, kStreamInit + 100, kFirstLayerNoiseDecay);
@@ -531,6 +537,25 @@ void Tracker::searchFirstFrame() {
   mean_ = estimate();
   resample(options_.particles, kStreamInit + 50);
   for (auto& w : part_weight_) w.assign(particles_.size(), 1.0 / static_cast<double>(particles_.size()));
+}
+
+double Tracker::headGap() const {
+  if (stereo_.empty()) return -1;
+  HmcPose pose;
+  forwardKinematics(geometry_, mean_, pose, R_world_ref_);
+  double gap_m = std::numeric_limits<double>::infinity();
+  for (const StereoBlob& b : stereo_) gap_m = std::min(gap_m, (pose.p_world_head_cue_m - b.p_world_m).norm());
+  return gap_m;
+}
+
+void Tracker::recover(const Measurement& free) {
+  // The prior that labelled this frame's blobs is the estimate that failed: label as on frame 0.
+  obs_.measurement = free;
+  setDepthUncertainty(obs_.measurement, rig_, options_.disparity_sigma_px);
+  searchFromMeasurement();
+  anneal(options_.layers, kStreamRecover, options_.layer_noise_decay);
+  mean_ = estimate();
+  have_previous_mean_ = false;  // the reference yaw changed, and the old motion is no prediction
 }
 
 void Tracker::predict() {
@@ -579,6 +604,15 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
     previous_mean_ = before;
     have_previous_mean_ = true;
     mean_ = estimate();
+    if (options_.recovery.enabled) {
+      out.head_gap_m = headGap();
+      lost_frames_ = out.head_gap_m > options_.recovery.head_gap_m ? lost_frames_ + 1 : 0;
+      if (lost_frames_ >= std::max(1, options_.recovery.frames)) {
+        recover(labelWithoutPrior(stereo_, rig_, options_.labels));
+        out.recovered = true;
+        lost_frames_ = 0;
+      }
+    }
   }
   // The hand's depth relative to its shoulder while it is measured (the out-of-view hold).
   {

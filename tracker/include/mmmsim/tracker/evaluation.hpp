@@ -26,6 +26,9 @@ struct TrackRun {
 struct RunOptions {
   TrackerOptions tracker;
   bool init_from_ground_truth = false;  ///< debugging only: start from groundtruth/hmc.txt
+  /// With init_from_ground_truth: the start moved by this much (world, m) — a deliberately wrong
+  /// state, for testing loss detection and recovery.
+  Eigen::Vector3d init_offset_m = Eigen::Vector3d::Zero();
   int max_frames = 0;                   ///< ≤ 0: all
   GeometryFactory geometry;             ///< empty: hmcGeometryFromModels
   std::function<void(int frame, int frames)> progress;

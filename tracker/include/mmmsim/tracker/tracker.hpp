@@ -20,6 +20,17 @@
 
 namespace mmmsim::tracker {
 
+/// Loss detection and recovery: the estimate counts as lost when its head is farther than
+/// head_gap_m from every stereo skin blob in `frames` frames in a row (it sits on no skin); the
+/// tracker then labels the blobs without prior, as on the first frame, and searches again from
+/// them (standing hypothesis, IK on the measured hands), keeping the subject's height, sleeves and
+/// skin colour. (The prior-free head itself is no test: a hand raised over the head becomes it.)
+struct RecoveryOptions {
+  bool enabled = true;
+  double head_gap_m = 0.15;
+  int frames = 3;
+};
+
 struct TrackerOptions {
   int particles = 600;
   int layers = 3;                  ///< annealing layers per frame (1 = a plain particle filter)
@@ -80,6 +91,7 @@ struct TrackerOptions {
   HandTipOptions hand_tip;
   int init_particles = 3000;
   int init_layers = 10;
+  RecoveryOptions recovery;
 
   CueOptions cues;
   GradientOptions gradient;
@@ -102,6 +114,9 @@ struct FrameResult {
   int blobs_left = 0, blobs_right = 0, stereo_blobs = 0;
   EnergyParts energy;          ///< cue values of the estimate
   double preprocess_ms = 0, filter_ms = 0;
+  /// Distance between the model's head and the nearest stereo skin blob (m); −1 = no blob.
+  double head_gap_m = -1;
+  bool recovered = false;      ///< this frame re-initialised the estimate (RecoveryOptions)
 };
 
 class Tracker {
@@ -141,6 +156,14 @@ class Tracker {
   /// First frame: subject height and sleeves from the measurement (unless given), the standing
   /// hypothesis, the scattered particles, a wide annealing, down to the tracking particle count.
   void searchFirstFrame();
+  /// The first frame's search from the measurement of this frame: scattered particles around the
+  /// standing hypothesis, a wide annealing, down to the tracking particle count.
+  void searchFromMeasurement();
+  /// Distance from the estimate's head to the nearest stereo skin blob of this frame (m), −1
+  /// without blobs: a model head that sits on no skin at all has lost the subject.
+  double headGap() const;
+  /// Re-initialises from `free` (the prior-free labelling of this frame), then anneals as a frame.
+  void recover(const Measurement& free);
   /// Subject height (m) from the measured head's height above the floor, clamped to a human range.
   double estimateHeight(const Measurement& m) const;
   /// Short sleeves when the hand blobs are longer on average than the hand-alone skin model.
@@ -184,6 +207,7 @@ class Tracker {
   Eigen::Matrix3d R_world_ref_ = Eigen::Matrix3d::Identity();  ///< reference yaw of the base angles
   bool initialised_ = false;
   int frame_ = 0;
+  int lost_frames_ = 0;  ///< frames in a row with the head gap over RecoveryOptions::head_gap_m
 
   std::unique_ptr<ThreadPool> pool_;
   FrameObservation obs_;
