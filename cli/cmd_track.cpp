@@ -1,10 +1,11 @@
 // mmmsim track DIR [--particles N] [--layers L] [--no-ik] [--no-recovery] --out hmc.txt [--mmm mmm.txt]
-//                  [--eval report.json] [--diagnostics frames.csv] [--seed S] [--threads T] [--height H] [--init-from-gt]
+//                  [--eval report.json] [--diagnostics frames.csv] [--picture frame.png] [--seed S] [--threads T] [--height H] [--init-from-gt]
 // The markerless stereo tracker on a rendered (or any calibrated) stereo sequence directory.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "command.hpp"
 #include "mmmsim/converters/f1_hmc.hpp"
@@ -13,14 +14,42 @@
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/tracker/diagnostics.hpp"
 #include "mmmsim/tracker/evaluation.hpp"
+#include "mmmsim/tracker/overlay.hpp"
 #include "mmmsim/tracker/sequence.hpp"
 
 namespace mmmsim::cli {
+namespace {
+
+// --picture: the chosen frame (default: the largest hand error with ground truth, else the last).
+void writeTrackPicture(const std::string& path, int frame, const tracker::TrackRun& run, const tracker::StereoSequence& seq) {
+  const int frames = static_cast<int>(run.poses.size());
+  if (frame >= frames) throw UsageError(fmt::format("--picture-frame {}: the run has {} frames", frame, frames));
+  std::string why = "chosen";
+  if (frame < 0) {
+    frame = frames - 1;
+    why = "last frame";
+    if (seq.truth) {
+      const std::vector<double>& hands_mm = tracker::evaluateRun(run.poses, *seq.truth).group("hands").per_frame_mm;
+      frame = static_cast<int>(std::max_element(hands_mm.begin(), hands_mm.end()) - hands_mm.begin());
+      why = fmt::format("largest hand error {:.0f} mm", hands_mm[static_cast<size_t>(frame)]);
+    }
+  }
+  const auto f = static_cast<size_t>(frame);
+  const cv::Mat image = tracker::drawTrackedFrame(tracker::readSequenceImage(seq.left[f]), seq.rig.camera[0], run.poses[f],
+                                                  seq.truth ? &(*seq.truth)[f] : nullptr,
+                                                  fmt::format("{}  frame {} ({}){}", seq.dir.filename().string(), frame, why,
+                                                              run.frames[f].recovered ? ", recovered here" : ""));
+  std::vector<unsigned char> png;
+  cv::imencode(".png", image, png);
+  writeFileAtomically(path, std::string(png.begin(), png.end()));
+}
+
+}  // namespace
 
 void registerTrack(CLI::App& app) {
   struct Options {
-    std::string dir, out, mmm, eval, diagnostics;
-    int particles = 0, layers = 0, threads = 2, frames = 0;
+    std::string dir, out, mmm, eval, diagnostics, picture;
+    int particles = 0, layers = 0, threads = 2, frames = 0, picture_frame = -1;
     std::uint64_t seed = 1;
     double height_m = 0;
     bool no_ik = false, init_from_gt = false, quiet = false, no_recovery = false;
@@ -40,6 +69,10 @@ void registerTrack(CLI::App& app) {
   sub->add_option("--particles", opt->particles, "particle count (default: the tracker's)")->check(CLI::PositiveNumber);
   sub->add_option("--layers", opt->layers, "annealing layers per frame (default: the tracker's)")->check(CLI::PositiveNumber);
   sub->add_flag("--no-ik", opt->no_ik, "no inverse-kinematics proposals from the measured hands");
+  sub->add_option("--picture", opt->picture,
+                  "PNG of one frame: the left image with the estimate (green) and the ground truth (red) projected");
+  sub->add_option("--picture-frame", opt->picture_frame, "frame of --picture (default: the largest hand error, else the last)")
+      ->check(CLI::NonNegativeNumber);
   sub->add_flag("--no-recovery", opt->no_recovery, "never re-initialise when the estimate has lost the head");
   sub->add_option("--recovery-gap", opt->recovery_gap_m, "head gap (m) that counts as lost (prior-free head blob to the model's head)")
       ->capture_default_str()
@@ -56,7 +89,7 @@ void registerTrack(CLI::App& app) {
     std::vector<std::filesystem::path> inputs{seq.dir / "calibration.yml"};
     for (const auto& p : seq.left) inputs.push_back(p);
     for (const auto& p : seq.right) inputs.push_back(p);
-    for (const std::string& out : {opt->out, opt->mmm, opt->eval, opt->diagnostics})
+    for (const std::string& out : {opt->out, opt->mmm, opt->eval, opt->diagnostics, opt->picture})
       if (!out.empty()) ensureNotAnInput(out, inputs);
     if ((!opt->eval.empty() || !opt->diagnostics.empty()) && !seq.truth)
       throw UsageError(std::string(opt->eval.empty() ? "--diagnostics" : "--eval") +
@@ -95,6 +128,7 @@ void registerTrack(CLI::App& app) {
       if (!opt->eval.empty()) writeFileAtomically(opt->eval, tracker::evaluationJson(ev, run, seq, run_options).dump(2) + "\n");
       if (!opt->diagnostics.empty()) writeFileAtomically(opt->diagnostics, tracker::diagnosticsCsv(run, seq));
     }
+    if (!opt->picture.empty()) writeTrackPicture(opt->picture, opt->picture_frame, run, seq);
     return 0;
   });
 }

@@ -19,6 +19,7 @@ add_library(mmmsim_tracker
   src/sequence.cpp
   src/evaluation.cpp
   src/diagnostics.cpp
+  src/overlay.cpp
 )
 target_include_directories(mmmsim_tracker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mmmsim_tracker PUBLIC mmmsim_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json fmt::fmt Threads::Threads)

@@ -1,8 +1,8 @@
 #include "mmmsim/tracker/evaluation.hpp"
+#include "mmmsim/tracker/overlay.hpp"
 
 #include <algorithm>
 #include <chrono>
-#include <opencv2/imgcodecs.hpp>
 
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/tracker/hmc_from_models.hpp"
@@ -11,28 +11,8 @@ namespace mmmsim::tracker {
 
 namespace {
 
-cv::Mat readImage(const std::filesystem::path& p) {
-  cv::Mat img = cv::imread(p.string(), cv::IMREAD_COLOR);
-  if (img.empty()) throw InputError(p.string(), 0, 0, "cannot be read as an image");
-  return img;
-}
 
 // The model point that corresponds to a ground-truth point.
-Eigen::Vector3d modelPoint(const HmcPose& pose, int point) {
-  switch (static_cast<TruthPoint>(point)) {
-    case TruthPoint::Head: return pose.p_world_head_m;
-    case TruthPoint::LeftShoulder: return pose.p_world_shoulder_m[0];
-    case TruthPoint::RightShoulder: return pose.p_world_shoulder_m[1];
-    case TruthPoint::LeftElbow: return pose.p_world_elbow_m[0];
-    case TruthPoint::RightElbow: return pose.p_world_elbow_m[1];
-    case TruthPoint::LeftWrist: return pose.p_world_wrist_m[0];
-    case TruthPoint::RightWrist: return pose.p_world_wrist_m[1];
-    case TruthPoint::LeftHand: return pose.p_world_hand_m[0];
-    case TruthPoint::RightHand: return pose.p_world_hand_m[1];
-  }
-  return Eigen::Vector3d::Zero();
-}
-
 // `samples`: every point error of the group; s.per_frame_mm: the larger error per frame.
 void summarise(ErrorStats& s, std::vector<double> samples) {
   if (samples.empty()) return;
@@ -66,8 +46,8 @@ TrackRun trackSequence(const StereoSequence& seq, const RunOptions& o) {
   using Clock = std::chrono::steady_clock;
   for (int i = 0; i < frames; ++i) {
     const auto t0 = Clock::now();
-    const cv::Mat left = readImage(seq.left[static_cast<size_t>(i)]);
-    const cv::Mat right = readImage(seq.right[static_cast<size_t>(i)]);
+    const cv::Mat left = readSequenceImage(seq.left[static_cast<size_t>(i)]);
+    const cv::Mat right = readSequenceImage(seq.right[static_cast<size_t>(i)]);
     const auto t1 = Clock::now();
     FrameResult r = tracker.track(left, right);
     const auto t2 = Clock::now();
@@ -110,7 +90,7 @@ Evaluation evaluateRun(const std::vector<HmcPose>& est, const std::vector<TruthF
     for (int f = 0; f < e.frames; ++f) {
       double worst = 0;
       for (int p : g.points) {
-        const double err = 1000.0 * (modelPoint(est[static_cast<size_t>(f)], p) - truth[static_cast<size_t>(f)][static_cast<size_t>(p)]).norm();
+        const double err = 1000.0 * (estimatePoint(est[static_cast<size_t>(f)], static_cast<TruthPoint>(p)) - truth[static_cast<size_t>(f)][static_cast<size_t>(p)]).norm();
         worst = std::max(worst, err);
         samples.push_back(err);
       }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
 #include "mmmsim/core/atomic_file.hpp"
@@ -101,6 +102,12 @@ std::vector<TruthFrame> parseTruthPoints(const std::string& csv, int frames, con
       if (!seen[static_cast<size_t>(f)][static_cast<size_t>(p)])
         throw InputError(file, 0, 0, std::string("no row for point ") + truthPointName(p) + " in frame " + std::to_string(f));
   return out;
+}
+
+cv::Mat readSequenceImage(const fs::path& path) {
+  cv::Mat img = cv::imread(path.string(), cv::IMREAD_COLOR);
+  if (img.empty()) throw InputError(path.string(), 0, 0, "cannot be read as an image");
+  return img;
 }
 
 StereoSequence openStereoSequence(const fs::path& dir) {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,6 +41,8 @@ struct StereoSequence {
 /// Opens a sequence directory (no image is read yet). Throws InputError naming the file and
 /// place on a missing calibration, mismatched image counts, a malformed points.csv, ….
 StereoSequence openStereoSequence(const std::filesystem::path& dir);
+/// One image of a sequence as 8-bit BGR; throws InputError naming the file when it cannot be read.
+cv::Mat readSequenceImage(const std::filesystem::path& path);
 
 /// Parses points.csv text; `frames` is the expected frame count (rows for other frames are an error).
 std::vector<TruthFrame> parseTruthPoints(const std::string& csv, int frames, const std::string& source_name);
