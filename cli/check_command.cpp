@@ -7,7 +7,9 @@
 namespace mmmsim::cli {
 
 void addCheckCommandOptions(CLI::App* sub, CheckCommandArgs& a) {
-  sub->add_option("--robot", a.robot, "robot: armar3")->capture_default_str();
+  sub->add_option("--robot", a.robot, "robot: armar3, g1 (needs --robot-mjcf), or a robot definition .json (models/README.md)")
+      ->capture_default_str();
+  sub->add_option("--robot-mjcf", a.robot_mjcf, "the MJCF of a robot given by a definition (G1: its scene.xml, with floor and contact pairs)");
   sub->add_option("--model", a.model, "check on any MJCF model instead (its hinge/slide joints in qpos order are the layout)");
   sub->add_option("--from", a.from, "layout of a text MOTION when it is not the robot's: mmm (converted with f2 on the fly)");
   addCheckOptions(sub, a.check);
@@ -17,7 +19,11 @@ void addCheckCommandOptions(CLI::App* sub, CheckCommandArgs& a) {
 
 std::shared_ptr<const validate::Robot> checkCommandRobot(const CLI::App& sub, const CheckCommandArgs& a) {
   if (!a.model.empty() && sub.count("--robot")) throw UsageError("give either --robot or --model");
-  return a.model.empty() ? validate::robotByName(a.robot) : validate::robotFromMjcfFile(a.model);
+  if (!a.model.empty()) {
+    if (!a.robot_mjcf.empty()) throw UsageError("--robot-mjcf goes with --robot NAME, not with --model");
+    return validate::robotFromMjcfFile(a.model);
+  }
+  return robotForCli(a.robot, a.robot_mjcf);
 }
 
 CheckOutcome checkMotionFile(const CLI::App& sub, const CheckCommandArgs& a, const std::shared_ptr<const validate::Robot>& robot,

@@ -14,13 +14,13 @@
 namespace mmmsim::cli {
 
 struct CheckCommandArgs {
-  std::string motion, robot = "armar3", model, from, report, html;
+  std::string motion, robot = "armar3", robot_mjcf, model, from, report, html;
   CheckArgs check;
   bool no_picture = false;
   int worst = 5;
 };
 
-/// --robot, --model, --from, the thresholds (addCheckOptions), --no-picture, --worst: what
+/// --robot, --robot-mjcf, --model, --from, the thresholds (addCheckOptions), --no-picture, --worst: what
 /// `check` and `batch check` share (MOTION, --report and --html are the single command's).
 void addCheckCommandOptions(CLI::App* sub, CheckCommandArgs& args);
 

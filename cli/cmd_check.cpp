@@ -1,4 +1,4 @@
-// mmmsim check MOTION [--robot armar3 | --model FILE.xml] [--from LAYOUT] [--profile FILE]
+// mmmsim check MOTION [--robot armar3 | --robot g1 --robot-mjcf scene.xml | --model FILE.xml] [--from LAYOUT] [--profile FILE]
 //               [--start FILE] [--report out.json] [--html out.html] [thresholds …]
 // The pre-flight check (SPEC §6): replays the trajectory on the robot in MuJoCo (an MMM motion —
 // seed text with --from mmm, KIT XML, BVH or a scenario .json — is converted with f2 first) and
@@ -19,7 +19,9 @@ int runCheck(const CLI::App& sub, const CheckCommandArgs& a) {
   // Everything that can fail on input happens before anything is written.
   std::vector<std::filesystem::path> inputs = checkInputs(a.check);
   inputs.push_back(a.motion);
-  if (!a.model.empty()) inputs.push_back(a.model);
+  for (const std::string& in : {a.model, a.robot_mjcf})
+    if (!in.empty()) inputs.push_back(in);
+  if (std::filesystem::path(a.robot).extension() == ".json") inputs.push_back(a.robot);
   for (const std::string& out : {a.report, a.html})
     if (!out.empty()) ensureNotAnInput(out, inputs);
   if (!a.report.empty() && a.report == a.html) throw UsageError("--report and --html name the same file");

@@ -7,6 +7,10 @@
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/profiles/armar3.json MMMSIM_ARMAR3_PROFILE_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/profiles/armar3.json)
 configure_file(src/embedded_profiles.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cpp @ONLY)
+# The shipped robot definitions, embedded the same way (models/robots/*.json).
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/g1.json MMMSIM_G1_DEFINITION_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/g1.json)
+configure_file(src/embedded_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_robots.cpp @ONLY)
 
 add_library(mmmsim_models
   src/model_description.cpp
@@ -20,7 +24,10 @@ add_library(mmmsim_models
   src/allowed_collisions.cpp
   src/mujoco_compile.cpp
   src/model_files.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cpp)
+  src/robot_definition.cpp
+  src/mjcf_floating_base.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_robots.cpp)
 target_include_directories(mmmsim_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(mmmsim_models
   PUBLIC mmmsim_core Eigen3::Eigen mujoco::mujoco

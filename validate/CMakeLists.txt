@@ -14,6 +14,11 @@ add_library(mmmsim_validate
   src/start_state_check.cpp
   src/collision_probe.cpp
   src/self_collision_check.cpp
+  src/ground.cpp
+  src/ground_track.cpp
+  src/ground_penetration_check.cpp
+  src/floating_check.cpp
+  src/foot_skating_check.cpp
   src/run_checks.cpp
   src/report_common.cpp
   src/report_json.cpp

@@ -4,7 +4,8 @@ namespace mmmsim::validate {
 namespace {
 constexpr std::array<std::string_view, kReasonCodeCount> kNames{
     "JOINT_LIMIT", "VELOCITY_LIMIT", "ACCELERATION_LIMIT", "JUMP",         "SELF_COLLISION",
-    "NONFINITE",   "TIMESTAMP",      "START_STATE",        "TORQUE_LIMIT", "CHECK_ERROR"};
+    "NONFINITE",   "TIMESTAMP",      "START_STATE",        "TORQUE_LIMIT", "GROUND_PENETRATION",
+    "FLOATING",    "FOOT_SKATING",   "CHECK_ERROR"};
 }
 
 std::string_view codeName(ReasonCode code) { return kNames.at(static_cast<size_t>(code)); }

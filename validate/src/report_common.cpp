@@ -13,6 +13,9 @@ std::string unitOf(const Violation& v, const Trajectory& t) {
     case ReasonCode::SelfCollision: return "mm";
     case ReasonCode::Timestamp: return "ms";
     case ReasonCode::TorqueLimit: return mm ? "N" : "N*m";
+    case ReasonCode::GroundPenetration: return "mm";
+    case ReasonCode::Floating: return "ms";
+    case ReasonCode::FootSkating: return "mm";
     case ReasonCode::NonFinite:
       return v.joint < 0 ? "ms" : (mm ? "mm" : "rad");
     case ReasonCode::CheckError: return "";

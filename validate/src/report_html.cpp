@@ -25,6 +25,9 @@ const char* colourOf(ReasonCode c) {
     case ReasonCode::Timestamp: return "#8c564b";
     case ReasonCode::StartState: return "#17becf";
     case ReasonCode::TorqueLimit: return "#7f7f7f";
+    case ReasonCode::GroundPenetration: return "#2ca02c";
+    case ReasonCode::Floating: return "#1f77b4";
+    case ReasonCode::FootSkating: return "#aec7e8";
     case ReasonCode::CheckError: return "#000000";
   }
   return "#000";
@@ -56,6 +59,7 @@ struct TimeAxis {
 
 std::string subjectOf(const Violation& v, const CheckInput& in) {
   if (v.geom_a >= 0) return geomName(*in.model, v.geom_a) + " / " + geomName(*in.model, v.geom_b);
+  if (v.site >= 0) return siteName(*in.model, v.site);
   if (v.joint >= 0) return jointNameOf(v, *in.trajectory);
   return *v.detail ? v.detail : "";
 }

@@ -65,6 +65,7 @@ nlohmann::ordered_json reportJson(const CheckResult& result, const CheckInput& i
       e["geoms"] = {geomName(*in.model, v.geom_a), geomName(*in.model, v.geom_b)};
       e["bodies"] = {bodyOfGeom(*in.model, v.geom_a), bodyOfGeom(*in.model, v.geom_b)};
     }
+    if (v.site >= 0 && in.model) e["site"] = siteName(*in.model, v.site);
     e["value"] = number(v.value);
     e["limit"] = number(v.limit);
     e["unit"] = t ? unitOf(v, *t) : "";

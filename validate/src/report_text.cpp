@@ -18,6 +18,7 @@ std::string formatSummary(const CheckResult& result, const CheckInput& in, const
   for (const Violation* v : offenders) {
     std::string subject;
     if (v->geom_a >= 0 && in.model) subject = geomName(*in.model, v->geom_a) + " / " + geomName(*in.model, v->geom_b);
+    else if (v->site >= 0 && in.model) subject = siteName(*in.model, v->site);
     else if (in.trajectory && v->joint >= 0) subject = jointNameOf(*v, *in.trajectory);
     if (*v->detail && v->code != ReasonCode::CheckError) subject += subject.empty() ? v->detail : std::string(" (") + v->detail + ")";
     const std::string frames = v->frame_first == v->frame_last ? fmt::format("frame {}", v->frame_first)

@@ -1,10 +1,13 @@
 #include "mmmsim/validate/robot.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <mutex>
 #include <set>
 
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/models/armar3_model.hpp"
+#include "mmmsim/models/mjcf_floating_base.hpp"
 
 namespace mmmsim::validate {
 
@@ -17,7 +20,7 @@ std::shared_ptr<const Robot> armar3Robot() {
     const std::map<std::string, std::string>& alias = models::armar3SimoxNameOfJoint();
     const LayoutPtr& layout = models::armar3Layout();
     robot = std::make_shared<const Robot>(Robot{"armar3", sim::Model::fromDescription(description), layout, description,
-                                                models::armar3DefaultProfile(), alias});
+                                                models::armar3DefaultProfile(), alias, std::nullopt, std::nullopt});
   });
   return robot;
 }
@@ -32,11 +35,45 @@ std::shared_ptr<const Robot> robotFromMjcfFile(const std::filesystem::path& path
   const char* name = model->nnames > 0 ? model->names : "";  // the model's name comes first in names
   std::string robot_name = name && *name ? name : path.stem().string();
   LayoutPtr layout = layoutOfModel(*model.get(), robot_name);
-  return std::make_shared<const Robot>(Robot{robot_name, std::move(model), layout, std::nullopt, std::nullopt, {}});
+  return std::make_shared<const Robot>(Robot{robot_name, std::move(model), layout, std::nullopt, std::nullopt, {}, std::nullopt, std::nullopt});
 }
+
+std::shared_ptr<const Robot> robotFromDefinition(const models::RobotDefinition& def, const std::filesystem::path& mjcf) {
+  sim::Model model = sim::Model::fromFile(mjcf.string());
+  if (!def.floating_base_joint.empty()) {
+    const int id = model.jointId(def.floating_base_joint);
+    if (id < 0 || model->jnt_type[id] != mjJNT_FREE)
+      throw InputError(def.source + ": floating_base.joint '" + def.floating_base_joint + "' is not a free joint of " + mjcf.string());
+    models::FloatingBaseRewrite rw{def.floating_base_joint, model->jnt_qposadr[id], {}};
+    for (int k = 0; k < model->nkey; ++k) rw.key_qpos.emplace_back(model->key_qpos + k * model->nq, model->key_qpos + (k + 1) * model->nq);
+    model = sim::Model::fromMjcf(models::mjcfWithFloatingBaseJoints(mjcf, rw), mjcf.string());
+  }
+  LayoutPtr layout = layoutOfModel(*model.get(), def.robot);
+  std::optional<GroundSetup> ground;
+  if (def.hasGround()) ground = groundSetupFor(*model.get(), def);
+  return std::make_shared<const Robot>(Robot{def.robot, std::move(model), layout, std::nullopt, std::nullopt, {}, def, std::move(ground)});
+}
+
+namespace {
+
+/// The largest |force| · |gear| of the force-limited actuators that drive joint `joint_id` directly.
+double actuatorTorqueLimit(const mjModel& m, int joint_id) {
+  double limit = kUnlimited;
+  for (int a = 0; a < m.nu; ++a) {
+    if (m.actuator_trntype[a] != mjTRN_JOINT || m.actuator_trnid[2 * a] != joint_id || !m.actuator_forcelimited[a]) continue;
+    const double f = std::max(std::abs(m.actuator_forcerange[2 * a]), std::abs(m.actuator_forcerange[2 * a + 1])) * std::abs(m.actuator_gear[6 * a]);
+    limit = limit == kUnlimited ? f : std::max(limit, f);
+  }
+  return limit;
+}
+
+}  // namespace
 
 Limits robotLimits(const Robot& robot, const Trajectory& trajectory, const models::RobotProfile* profile) {
   Limits limits = limitsFromModel(*robot.model.get(), trajectory);
+  if (robot.definition)
+    for (size_t i = 0; i < trajectory.joints.size(); ++i)
+      limits.joint[i].torque = actuatorTorqueLimit(*robot.model.get(), trajectory.joints[i].joint_id);
   if (robot.description) {
     for (size_t i = 0; i < trajectory.joints.size(); ++i) {
       const int q = robot.description->jointIndex(trajectory.joints[i].name);

@@ -5,6 +5,9 @@
 #include <exception>
 
 #include "mmmsim/validate/acceleration_check.hpp"
+#include "mmmsim/validate/floating_check.hpp"
+#include "mmmsim/validate/foot_skating_check.hpp"
+#include "mmmsim/validate/ground_penetration_check.hpp"
 #include "mmmsim/validate/joint_limit_check.hpp"
 #include "mmmsim/validate/jump_check.hpp"
 #include "mmmsim/validate/nonfinite_check.hpp"
@@ -25,6 +28,14 @@ std::vector<std::unique_ptr<Check>> defaultChecks() {
   checks.push_back(std::make_unique<VelocityCheck>());
   checks.push_back(std::make_unique<AccelerationCheck>());
   checks.push_back(std::make_unique<SelfCollisionCheck>());
+  return checks;
+}
+
+std::vector<std::unique_ptr<Check>> groundChecks() {
+  std::vector<std::unique_ptr<Check>> checks;
+  checks.push_back(std::make_unique<GroundPenetrationCheck>());
+  checks.push_back(std::make_unique<FloatingCheck>());
+  checks.push_back(std::make_unique<FootSkatingCheck>());
   return checks;
 }
 
@@ -84,7 +95,9 @@ CheckResult check(const CheckInput& input, std::span<const std::unique_ptr<Check
 }
 
 CheckResult check(const CheckInput& input) {
-  const auto checks = defaultChecks();
+  auto checks = defaultChecks();
+  if (input.ground)
+    for (std::unique_ptr<Check>& c : groundChecks()) checks.push_back(std::move(c));
   return check(input, checks);
 }
 
@@ -99,6 +112,12 @@ std::vector<const Violation*> worstViolations(const CheckResult& result, size_t 
   std::stable_sort(out.begin(), out.end(), [&](const Violation* a, const Violation* b) { return rank(a) > rank(b); });
   if (out.size() > count) out.resize(count);
   return out;
+}
+
+std::string siteName(const mjModel& model, int site_id) {
+  if (site_id < 0 || site_id >= model.nsite) return "?";
+  if (const char* n = mj_id2name(&model, mjOBJ_SITE, site_id); n && *n) return n;
+  return "site#" + std::to_string(site_id);
 }
 
 std::string geomName(const mjModel& model, int geom_id) {

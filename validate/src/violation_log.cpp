@@ -34,8 +34,8 @@ std::vector<Violation> ViolationLog::finish() {
   std::vector<Violation> out = std::move(closed_);
   closed_.clear();
   std::stable_sort(out.begin(), out.end(), [](const Violation& a, const Violation& b) {
-    return std::tuple(a.frame_first, static_cast<int>(a.code), a.joint, a.geom_a, a.geom_b) <
-           std::tuple(b.frame_first, static_cast<int>(b.code), b.joint, b.geom_a, b.geom_b);
+    return std::tuple(a.frame_first, static_cast<int>(a.code), a.joint, a.geom_a, a.geom_b, a.site) <
+           std::tuple(b.frame_first, static_cast<int>(b.code), b.joint, b.geom_a, b.geom_b, b.site);
   });
   return out;
 }

@@ -5,6 +5,7 @@
 #include <mujoco/mujoco.h>
 
 #include "mmmsim/validate/check_options.hpp"
+#include "mmmsim/validate/ground.hpp"
 #include "mmmsim/validate/limits.hpp"
 #include "mmmsim/validate/reason_code.hpp"
 #include "mmmsim/validate/trajectory.hpp"
@@ -12,13 +13,15 @@
 
 namespace mmmsim::validate {
 
-/// Everything a check may read. All pointers are non-null and outlive the run; `limits` and
-/// `trajectory` have one entry per joint column.
+/// Everything a check may read. All pointers but `ground` are non-null and outlive the run;
+/// `limits` and `trajectory` have one entry per joint column. `ground` is set for legged robots
+/// (feet and a floor): only then do the ground checks run.
 struct CheckInput {
   const mjModel* model = nullptr;
   const Trajectory* trajectory = nullptr;
   const Limits* limits = nullptr;
   const CheckOptions* options = nullptr;
+  const GroundSetup* ground = nullptr;
 };
 
 class Check {

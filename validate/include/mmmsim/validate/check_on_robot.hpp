@@ -30,7 +30,7 @@ struct RobotCheck {
   CheckOptions options;
   CheckResult result;
 
-  CheckInput input() const { return {robot->model.get(), &trajectory, &limits, &options}; }
+  CheckInput input() const { return {robot->model.get(), &trajectory, &limits, &options, robot->ground ? &*robot->ground : nullptr}; }
 };
 
 /// Binds `motion` (robot layout) to the robot, takes the limits (model, description, profile),

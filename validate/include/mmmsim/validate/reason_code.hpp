@@ -1,6 +1,7 @@
 #pragma once
 // The stable reason codes of the pre-flight checker (SPEC §6). Their names appear verbatim in
-// reports and on stdout; never rename one, only add.
+// reports and on stdout; never rename one, only add (before CHECK_ERROR, which stays last; the
+// numeric values are internal: array indices, never written).
 #include <array>
 #include <optional>
 #include <string_view>
@@ -17,16 +18,20 @@ enum class ReasonCode : int {
   Timestamp,          ///< TIMESTAMP: decreasing, repeated or irregular timestamps
   StartState,         ///< START_STATE: first frame farther than a tolerance from the robot's state
   TorqueLimit,        ///< TORQUE_LIMIT: inverse-dynamics torque above the profile's limit (--dynamics)
+  GroundPenetration,  ///< GROUND_PENETRATION: a robot geom's lowest point below the floor by more than the tolerance
+  Floating,           ///< FLOATING: no foot near the floor for longer than the limit
+  FootSkating,        ///< FOOT_SKATING: a stance foot slides horizontally farther than the limit
   CheckError,         ///< CHECK_ERROR: a check could not run (fail-closed: never a pass)
 };
 
-inline constexpr int kReasonCodeCount = 10;
+inline constexpr int kReasonCodeCount = 13;
 
 /// All codes in their fixed order (the order of `summary` in reports).
 inline constexpr std::array<ReasonCode, kReasonCodeCount> kAllReasonCodes{
     ReasonCode::JointLimit, ReasonCode::VelocityLimit, ReasonCode::AccelerationLimit, ReasonCode::Jump,
     ReasonCode::SelfCollision, ReasonCode::NonFinite, ReasonCode::Timestamp, ReasonCode::StartState,
-    ReasonCode::TorqueLimit, ReasonCode::CheckError};
+    ReasonCode::TorqueLimit, ReasonCode::GroundPenetration, ReasonCode::Floating, ReasonCode::FootSkating,
+    ReasonCode::CheckError};
 
 /// "JOINT_LIMIT", "VELOCITY_LIMIT", ….
 std::string_view codeName(ReasonCode code);

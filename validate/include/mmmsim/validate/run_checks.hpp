@@ -25,10 +25,13 @@ struct CheckResult {
 /// The eight checks of SPEC §6 in a fixed order: NONFINITE, TIMESTAMP, START_STATE,
 /// JOINT_LIMIT, JUMP, VELOCITY_LIMIT, ACCELERATION_LIMIT, SELF_COLLISION.
 std::vector<std::unique_ptr<Check>> defaultChecks();
+/// The checks of legged robots, in this order: GROUND_PENETRATION, FLOATING, FOOT_SKATING (they
+/// need CheckInput::ground).
+std::vector<std::unique_ptr<Check>> groundChecks();
 
 /// Runs `checks` in order over the input and composes the result.
 CheckResult check(const CheckInput& input, std::span<const std::unique_ptr<Check>> checks);
-/// Runs defaultChecks().
+/// Runs defaultChecks(), then groundChecks() when the input has a ground setup.
 CheckResult check(const CheckInput& input);
 
 /// The `count` worst violations (largest excess relative to the limit first, CHECK_ERROR and
@@ -38,5 +41,7 @@ std::vector<const Violation*> worstViolations(const CheckResult& result, size_t 
 /// Display names: the joint's MJCF name, "geomA"/"geomB" (geom name, or "<body>#<geom id>" when
 /// the geom has none).
 std::string geomName(const mjModel& model, int geom_id);
+/// A site's name, or "site#<id>" when it has none.
+std::string siteName(const mjModel& model, int site_id);
 
 }  // namespace mmmsim::validate

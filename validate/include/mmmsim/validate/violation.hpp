@@ -13,11 +13,15 @@ struct Violation {
   ReasonCode code = ReasonCode::CheckError;
   int frame_first = 0, frame_last = 0;  ///< inclusive range of frames involved
   int joint = -1;                       ///< trajectory column, −1 when not about one joint
-  int geom_a = -1, geom_b = -1;         ///< MuJoCo geom ids (geom_a < geom_b) for SELF_COLLISION
+  int geom_a = -1, geom_b = -1;         ///< MuJoCo geom ids (geom_a < geom_b) for SELF_COLLISION, GROUND_PENETRATION (geom and floor)
+  int site = -1;                        ///< MuJoCo site id of the foot for FOOT_SKATING, −1 otherwise
   /// The worst value seen over the range and the limit it broke. Position: the signed joint
   /// value and the bound it crossed (lo + margin or hi − margin); velocity, acceleration, jump,
   /// start state, torque: the magnitude and the limit; collision: the signed distance
-  /// (negative = penetration) and the clearance; timestamp: the step and the median step.
+  /// (negative = penetration) and the clearance; timestamp: the step and the median step;
+  /// ground penetration: the geom's signed height above the floor and −tolerance (mm); floating:
+  /// the time without a foot near the floor and the limit (ms); foot skating: the distance slid
+  /// and the limit (mm).
   double value = 0, limit = 0;
   /// How far beyond the limit (≥ 0, same units as value); picks the worst value when merging.
   double excess = 0;
@@ -31,7 +35,7 @@ struct Violation {
 
   /// Same subject: the key under which consecutive findings merge.
   bool sameSubject(const Violation& o) const {
-    return code == o.code && joint == o.joint && geom_a == o.geom_a && geom_b == o.geom_b &&
+    return code == o.code && joint == o.joint && geom_a == o.geom_a && geom_b == o.geom_b && site == o.site &&
            std::string_view(detail) == std::string_view(o.detail);
   }
 };

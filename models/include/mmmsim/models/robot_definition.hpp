@@ -1,0 +1,83 @@
+#pragma once
+// A robot definition (JSON, one per robot: models/robots/<name>.json): what mmmsim needs to know
+// about a robot whose MJCF it did not generate — where the MJCF comes from, its world frame, its
+// floating base, its feet and floor (for the ground checks) and which robot bodies carry the MMM's
+// segments (for retargeting). Plain data, validated on parse; names are checked against the
+// compiled model later (validate::robotFromDefinition), where the model is known.
+// Format and defaults: models/README.md ("Robot definitions").
+#include <array>
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mmmsim::models {
+
+/// One foot: the body it is, the site whose horizontal motion is the foot's slip, and the
+/// collision geoms whose lowest point is the foot's height above the floor.
+struct FootDefinition {
+  std::string name;                ///< "left", "right", …
+  std::string body, site;          ///< MJCF names
+  std::vector<std::string> geoms;  ///< MJCF collision geom names (at least one)
+};
+
+/// Thresholds of GROUND_PENETRATION, FLOATING and FOOT_SKATING, in file units (mm, ms, mm/s).
+/// Defaults and their reasons: models/README.md.
+struct GroundThresholds {
+  double penetration_mm = 5.0;               ///< GROUND_PENETRATION: a geom's lowest point more than this below the floor
+  double floating_height_mm = 50.0;          ///< FLOATING: every foot higher than this above the floor …
+  double floating_duration_ms = 500.0;       ///< … for longer than this
+  double stance_height_mm = 20.0;            ///< FOOT_SKATING: a foot this close to the floor …
+  double stance_vertical_speed_mm_s = 100.0;  ///< … and slower than this vertically is in stance
+  double slip_speed_mm_s = 20.0;             ///< a stance foot faster than this horizontally is sliding
+  double slip_mm = 20.0;                     ///< FOOT_SKATING when one slide moves the foot farther than this
+};
+
+/// The segment of the MMM a robot body corresponds to (e.g. "upper_arm_left": MMM body LS →
+/// G1 left_shoulder_yaw_link), with an optional landmark site on the robot body.
+struct SegmentCorrespondence {
+  std::string mmm_body, robot_body, robot_site;  ///< robot_site may be empty
+};
+
+struct RobotDefinition {
+  std::string robot;   ///< the name `--robot` takes
+  std::string source;  ///< file name, for messages
+  /// "user": the MJCF is given with --robot-mjcf PATH (mjcf_hint says which file); "generated":
+  /// mmmsim builds it (ARMAR-III; not yet expressed as a definition).
+  std::string mjcf_source = "user", mjcf_hint;
+  /// The robot's world axes in its own MJCF: forward, left, up, each "+x", "-y", … (a right-handed
+  /// set). R_mmm_robot() turns a vector of the robot's world into the MMM's (x right, y forward, z up).
+  std::array<std::string, 3> world_forward_left_up{"+y", "-x", "+z"};
+  std::array<std::array<double, 3>, 3> R_mmm_robot() const;
+  /// The free joint that carries the base, or empty for a fixed-base robot. Its 7 qpos become 6
+  /// layout columns (floatingBaseColumns()).
+  std::string floating_base_joint;
+  /// "model": the MJCF's own contact pairs and contype/conaffinity filter (G1's <pair>s).
+  std::string collision_pairs = "model";
+  std::string floor_geom;              ///< empty: no floor, no ground checks
+  std::vector<FootDefinition> feet;    ///< empty: no ground checks
+  GroundThresholds ground;
+  std::map<std::string, SegmentCorrespondence> segments;  ///< keyed by segment name ("pelvis", "hand_left", …)
+
+  /// The ground checks apply: the definition has a floor and at least one foot.
+  bool hasGround() const { return !floor_geom.empty() && !feet.empty(); }
+
+  /// Parses JSON text; throws InputError("<source>: <what and where>") for malformed JSON,
+  /// unknown keys, missing required keys, wrong types, negative thresholds, or a world frame that
+  /// is not a right-handed set of axes.
+  static RobotDefinition parse(const std::string& json_text, const std::string& source_name);
+  /// Reads and parses a file (InputError naming the file when it cannot be read).
+  static RobotDefinition load(const std::filesystem::path& path);
+};
+
+/// The six layout columns of a floating base in order: base_x, base_y, base_z (translations, mm in
+/// files), base_yaw, base_pitch, base_roll (rotations, rad): R_world_base = Rz(yaw)·Ry(pitch)·Rx(roll).
+const std::array<std::string, 6>& floatingBaseColumns();
+
+/// Definitions shipped with mmmsim (models/robots/*.json, embedded at build time): "g1".
+std::vector<std::string> builtinRobotDefinitionNames();
+/// A shipped definition by name; nullopt when there is none.
+std::optional<RobotDefinition> builtinRobotDefinition(const std::string& name);
+
+}  // namespace mmmsim::models

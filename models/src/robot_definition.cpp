@@ -1,0 +1,178 @@
+#include "mmmsim/models/robot_definition.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+
+#include "mmmsim/core/error.hpp"
+
+namespace mmmsim::models {
+
+namespace detail {
+const char* g1DefinitionText();
+}
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void fail(const std::string& source, const std::string& message) { throw InputError(source + ": " + message); }
+
+void onlyKeys(const json& obj, const std::set<std::string>& known, const std::string& where, const std::string& source) {
+  if (!obj.is_object()) fail(source, where + " must be an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it)
+    if (!known.count(it.key())) fail(source, where + ": unknown key '" + it.key() + "'");
+}
+
+std::string text(const json& obj, const char* key, const std::string& where, const std::string& source, bool required) {
+  auto it = obj.find(key);
+  if (it == obj.end()) {
+    if (required) fail(source, where + ": missing key '" + key + "'");
+    return {};
+  }
+  if (!it->is_string() || it->get<std::string>().empty()) fail(source, where + "." + key + " must be a non-empty string");
+  return it->get<std::string>();
+}
+
+/// "+x" → (0, +1): axis index and sign.
+std::pair<int, double> axisOf(const std::string& a, const std::string& where, const std::string& source) {
+  if (a.size() == 2 && (a[0] == '+' || a[0] == '-') && a[1] >= 'x' && a[1] <= 'z') return {a[1] - 'x', a[0] == '+' ? 1.0 : -1.0};
+  fail(source, where + " must be one of +x, -x, +y, -y, +z, -z (got '" + a + "')");
+}
+
+void parseWorldFrame(const json& obj, RobotDefinition& d) {
+  onlyKeys(obj, {"forward", "left", "up", "comment"}, "world_frame", d.source);
+  const char* keys[3] = {"forward", "left", "up"};
+  for (int i = 0; i < 3; ++i) d.world_forward_left_up[i] = text(obj, keys[i], "world_frame", d.source, true);
+  const auto R = d.R_mmm_robot();  // validates the axes
+  const double det = R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1]) - R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0]) +
+                     R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0]);
+  if (std::abs(det - 1.0) > 1e-9) fail(d.source, "world_frame: forward, left, up must be three different axes of a right-handed frame");
+}
+
+void parseFeet(const json& arr, RobotDefinition& d) {
+  if (!arr.is_array() || arr.empty()) fail(d.source, "feet must be a non-empty array");
+  std::set<std::string> names;
+  for (size_t i = 0; i < arr.size(); ++i) {
+    const std::string where = "feet[" + std::to_string(i) + "]";
+    onlyKeys(arr[i], {"name", "body", "site", "geoms", "comment"}, where, d.source);
+    FootDefinition f{text(arr[i], "name", where, d.source, true), text(arr[i], "body", where, d.source, true),
+                     text(arr[i], "site", where, d.source, true), {}};
+    if (!names.insert(f.name).second) fail(d.source, where + ": foot '" + f.name + "' given twice");
+    const json& g = arr[i].contains("geoms") ? arr[i]["geoms"] : json();
+    if (!g.is_array() || g.empty()) fail(d.source, where + ".geoms must be a non-empty array of geom names");
+    for (const json& name : g) {
+      if (!name.is_string() || name.get<std::string>().empty()) fail(d.source, where + ".geoms: every entry must be a geom name");
+      f.geoms.push_back(name.get<std::string>());
+    }
+    d.feet.push_back(std::move(f));
+  }
+}
+
+void parseGround(const json& obj, RobotDefinition& d) {
+  GroundThresholds& g = d.ground;
+  const std::map<std::string, double*> fields = {
+      {"penetration_mm", &g.penetration_mm},         {"floating_height_mm", &g.floating_height_mm},
+      {"floating_duration_ms", &g.floating_duration_ms}, {"stance_height_mm", &g.stance_height_mm},
+      {"stance_vertical_speed_mm_s", &g.stance_vertical_speed_mm_s}, {"slip_speed_mm_s", &g.slip_speed_mm_s},
+      {"slip_mm", &g.slip_mm}};
+  if (!obj.is_object()) fail(d.source, "ground_checks must be an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    if (it.key() == "comment") continue;
+    const auto f = fields.find(it.key());
+    if (f == fields.end()) fail(d.source, "ground_checks: unknown key '" + it.key() + "'");
+    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0)
+      fail(d.source, "ground_checks." + it.key() + " must be a finite non-negative number");
+    *f->second = it->get<double>();
+  }
+}
+
+void parseSegments(const json& obj, RobotDefinition& d) {
+  if (!obj.is_object()) fail(d.source, "segments must be an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    const std::string where = "segments." + it.key();
+    onlyKeys(*it, {"mmm", "robot", "site", "comment"}, where, d.source);
+    d.segments[it.key()] = {text(*it, "mmm", where, d.source, true), text(*it, "robot", where, d.source, true),
+                            text(*it, "site", where, d.source, false)};
+  }
+}
+
+}  // namespace
+
+std::array<std::array<double, 3>, 3> RobotDefinition::R_mmm_robot() const {
+  // Column j of R_mmm_robot is the robot's world axis j in MMM coordinates. MMM: forward = +y,
+  // left = −x, up = +z. The robot's axis a (e.g. "+x" = forward) is the MMM direction of the
+  // semantic axis it names.
+  const std::array<std::array<double, 3>, 3> mmm_of_semantic{{{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}}};  // forward, left, up
+  std::array<std::array<double, 3>, 3> R{};
+  std::array<bool, 3> seen{};
+  for (int s = 0; s < 3; ++s) {
+    const auto [axis, sign] = axisOf(world_forward_left_up[s], "world_frame axis", source);
+    if (seen[axis]) fail(source, "world_frame: forward, left, up must be three different axes of a right-handed frame");
+    seen[axis] = true;
+    for (int r = 0; r < 3; ++r) R[r][axis] = sign * mmm_of_semantic[s][r];
+  }
+  return R;
+}
+
+RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::string& source_name) {
+  RobotDefinition d;
+  d.source = source_name;
+  json j;
+  try {
+    j = json::parse(json_text);
+  } catch (const json::parse_error& e) {
+    fail(source_name, std::string("not valid JSON: ") + e.what());
+  }
+  onlyKeys(j, {"robot", "comment", "mjcf", "world_frame", "floating_base", "collision_pairs", "floor", "feet", "ground_checks", "segments"},
+           "the definition", source_name);
+  d.robot = text(j, "robot", "the definition", source_name, true);
+  if (!j.contains("mjcf")) fail(source_name, "missing key 'mjcf'");
+  onlyKeys(j["mjcf"], {"source", "hint", "comment"}, "mjcf", source_name);
+  d.mjcf_source = text(j["mjcf"], "source", "mjcf", source_name, true);
+  if (d.mjcf_source != "user") fail(source_name, "mjcf.source must be \"user\" (the MJCF given with --robot-mjcf)");
+  d.mjcf_hint = text(j["mjcf"], "hint", "mjcf", source_name, false);
+  if (!j.contains("world_frame")) fail(source_name, "missing key 'world_frame' (the robot's forward, left and up axes)");
+  parseWorldFrame(j["world_frame"], d);
+  if (j.contains("floating_base")) {
+    onlyKeys(j["floating_base"], {"joint", "comment"}, "floating_base", source_name);
+    d.floating_base_joint = text(j["floating_base"], "joint", "floating_base", source_name, true);
+  }
+  if (j.contains("collision_pairs")) {
+    if (!j["collision_pairs"].is_string() || j["collision_pairs"].get<std::string>() != "model")
+      fail(source_name, "collision_pairs must be \"model\" (the MJCF's own pairs and contype/conaffinity)");
+  }
+  if (j.contains("floor")) {
+    onlyKeys(j["floor"], {"geom", "comment"}, "floor", source_name);
+    d.floor_geom = text(j["floor"], "geom", "floor", source_name, true);
+  }
+  if (j.contains("feet")) parseFeet(j["feet"], d);
+  if (d.feet.empty() != d.floor_geom.empty()) fail(source_name, "feet and floor go together (the ground checks need both)");
+  if (j.contains("ground_checks")) parseGround(j["ground_checks"], d);
+  if (j.contains("segments")) parseSegments(j["segments"], d);
+  return d;
+}
+
+RobotDefinition RobotDefinition::load(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": cannot read the robot definition");
+  std::stringstream s;
+  s << in.rdbuf();
+  return parse(s.str(), path.string());
+}
+
+const std::array<std::string, 6>& floatingBaseColumns() {
+  static const std::array<std::string, 6> names{"base_x", "base_y", "base_z", "base_yaw", "base_pitch", "base_roll"};
+  return names;
+}
+
+std::vector<std::string> builtinRobotDefinitionNames() { return {"g1"}; }
+
+std::optional<RobotDefinition> builtinRobotDefinition(const std::string& name) {
+  if (name == "g1") return RobotDefinition::parse(detail::g1DefinitionText(), "models/robots/g1.json");
+  return std::nullopt;
+}
+
+}  // namespace mmmsim::models
