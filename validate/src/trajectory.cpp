@@ -34,7 +34,8 @@ LayoutPtr layoutOfModel(const mjModel& model, const std::string& layout_name) {
     if (!name || !*name) throw InputError("model joint " + std::to_string(id) + " has no name");
     const int type = model.jnt_type[id];
     if (type != mjJNT_HINGE && type != mjJNT_SLIDE)
-      throw InputError(std::string("model joint '") + name + "' is a free or ball joint; give the motion's layout instead");
+      throw InputError(std::string("model joint '") + name + "' is a free or ball joint: a floating base needs a robot definition "
+                                                    "(--robot NAME --robot-mjcf FILE, models/README.md)");
     names.emplace_back(name);
     kinds.push_back(type == mjJNT_SLIDE ? JointKind::Translation : JointKind::Rotation);
   }
