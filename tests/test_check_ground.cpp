@@ -4,6 +4,7 @@
 // code at its frames and nothing else, over several seeds and both 50 and 100 Hz.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 #include <set>
 
@@ -65,6 +66,7 @@ TEST(CheckGround, HomeStandsOnTheFloor) {
   const Motion m = test::g1CleanMotion(1);
   for (int foot = 0; foot < 2; ++foot) {
     const double h = footHeight_mm(m, foot);
+    std::printf("home: foot %d sole %.3f mm above the floor\n", foot, h);
     EXPECT_GT(h, -1.0) << "foot " << foot;
     EXPECT_LT(h, 5.0) << "foot " << foot;
   }

@@ -13,8 +13,9 @@ class Violation:
     """One finding of the check (one entry of the report's "violations", docs/report_schema.md).
 
     code: JOINT_LIMIT, VELOCITY_LIMIT, ACCELERATION_LIMIT, TORQUE_LIMIT, JUMP, SELF_COLLISION,
-    START_STATE, TIMESTAMP, NONFINITE, CHECK_ERROR; frames frame_first…frame_last (times in ms); joint or the two
-    geoms/bodies; value and limit in ``unit`` (rad, mm, rad/s, mm/s, rad/s^2, mm/s^2, ms, …) at
+    START_STATE, TIMESTAMP, NONFINITE, GROUND_PENETRATION, FLOATING, FOOT_SKATING (legged robots
+    given by a robot definition; not reachable from Python yet), CHECK_ERROR; frames frame_first…frame_last (times in ms); joint or the two
+    geoms/bodies (GROUND_PENETRATION: geom and floor), or the foot's site (FOOT_SKATING); value and limit in ``unit`` (rad, mm, rad/s, mm/s, rad/s^2, mm/s^2, ms, …) at
     frame_worst.
     """
     code: str
@@ -29,6 +30,7 @@ class Violation:
     joint: Optional[str] = None
     geoms: Optional[List[str]] = None
     bodies: Optional[List[str]] = None
+    site: Optional[str] = None
     worst_fraction: Optional[float] = None
     between_frames: Optional[bool] = None
     detail: Optional[str] = None

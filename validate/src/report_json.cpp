@@ -50,6 +50,16 @@ nlohmann::ordered_json reportJson(const CheckResult& result, const CheckInput& i
                        {"between_frames", o.check_between_frames},
                        {"start_state_given", o.start_state.has_value()}};
   }
+  if (in.ground) {  // legged robots only: ARMAR-III's reports are unchanged
+    const models::GroundThresholds& g = in.ground->thresholds;
+    j["ground_thresholds"] = {{"penetration_mm", g.penetration_mm},
+                              {"floating_height_mm", g.floating_height_mm},
+                              {"floating_duration_ms", g.floating_duration_ms},
+                              {"stance_height_mm", g.stance_height_mm},
+                              {"stance_vertical_speed_mm_s", g.stance_vertical_speed_mm_s},
+                              {"slip_speed_mm_s", g.slip_speed_mm_s},
+                              {"slip_mm", g.slip_mm}};
+  }
   Json violations = Json::array();
   for (const Violation& v : result.violations) {
     Json e;
