@@ -15,8 +15,10 @@ const Violation* violationToPicture(const CheckResult& result) {
   for (const Violation& v : result.violations)
     if (v.code == ReasonCode::SelfCollision && (!best || v.excess > best->excess)) best = &v;
   if (best) return best;
+  // Else the worst finding with a pose: about a joint, or (legged robots) a geom, a foot or the
+  // whole robot off the floor.
   for (const Violation* v : worstViolations(result, result.violations.size()))
-    if (v->joint >= 0 && v->code != ReasonCode::NonFinite) return v;
+    if ((v->joint >= 0 || v->geom_a >= 0 || v->site >= 0 || v->code == ReasonCode::Floating) && v->code != ReasonCode::NonFinite) return v;
   return nullptr;
 }
 
@@ -52,6 +54,13 @@ std::optional<WorstFrameScene> worstFrameScene(const CheckResult& result, const 
   if (v->geom_a >= 0) {
     hot = {v->geom_a, v->geom_b};
     what = fmt::format("{} / {}: distance {:.1f} mm", geomName(model, v->geom_a), geomName(model, v->geom_b), v->value);
+  } else if (v->site >= 0) {
+    for (int g : geomsBelow(model, model.site_bodyid[v->site])) hot.insert(g);
+    what = fmt::format("{} {}: {:.4g} {} (limit {:.4g})", codeName(v->code), siteName(model, v->site), v->value, unitOf(*v, t), v->limit);
+  } else if (v->joint < 0) {  // FLOATING: the feet
+    if (in.ground)
+      for (const GroundFoot& f : in.ground->feet) hot.insert(f.geoms.begin(), f.geoms.end());
+    what = fmt::format("{}: {:.4g} {} (limit {:.4g})", codeName(v->code), v->value, unitOf(*v, t), v->limit);
   } else {
     for (int g : geomsBelow(model, model.jnt_bodyid[t.joints[v->joint].joint_id])) hot.insert(g);
     what = fmt::format("{} {}: {:.4g} {} (limit {:.4g})", codeName(v->code), t.joints[v->joint].name, v->value, unitOf(*v, t), v->limit);

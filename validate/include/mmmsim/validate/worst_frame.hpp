@@ -24,7 +24,9 @@ struct WorstFrameScene {
 };
 
 /// The violation the picture shows: the deepest SELF_COLLISION, else the worst finding about a
-/// joint; nullptr when there is none (a pass, or only timestamp / non-finite findings).
+/// joint or (legged robots) a ground finding (GROUND_PENETRATION: the geom and the floor;
+/// FOOT_SKATING: the foot; FLOATING: both feet); nullptr when there is none (a pass, or only
+/// timestamp / non-finite findings).
 const Violation* violationToPicture(const CheckResult& result);
 
 /// The scene of violationToPicture(result); nullopt (and `why_not`, when given) when there is no
