@@ -35,6 +35,7 @@ std::string findingSubject(const validate::Violation& v, const validate::RobotCh
     };
     return body(v.geom_a) + " × " + body(v.geom_b);
   }
+  if (v.site >= 0) return validate::siteName(*c.robot->model.get(), v.site);  // FOOT_SKATING: the foot
   return "(motion)";
 }
 
