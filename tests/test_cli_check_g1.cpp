@@ -78,6 +78,11 @@ TEST(CliCheckG1, InputErrorsExit2WithAClearMessage) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("missing.xml"), std::string::npos) << r.err;
 
+  // g1.xml alone has no floor (and no contact pairs): the message says which file is wanted.
+  r = runCli("check --robot g1 --robot-mjcf " + std::string(MMMSIM_SHARED_DIR) + "/data/robots/unitree_g1/g1.xml " + dir / "clean.txt");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("models/robots/g1.json: floor.geom 'floor' is not in the model (--robot-mjcf: the scene.xml"), std::string::npos) << r.err;
+
   r = runCli("check --robot armar3 --robot-mjcf " + test::g1SceneXml() + " " + dir / "clean.txt");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--robot-mjcf does not apply"), std::string::npos) << r.err;

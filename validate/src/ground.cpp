@@ -19,6 +19,8 @@ GroundSetup groundSetupFor(const mjModel& m, const models::RobotDefinition& def)
   const std::string& src = def.source;
   GroundSetup g;
   g.thresholds = def.ground;
+  if (mj_name2id(&m, mjOBJ_GEOM, def.floor_geom.c_str()) < 0 && !def.mjcf_hint.empty())
+    throw InputError(src + ": floor.geom '" + def.floor_geom + "' is not in the model (--robot-mjcf: the " + def.mjcf_hint + ")");
   g.floor_geom = requireId(m, mjOBJ_GEOM, def.floor_geom, "floor.geom", src);
   if (m.geom_type[g.floor_geom] != mjGEOM_PLANE || m.geom_bodyid[g.floor_geom] != 0)
     throw InputError(src + ": floor.geom '" + def.floor_geom + "' must be a plane of the world body");
