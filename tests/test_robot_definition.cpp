@@ -4,12 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <cstdint>
+#include <fstream>
 #include <random>
 
+#include "cli_runner.hpp"
 #include "g1_fixtures.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/rotation.hpp"
 #include "mmmsim/models/robot_definition.hpp"
+#include "mmmsim/validate/ground_track.hpp"
 
 namespace mmmsim {
 namespace {
@@ -128,6 +132,79 @@ TEST(RobotDefinition, SixJointBaseHasTheFreeJointsKinematics) {
   EXPECT_EQ(std::vector<double>(k, k + 7), (std::vector<double>{0, 0, 0.783675, 0, 0, 0, -0.1}));
   // Same masses (the dynamics future --dynamics needs).
   for (int b = 0; b < original->nbody; ++b) EXPECT_EQ(original->body_mass[b], r.model->body_mass[b]);
+}
+
+}  // namespace
+}  // namespace mmmsim
+
+namespace mmmsim {
+namespace {
+
+/// A binary STL tetrahedron with corners (0,0,0), (s,0,0), (0,s,0), (0,0,s), faces outward.
+void writeTetrahedronStl(const std::string& path, float s) {
+  const float A[3] = {0, 0, 0}, B[3] = {s, 0, 0}, C[3] = {0, s, 0}, D[3] = {0, 0, s};
+  const float* faces[4][3] = {{A, C, B}, {A, B, D}, {A, D, C}, {B, C, D}};
+  std::ofstream out(path, std::ios::binary);
+  const std::string header(80, ' ');
+  out.write(header.data(), 80);
+  const uint32_t n = 4;
+  out.write(reinterpret_cast<const char*>(&n), 4);
+  for (auto& f : faces) {
+    const float normal[3] = {0, 0, 0};
+    out.write(reinterpret_cast<const char*>(normal), 12);
+    for (const float* v : f) out.write(reinterpret_cast<const char*>(v), 12);
+    const uint16_t attr = 0;
+    out.write(reinterpret_cast<const char*>(&attr), 2);
+  }
+}
+
+TEST(RobotDefinition, RewriteExpandsNestedIncludesFindsMeshesAndConvertsKeys) {
+  // main.xml includes robot.xml, which includes assets.xml (paths relative to main.xml, as MuJoCo
+  // has them); the mesh is found through main.xml's relative meshdir; the key's quaternion (a turn
+  // about x) becomes yaw 0, pitch 0, roll = the angle.
+  test::TempDir dir;
+  std::filesystem::create_directories(dir.path / "meshes");
+  writeTetrahedronStl(dir / "meshes/tet.stl", 0.1f);
+  std::ofstream(dir / "assets.xml") << R"(<mujoco><asset><mesh name="tet" file="tet.stl"/></asset></mujoco>)";
+  std::ofstream(dir / "robot.xml") << R"(<mujoco>
+  <include file="assets.xml"/>
+  <worldbody>
+    <body name="base" pos="0 0 1" quat="0 1 0 0">
+      <freejoint name="root"/>
+      <geom name="hull" type="mesh" mesh="tet"/>
+      <body name="leg" pos="0 0 -0.3">
+        <joint name="knee" type="hinge" axis="0 1 0"/>
+        <geom name="sole" type="sphere" size="0.05"/>
+        <site name="foot"/>
+      </body>
+    </body>
+  </worldbody></mujoco>)";
+  std::ofstream(dir / "main.xml") << R"(<mujoco model="tet robot"><compiler meshdir="meshes"/>
+  <include file="robot.xml"/>
+  <worldbody><geom name="floor" type="plane" size="2 2 0.1"/></worldbody>
+  <keyframe><key name="tilted" qpos="0.1 0.2 0.5 0.9553364891 0.2955202067 0 0 0.4"/></keyframe>
+</mujoco>)";
+  const RobotDefinition def = RobotDefinition::parse(R"({"robot": "tet", "mjcf": {"source": "user"},
+    "world_frame": {"forward": "+x", "left": "+y", "up": "+z"}, "floating_base": {"joint": "root"},
+    "floor": {"geom": "floor"}, "feet": [{"name": "only", "body": "leg", "site": "foot", "geoms": ["sole"]}]})", "tet.json");
+  const auto robot = validate::robotFromDefinition(def, dir / "main.xml");
+  const mjModel* m = robot->model.get();
+  ASSERT_EQ(m->nq, 7);
+  EXPECT_EQ(robot->layout->componentName(6), "knee");
+  const double* k = m->key_qpos;
+  const std::vector<double> expected{0.1, 0.2, 0.5, 0, 0, 0.6, 0.4};  // roll 0.6 rad = the quaternion's angle
+  for (int i = 0; i < 7; ++i) EXPECT_NEAR(k[i], expected[static_cast<size_t>(i)], 1e-9) << i;
+  // The mesh's lowest point at the key: the tetrahedron's corners turned by Rx(0.6) about the base.
+  sim::Data d(robot->model);
+  std::copy(k, k + 7, d->qpos);
+  d.kinematics();
+  const int hull = robot->model.geomId("hull");
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(0.6, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  double lowest = INFINITY;
+  for (const Eigen::Vector3d& v : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0, 0.1, 0), Eigen::Vector3d(0, 0, 0.1)})
+    lowest = std::min(lowest, 0.5 + (R * v).z());
+  EXPECT_NEAR(validate::lowestPointAboveFloor_m(*m, *d.get(), hull, robot->ground->floor_geom), lowest, 1e-6);
+  ASSERT_EQ(robot->ground->robot_geoms.size(), 2u);  // hull and sole collide by contype
 }
 
 }  // namespace

@@ -59,20 +59,24 @@ void collect(XMLElement* e, const char* name, std::vector<XMLElement*>& out) {
   }
 }
 
-/// Mesh and texture files are found relative to these directories; absolute, so that the text
-/// compiles from memory.
+/// Mesh and texture files are found relative to these directories (relative ones to the main
+/// file's, as MuJoCo does); made absolute in every <compiler>, and set on the first when none
+/// names them, so that the text compiles from memory.
 void absoluteAssetDirs(XMLDocument& doc, const fs::path& main_dir) {
   XMLElement* root = doc.RootElement();
-  XMLElement* compiler = root->FirstChildElement("compiler");
-  if (!compiler) {
-    compiler = doc.NewElement("compiler");
-    root->InsertFirstChild(compiler);
-  }
+  std::vector<XMLElement*> compilers;
+  collect(root, "compiler", compilers);
+  if (compilers.empty()) compilers.push_back(root->InsertFirstChild(doc.NewElement("compiler"))->ToElement());
   for (const char* key : {"meshdir", "texturedir"}) {
-    const char* v = compiler->Attribute(key);
-    const fs::path dir = v && *v ? (fs::path(v).is_absolute() ? fs::path(v) : main_dir / v) : main_dir;
-    const std::string text = (dir.lexically_normal() / "").string();
-    compiler->SetAttribute(key, text.c_str());
+    bool given = false;
+    for (XMLElement* c : compilers) {
+      const char* v = c->Attribute(key);
+      if (!v || !*v) continue;
+      given = true;
+      const fs::path dir = fs::path(v).is_absolute() ? fs::path(v) : main_dir / v;
+      c->SetAttribute(key, (dir.lexically_normal() / "").string().c_str());
+    }
+    if (!given) compilers.front()->SetAttribute(key, (main_dir.lexically_normal() / "").string().c_str());
   }
 }
 
