@@ -135,7 +135,7 @@ std::string mjcfWithFloatingBaseJoints(const fs::path& path, const FloatingBaseR
     j->SetAttribute("pos", "0 0 0");
     j->SetAttribute("ref", "0");
     j->SetAttribute("limited", "false");
-    // A free joint has no friction, damping, stiffness or armature: the body's defaults must not add any.
+    // <freejoint> takes no joint defaults; neither do its six replacements (no friction, damping, …).
     for (const char* zero : {"armature", "damping", "frictionloss", "stiffness"}) j->SetAttribute(zero, "0");
     after = body->InsertAfterChild(after, j);
   }
