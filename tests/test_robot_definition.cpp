@@ -40,6 +40,15 @@ TEST(RobotDefinition, ShippedG1) {
   EXPECT_FALSE(models::builtinRobotDefinition("nao"));
 }
 
+TEST(RobotDefinition, WorldFrameOfARobotInTheMmmsOwnFrameIsTheIdentity) {
+  const RobotDefinition d = RobotDefinition::parse(
+      R"({"robot": "r", "mjcf": {"source": "user"}, "world_frame": {"forward": "+y", "left": "-x", "up": "+z"}})", "r.json");
+  const std::array<std::array<double, 3>, 3> identity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  EXPECT_EQ(d.R_mmm_robot(), identity);
+  EXPECT_FALSE(d.hasGround());
+  EXPECT_TRUE(d.floating_base_joint.empty());
+}
+
 TEST(RobotDefinition, EveryShippedSegmentNamesARealBody) {
   const auto def = models::builtinRobotDefinition("g1");
   const sim::Model& m = test::g1Robot()->model;
