@@ -195,6 +195,15 @@ TEST(CheckGround, MotionLifted300mmFor1sIsFloatingAtThoseFrames) {
   }
 }
 
+TEST(CheckGround, ANonFiniteFrameIsNonFiniteOnlyAndFailsClosed) {
+  Motion m = test::g1CleanMotion(2);
+  m.frames(150, g1Column("base_z")) = NAN;
+  const validate::RobotCheck r = checkG1(m);
+  EXPECT_FALSE(r.result.pass);
+  ASSERT_EQ(r.result.violations.size(), 1u) << describe(r);
+  EXPECT_EQ(r.result.violations[0].code, ReasonCode::NonFinite);
+}
+
 TEST(CheckGround, ShortHopBelowTheLimitIsNotFloating) {
   Motion m = test::g1CleanMotion(1);
   for (int k = 100; k < 140; ++k) m.frames(k, g1Column("base_z")) += 300.0;  // 0.39 s
