@@ -50,6 +50,16 @@ nlohmann::ordered_json reportJson(const CheckResult& result, const CheckInput& i
                        {"between_frames", o.check_between_frames},
                        {"start_state_given", o.start_state.has_value()}};
   }
+  if (in.ground) {  // legged robots only: ARMAR-III's reports are unchanged
+    const models::GroundThresholds& g = in.ground->thresholds;
+    j["ground_thresholds"] = {{"penetration_mm", g.penetration_mm},
+                              {"floating_height_mm", g.floating_height_mm},
+                              {"floating_duration_ms", g.floating_duration_ms},
+                              {"stance_height_mm", g.stance_height_mm},
+                              {"stance_vertical_speed_mm_s", g.stance_vertical_speed_mm_s},
+                              {"slip_speed_mm_s", g.slip_speed_mm_s},
+                              {"slip_mm", g.slip_mm}};
+  }
   Json violations = Json::array();
   for (const Violation& v : result.violations) {
     Json e;
@@ -65,6 +75,7 @@ nlohmann::ordered_json reportJson(const CheckResult& result, const CheckInput& i
       e["geoms"] = {geomName(*in.model, v.geom_a), geomName(*in.model, v.geom_b)};
       e["bodies"] = {bodyOfGeom(*in.model, v.geom_a), bodyOfGeom(*in.model, v.geom_b)};
     }
+    if (v.site >= 0 && in.model) e["site"] = siteName(*in.model, v.site);
     e["value"] = number(v.value);
     e["limit"] = number(v.limit);
     e["unit"] = t ? unitOf(v, *t) : "";
