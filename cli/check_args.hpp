@@ -24,10 +24,6 @@ void addCheckOptions(CLI::App* sub, CheckArgs& args);
 /// bad files). `sub` tells whether a margin was given explicitly (it then beats the profile's).
 validate::RobotCheckSettings checkSettings(const CLI::App& sub, const CheckArgs& args, const validate::Robot& robot);
 
-/// The robot `--robot NAME` (armar3, a shipped definition such as g1, or a definition .json file)
-/// with `--robot-mjcf PATH` names. UsageError for an unknown name, a definition robot without
-/// --robot-mjcf, or --robot-mjcf with armar3; InputError for a bad definition or MJCF file.
-std::shared_ptr<const validate::Robot> robotForCli(const std::string& robot, const std::string& robot_mjcf);
 
 /// The input files `args` names (for ensureNotAnInput).
 std::vector<std::filesystem::path> checkInputs(const CheckArgs& args);

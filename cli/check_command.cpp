@@ -23,7 +23,7 @@ std::shared_ptr<const validate::Robot> checkCommandRobot(const CLI::App& sub, co
     if (!a.robot_mjcf.empty()) throw UsageError("--robot-mjcf goes with --robot NAME, not with --model");
     return validate::robotFromMjcfFile(a.model);
   }
-  return robotForCli(a.robot, a.robot_mjcf);
+  return validate::robotByNameAndMjcf(a.robot, a.robot_mjcf);
 }
 
 CheckOutcome checkMotionFile(const CLI::App& sub, const CheckCommandArgs& a, const std::shared_ptr<const validate::Robot>& robot,

@@ -118,7 +118,7 @@ def _path(p: Any) -> Any:
     return os.fspath(p) if isinstance(p, os.PathLike) else p
 
 
-def check(motion: Any, robot: str = "armar3", *, model: str = "", profile: str = "", start: Any = None,
+def check(motion: Any, robot: str = "armar3", *, model: str = "", robot_mjcf: str = "", profile: str = "", start: Any = None,
           layout: str = "", t_ms: Any = None, name: Optional[str] = None, margin_rad: Optional[float] = None,
           margin_m: Optional[float] = None, jump_rad: float = 0.5, jump_m: float = 0.5, clearance_mm: float = 0.0,
           collision_step_rad: float = 0.02, start_tolerance_rad: float = 0.01, timestamp_tolerance: float = 0.01,
@@ -135,12 +135,16 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", profile: str =
     between them no more than ``collision_step_rad`` apart), START_STATE (first frame within
     ``start_tolerance_rad`` of ``start``, only when given: a Motion, array or robot-layout text
     file), TIMESTAMP (increasing, steps within ``timestamp_tolerance`` of the median), NONFINITE
-    (NaN or infinite values); any check that throws reports CHECK_ERROR (fail-closed).
+    (NaN or infinite values); for a legged robot with feet and a floor (robot="g1" with
+    ``robot_mjcf`` its scene.xml) also GROUND_PENETRATION (a geom below the floor),
+    FLOATING (no foot near the floor for too long) and FOOT_SKATING (a stance foot sliding),
+    thresholds in its robot definition; any check that throws reports CHECK_ERROR (fail-closed).
 
     motion: a Motion in the robot's layout ("armar3", mm / rad / ms), an MMM Motion (brought
     onto ARMAR-III with f2 first, as ``check --from mmm``), or a frames × DoF array in the
-    robot's layout (or ``layout="mmm"``) with ``t_ms``. robot: "armar3"; model: check on any MJCF
-    file instead. profile: a robot profile JSON (limits, margins). name: the report's "motion"
+    robot's layout (or ``layout="mmm"``) with ``t_ms``. robot: "armar3", "g1" (a shipped robot
+    definition) or a definition .json, which needs ``robot_mjcf`` (the robot's MJCF); model: check
+    on any MJCF file instead. profile: a robot profile JSON (limits, margins). name: the report's "motion"
     field (default the file the Motion was read from).
 
     Returns a :class:`CheckResult` whose ``to_dict()`` equals the CLI's ``--report`` JSON for the
@@ -148,7 +152,7 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", profile: str =
     exit 2); a failed check is a result, not an exception.
     """
     return CheckResult(_native.check(
-        motion, robot, model=_path(model), profile=_path(profile), start=_path(start), layout=layout, t_ms=t_ms,
+        motion, robot, model=_path(model), robot_mjcf=_path(robot_mjcf), profile=_path(profile), start=_path(start), layout=layout, t_ms=t_ms,
         name=name, margin_rad=margin_rad, margin_m=margin_m, jump_rad=jump_rad, jump_m=jump_m,
         clearance_mm=clearance_mm, collision_step_rad=collision_step_rad, start_tolerance_rad=start_tolerance_rad,
         timestamp_tolerance=timestamp_tolerance, between_frames=between_frames))

@@ -79,7 +79,8 @@ class AdaptResult:
     def to_dict(self) -> Dict[str, Any]: ...
     def summary(self) -> str: ...
 
-def check(motion: _Frames, robot: str = "armar3", *, model: str = "", profile: str = "", start: Any = None, layout: str = "",
+def check(motion: _Frames, robot: str = "armar3", *, model: str = "", robot_mjcf: str = "", profile: str = "", start: Any = None,
+          layout: str = "",
           t_ms: Optional[npt.ArrayLike] = None, name: Optional[str] = None, margin_rad: Optional[float] = None,
           margin_m: Optional[float] = None, jump_rad: float = 0.5, jump_m: float = 0.5, clearance_mm: float = 0.0,
           collision_step_rad: float = 0.02, start_tolerance_rad: float = 0.01, timestamp_tolerance: float = 0.01,

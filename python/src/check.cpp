@@ -38,8 +38,10 @@ struct Thresholds {
   }
 };
 
-std::shared_ptr<const validate::Robot> robotOf(const std::string& robot, const std::string& model) {
-  return model.empty() ? validate::robotByName(robot) : validate::robotFromMjcfFile(model);
+std::shared_ptr<const validate::Robot> robotOf(const std::string& robot, const std::string& model, const std::string& robot_mjcf) {
+  if (model.empty()) return validate::robotByNameAndMjcf(robot, robot_mjcf);
+  if (!robot_mjcf.empty()) throw UsageError("robot_mjcf goes with robot=NAME, not with model");
+  return validate::robotFromMjcfFile(model);
 }
 
 /// What one check made, kept alive for its reports (RobotCheck::input() points into it).
@@ -64,9 +66,9 @@ Motion onRobot(const py::object& motion, const py::object& t_ms, const std::stri
   return converters::motionOnRobot(in->motion, robot.layout, robot.description ? &*robot.description : nullptr, robot.name);
 }
 
-PyCheck check(const py::object& motion, const std::string& robot_name, const std::string& model, const std::string& layout,
-              const py::object& t_ms, const Thresholds& thresholds, const std::optional<std::string>& name) {
-  const auto robot = robotOf(robot_name, model);
+PyCheck check(const py::object& motion, const std::string& robot_name, const std::string& model, const std::string& robot_mjcf,
+              const std::string& layout, const py::object& t_ms, const Thresholds& thresholds, const std::optional<std::string>& name) {
+  const auto robot = robotOf(robot_name, model, robot_mjcf);
   std::string read_as, source;
   PyCheck out;
   out.motion = onRobot(motion, t_ms, layout, *robot, read_as, source);
@@ -153,17 +155,18 @@ void bindCheck(py::module_& m) {
   const validate::CheckOptions d;
   m.def(
       "check",
-      [thresholds](const py::object& motion, const std::string& robot, const std::string& model, const std::string& profile,
-                   const py::object& start, const std::string& layout, const py::object& t_ms, const std::optional<std::string>& name,
-                   std::optional<double> margin_rad, std::optional<double> margin_m, double jump_rad, double jump_m, double clearance_mm,
-                   double collision_step_rad, double start_tolerance_rad, double timestamp_tolerance, bool between_frames) {
-        return check(motion, robot, model, layout, t_ms,
+      [thresholds](const py::object& motion, const std::string& robot, const std::string& model, const std::string& robot_mjcf,
+                   const std::string& profile, const py::object& start, const std::string& layout, const py::object& t_ms,
+                   const std::optional<std::string>& name, std::optional<double> margin_rad, std::optional<double> margin_m, double jump_rad,
+                   double jump_m, double clearance_mm, double collision_step_rad, double start_tolerance_rad, double timestamp_tolerance,
+                   bool between_frames) {
+        return check(motion, robot, model, robot_mjcf, layout, t_ms,
                      thresholds(margin_rad, margin_m, jump_rad, jump_m, clearance_mm, collision_step_rad, start_tolerance_rad,
                                 timestamp_tolerance, between_frames, profile, start),
                      name);
       },
-      py::arg("motion"), py::arg("robot") = "armar3", py::kw_only(), py::arg("model") = "", py::arg("profile") = "",
-      py::arg("start") = py::none(), py::arg("layout") = "", py::arg("t_ms") = py::none(), py::arg("name") = py::none(),
+      py::arg("motion"), py::arg("robot") = "armar3", py::kw_only(), py::arg("model") = "", py::arg("robot_mjcf") = "",
+      py::arg("profile") = "", py::arg("start") = py::none(), py::arg("layout") = "", py::arg("t_ms") = py::none(), py::arg("name") = py::none(),
       py::arg("margin_rad") = py::none(), py::arg("margin_m") = py::none(), py::arg("jump_rad") = d.jump_rad, py::arg("jump_m") = d.jump_m,
       py::arg("clearance_mm") = d.clearance_mm, py::arg("collision_step_rad") = d.collision_step_rad,
       py::arg("start_tolerance_rad") = d.start_tolerance_rad, py::arg("timestamp_tolerance") = d.timestamp_tolerance,

@@ -47,6 +47,11 @@ std::shared_ptr<const Robot> robotByName(const std::string& name);
 /// joint that is not a free joint, or a model MuJoCo rejects.
 std::shared_ptr<const Robot> robotFromDefinition(const models::RobotDefinition& definition, const std::filesystem::path& mjcf);
 
+/// The robot `mmmsim check --robot NAME [--robot-mjcf PATH]` means: "armar3" (generated; a
+/// robot_mjcf is a UsageError), a shipped robot definition ("g1") or a definition .json file,
+/// which needs robot_mjcf (UsageError naming what it wants). The CLI and the Python module share it.
+std::shared_ptr<const Robot> robotByNameAndMjcf(const std::string& robot, const std::string& robot_mjcf);
+
 /// Any MJCF file: its hinge and slide joints in qpos order are the layout (layoutOfModel);
 /// position limits from the file, no profile. Throws InputError when MuJoCo rejects the file.
 std::shared_ptr<const Robot> robotFromMjcfFile(const std::filesystem::path& path);
