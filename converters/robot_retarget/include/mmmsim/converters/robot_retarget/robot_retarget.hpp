@@ -1,0 +1,93 @@
+#pragma once
+// Generic retargeting MMM → a robot given by its definition (models/robots/<name>.json; G1 first).
+// Per frame a bounded nonlinear least-squares problem in the robot's layout joints (floating base
+// + hinges, MuJoCo units inside), solved with the project's one LM (converters/solve), warm-started
+// from the previous frame:
+//   √w_o · log(R_rw_b(q) · R_target_bᵀ)                        per segment b (rad)
+//   √w_l · (p_rw_L(q) − p_rw_root(q) − t_L) / ℓ_L               per landmark L (fraction of ℓ_L)
+//   √w_p · (p_rw_pelvis(q) − t_pelvis) / ℓ_leg                  the base position
+//   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m)
+//   √w_prev · (q − q_previous)                                  continuity and regularisation
+// bounds: the MJCF joint ranges (the base is unbounded).
+// Alignment (README.md): R_target_b = A · R_mw_s · A_bᵀ… see robot_retarget/README.md; in short
+// the MMM zero pose maps exactly to the robot's zero pose (q = 0, base at the standing height).
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "mmmsim/core/motion.hpp"
+#include "mmmsim/models/robot_definition.hpp"
+#include "mmmsim/sim/model.hpp"
+
+namespace mmmsim::converters {
+
+/// Stance detection on the MMM motion (the foot's ankle centre, MMM world, mm and ms).
+struct StanceOptions {
+  double height_mm = 40.0;       ///< ankle at most this above its standing height …
+  double speed_mm_s = 250.0;     ///< … and slower than this (3D, central difference)
+  int min_frames = 3;            ///< shorter runs are not stance (a foot brushing past)
+};
+
+struct RobotRetargetOptions {
+  double orientation_weight = 1.0;   ///< w_o per rad²
+  double landmark_weight = 0.5;      ///< w_l per (fraction of the limb length)²
+  double pelvis_weight = 4.0;        ///< w_p per (fraction of the leg length)²
+  double contact_weight = 1e4;       ///< w_c per m²: 1 cm of stance-foot slip costs as much as 1 rad of segment error
+  double previous_weight = 1e-4;     ///< w_prev per rad² or m²: tie-break, keeps H positive definite
+  int max_iterations = 30;           ///< LM linear solves per frame (10× on the first frame)
+  bool foot_contact = true;          ///< pin stance feet (needs the definition's feet and floor)
+  StanceOptions stance;
+};
+
+/// One segment correspondence after alignment (for reports and tests).
+struct AlignedSegment {
+  std::string name;        ///< the definition's key, e.g. "upper_arm_left"
+  std::string mmm_body;    ///< MMM body, e.g. "LS"
+  int robot_body = -1;     ///< MuJoCo body id
+  /// R_mmm_body-zero … the robot body's zero-pose orientation in MMM world axes: the target is
+  /// R_rw_b = R_robot_mmm · R_mw_s · C (C = this), so the MMM zero pose (R_mw_s = I) gives the
+  /// robot body's own zero-pose orientation.
+  Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
+};
+
+struct RobotRetargetReport {
+  int frames = 0;
+  long long iterations = 0;                ///< LM linear solves over all frames
+  int frames_not_converged = 0;
+  std::vector<std::string> feet;           ///< names of the feet with stance detection
+  std::vector<int> stance_frames;          ///< per foot: frames pinned
+  std::vector<std::vector<char>> stance;   ///< per foot, per frame
+  double seconds = 0;                      ///< wall time of the solve loop
+};
+
+class RobotRetarget {
+ public:
+  /// `robot`: the definition's MJCF compiled with its floating base as six joints; `layout`: its
+  /// trajectory layout (validate::layoutOfModel); `mmm_height_m`: the MMM body height. Throws
+  /// InputError naming the definition for a body, site or joint the model lacks.
+  RobotRetarget(const sim::Model& robot, LayoutPtr layout, const models::RobotDefinition& definition, double mmm_height_m,
+                RobotRetargetOptions options = {});
+  ~RobotRetarget();
+  RobotRetarget(const RobotRetarget&) = delete;
+  RobotRetarget& operator=(const RobotRetarget&) = delete;
+
+  /// The robot trajectory of an MMM motion (mmmLayout, mm/rad/ms): robot layout, one row per frame,
+  /// the same timestamps. Deterministic.
+  Motion retarget(const Motion& mmm, RobotRetargetReport* report = nullptr) const;
+
+  /// The robot layout row the MMM zero pose maps to: every hinge 0, base at the standing height.
+  Eigen::VectorXd zeroPoseRow() const;
+  const std::vector<AlignedSegment>& segments() const;
+  /// Per segment (segments() order), per frame: the angle between the robot body of `robot`'s
+  /// frame and the aligned MMM segment of `mmm`'s frame [deg] (same frame count).
+  std::vector<std::vector<double>> segmentErrorsDeg(const Motion& mmm, const Motion& robot) const;
+  /// Limb ratio robot/human per landmark (report): "hand_left" → 0.6, …
+  std::vector<std::pair<std::string, double>> limbRatios() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace mmmsim::converters

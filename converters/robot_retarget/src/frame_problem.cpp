@@ -1,0 +1,141 @@
+// One frame's residuals and normal equations (see frame_problem.hpp and robot_retarget.hpp).
+#include "frame_problem.hpp"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace mmmsim::converters::robot_retarget_detail {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+
+/// log(R · R_targetᵀ) as a rotation vector (world frame).
+Vector3d rotationError(const Matrix3d& R, const Matrix3d& R_target) {
+  const Eigen::AngleAxisd aa(R * R_target.transpose());
+  return aa.angle() * aa.axis();
+}
+
+solve::LmSettings frameSettings() {
+  solve::LmSettings s;
+  s.step_tolerance = 1e-6;   // rad / m: far below what the checks or the scores resolve
+  s.cost_tolerance = 1e-6;
+  return s;
+}
+
+}  // namespace
+
+FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& options)
+    : setup_(setup), options_(options), data_(*setup.model), lm_(setup.lower, setup.upper, frameSettings()) {
+  const mjModel* m = setup.model->get();
+  mjData* d = data_.get();
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i];
+  r_segment_.resize(setup.segments.size());
+  r_landmark_.resize(setup.landmarks.size());
+  r_pin_.resize(setup.feet.size());
+  jacp_.resize(3, m->nv), jacr_.resize(3, m->nv), jacp_root_.resize(3, m->nv);
+  J_.resize(3, static_cast<Eigen::Index>(setup.qpos_adr.size()));
+}
+
+void FrameProblem::pose(const Eigen::VectorXd& x) {
+  mjData* d = data_.get();
+  for (size_t i = 0; i < setup_.qpos_adr.size(); ++i) d->qpos[setup_.qpos_adr[i]] = x[static_cast<Eigen::Index>(i)];
+  mj_kinematics(setup_.model->get(), d);
+}
+
+solve::LmResult FrameProblem::solve(const FrameTargets& targets, const std::vector<std::optional<Vector3d>>& pins,
+                                    const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations) {
+  targets_ = &targets;
+  pins_ = &pins;
+  x_previous_ = x_previous;
+  return lm_.solve(*this, x, max_iterations);
+}
+
+double FrameProblem::cost(const Eigen::VectorXd& x) {
+  pose(x);
+  const mjData& d = *data_.get();
+  const double so = std::sqrt(options_.orientation_weight), sl = std::sqrt(options_.landmark_weight);
+  double c = 0;
+  for (size_t k = 0; k < setup_.segments.size(); ++k) {
+    const Matrix3d R = Eigen::Map<const RowMat3>(d.xmat + 9 * setup_.segments[k].robot_body);
+    r_segment_[k] = so * rotationError(R, targets_->R_rw_segment[k]);
+    c += r_segment_[k].squaredNorm();
+  }
+  for (size_t k = 0; k < setup_.landmarks.size(); ++k) {
+    const Landmark& L = setup_.landmarks[k];
+    r_landmark_[k] = sl / L.length_m * (robotPoint(d, L.robot) - robotPoint(d, L.robot_root) - targets_->v_rw_landmark[k]);
+    c += r_landmark_[k].squaredNorm();
+  }
+  if (setup_.base_z >= 0) {
+    r_pelvis_ = std::sqrt(options_.pelvis_weight) / setup_.leg_length_m *
+                (Vector3d(Eigen::Map<const Vector3d>(d.xpos + 3 * setup_.pelvis_body)) - targets_->p_rw_pelvis);
+    c += r_pelvis_.squaredNorm();
+  }
+  for (size_t f = 0; f < setup_.feet.size(); ++f) {
+    if (!(*pins_)[f]) continue;
+    r_pin_[f] = std::sqrt(options_.contact_weight) * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
+    c += r_pin_[f].squaredNorm();
+  }
+  c += options_.previous_weight * (x - x_previous_).squaredNorm();
+  return 0.5 * c;
+}
+
+void FrameProblem::columns(const Jac& jac, Eigen::Matrix<double, 3, Eigen::Dynamic>& J) const {
+  for (size_t i = 0; i < setup_.dof_adr.size(); ++i) J.col(static_cast<Eigen::Index>(i)) = jac.col(setup_.dof_adr[i]);
+}
+
+void FrameProblem::accumulate(const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Vector3d& r, Eigen::MatrixXd& H,
+                              Eigen::VectorXd& g) const {
+  H.noalias() += J.transpose() * J;
+  g.noalias() += J.transpose() * r;
+}
+
+void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H, Eigen::VectorXd& g) {
+  const mjModel* m = setup_.model->get();
+  mjData* d = data_.get();
+  mj_comPos(m, d);  // mj_jac needs cdof and the subtree centres of this configuration
+  H.setZero();
+  g.setZero();
+  const double so = std::sqrt(options_.orientation_weight), sl = std::sqrt(options_.landmark_weight);
+  // The rotation residual's Jacobian is the angular-velocity Jacobian (exact at zero error; the
+  // usual Gauss–Newton approximation elsewhere, as in adapt's constrained retargeting).
+  for (size_t k = 0; k < setup_.segments.size(); ++k) {
+    mj_jacBody(m, d, nullptr, jacr_.data(), setup_.segments[k].robot_body);
+    columns(jacr_, J_);
+    J_ *= so;
+    accumulate(J_, r_segment_[k], H, g);
+  }
+  auto pointJac = [&](const RobotPoint& p, Jac& out) {
+    if (p.site >= 0)
+      mj_jacSite(m, d, out.data(), nullptr, p.site);
+    else
+      mj_jacBody(m, d, out.data(), nullptr, p.body);
+  };
+  for (size_t k = 0; k < setup_.landmarks.size(); ++k) {
+    const Landmark& L = setup_.landmarks[k];
+    pointJac(L.robot, jacp_);
+    pointJac(L.robot_root, jacp_root_);
+    jacp_ -= jacp_root_;
+    columns(jacp_, J_);
+    J_ *= sl / L.length_m;
+    accumulate(J_, r_landmark_[k], H, g);
+  }
+  if (setup_.base_z >= 0) {
+    mj_jacBody(m, d, jacp_.data(), nullptr, setup_.pelvis_body);
+    columns(jacp_, J_);
+    J_ *= std::sqrt(options_.pelvis_weight) / setup_.leg_length_m;
+    accumulate(J_, r_pelvis_, H, g);
+  }
+  for (size_t f = 0; f < setup_.feet.size(); ++f) {
+    if (!(*pins_)[f]) continue;
+    pointJac(setup_.feet[f].robot, jacp_);
+    columns(jacp_, J_);
+    J_ *= std::sqrt(options_.contact_weight);
+    accumulate(J_, r_pin_[f], H, g);
+  }
+  H.diagonal().array() += options_.previous_weight;
+  g.noalias() += options_.previous_weight * (x - x_previous_);
+}
+
+}  // namespace mmmsim::converters::robot_retarget_detail

@@ -1,0 +1,55 @@
+#pragma once
+// One frame's least-squares problem in the robot's layout joints (MuJoCo units): the residuals of
+// robot_retarget.hpp, evaluated with mj_kinematics and mj_jac* on one sim::Data.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "mmmsim/converters/solve/bounded_lm.hpp"
+#include "retarget_setup.hpp"
+
+namespace mmmsim::converters::robot_retarget_detail {
+
+/// The targets of one frame, in the robot's world (metres).
+struct FrameTargets {
+  std::vector<Eigen::Matrix3d> R_rw_segment;   ///< per segment
+  std::vector<Eigen::Vector3d> v_rw_landmark;  ///< per landmark: root → landmark
+  Eigen::Vector3d p_rw_pelvis = Eigen::Vector3d::Zero();
+};
+
+class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
+ public:
+  FrameProblem(const Setup& setup, const RobotRetargetOptions& options);
+
+  /// Solves for x (in: start, out: solution; MuJoCo units per layout column). `pins`: per foot,
+  /// the pinned site position or nullopt.
+  solve::LmResult solve(const FrameTargets& targets, const std::vector<std::optional<Eigen::Vector3d>>& pins,
+                        const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations);
+
+  double cost(const Eigen::VectorXd& x) override;
+  void normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H, Eigen::VectorXd& g) override;
+
+  /// Kinematics at x (for reading positions after a solve).
+  void pose(const Eigen::VectorXd& x);
+  const mjData& data() const { return *data_.get(); }
+
+ private:
+  using Jac = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
+  /// J (3 × variables) from a MuJoCo 3 × nv Jacobian.
+  void columns(const Jac& jac, Eigen::Matrix<double, 3, Eigen::Dynamic>& J) const;
+  void accumulate(const Eigen::Matrix<double, 3, Eigen::Dynamic>& J, const Eigen::Vector3d& r, Eigen::MatrixXd& H, Eigen::VectorXd& g) const;
+
+  const Setup& setup_;
+  RobotRetargetOptions options_;
+  sim::Data data_;
+  solve::BoundedLm<Eigen::Dynamic> lm_;
+  const FrameTargets* targets_ = nullptr;
+  const std::vector<std::optional<Eigen::Vector3d>>* pins_ = nullptr;
+  Eigen::VectorXd x_previous_;
+  std::vector<Eigen::Vector3d> r_segment_, r_landmark_, r_pin_;
+  Eigen::Vector3d r_pelvis_ = Eigen::Vector3d::Zero();
+  Jac jacp_, jacr_, jacp_root_;
+  Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
+};
+
+}  // namespace mmmsim::converters::robot_retarget_detail

@@ -1,0 +1,69 @@
+#pragma once
+// What the per-frame problem needs, measured once from both models: the robot's variables and
+// bounds, the segment alignment, the landmarks with their limb ratios, the standing heights and the
+// feet. Reasoning for the alignment and the scaling: ../README.md.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "mmm_poser.hpp"
+#include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
+#include "mmmsim/sim/qpos_map.hpp"
+
+namespace mmmsim::converters::robot_retarget_detail {
+
+/// A point fixed in a robot body: a site, or the body origin (site = −1).
+struct RobotPoint {
+  int body = -1, site = -1;
+};
+
+/// A landmark L: its position relative to a root point of the same model (the torso for hands and
+/// the head, the pelvis for feet), scaled by the limb ratio ℓ_robot / ℓ_human, plus the zero-pose
+/// difference of the two models carried in the landmark's own segment frame.
+struct Landmark {
+  std::string name;              ///< the segment key, e.g. "hand_left"
+  int segment = -1;              ///< index into Setup::segments (frame of d_seg_m)
+  RobotPoint robot, robot_root;
+  MmmPoint mmm, mmm_root;
+  double ratio = 1;              ///< robot/human root→landmark distance in the zero pose
+  double length_m = 1;           ///< robot root→landmark distance (normalises the residual)
+  Eigen::Vector3d d_seg_m = Eigen::Vector3d::Zero();  ///< zero-pose correction, MMM segment frame
+};
+
+struct Foot {
+  std::string name;
+  RobotPoint robot;              ///< the definition's foot site
+  MmmPoint mmm_ankle;            ///< stance detection
+  double site_height_m = 0;      ///< the site above the floor in the robot's standing zero pose
+  double mmm_standing_ankle_m = 0;
+  int landmark = -1;             ///< the foot's landmark (its unpinned target), −1 when none
+};
+
+struct Setup {
+  const sim::Model* model = nullptr;
+  LayoutPtr layout;
+  std::vector<int> qpos_adr, dof_adr;  ///< per layout column
+  std::vector<double> scale;           ///< per layout column: file unit → MuJoCo
+  Eigen::VectorXd lower, upper;        ///< per column, MuJoCo units
+  Eigen::Matrix3d R_robot_mmm = Eigen::Matrix3d::Identity();  ///< MMM world → robot world
+  std::vector<AlignedSegment> segments;
+  std::vector<MmmPoint> segment_mmm;   ///< per segment: the MMM body
+  std::vector<Landmark> landmarks;
+  int pelvis_body = -1;                ///< robot body of the "pelvis" segment (base position residual)
+  int pelvis_segment = -1;             ///< its index in segments
+  MmmPoint mmm_root;
+  double leg_ratio = 1, leg_length_m = 1;
+  double robot_standing_base_z_m = 0;  ///< base_z with the soles on the floor in the zero pose
+  double floor_z_m = 0;
+  int base_x = -1, base_y = -1, base_z = -1;  ///< layout columns, −1 without a floating base
+  std::vector<Foot> feet;
+  Eigen::VectorXd zero_row_qpos;       ///< per column, MuJoCo units: the robot's standing zero pose
+};
+
+/// Throws InputError naming the definition for names the model lacks.
+Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& definition, MmmPoser& mmm);
+
+/// World position of a robot point after mj_kinematics.
+Eigen::Vector3d robotPoint(const mjData& d, const RobotPoint& p);
+
+}  // namespace mmmsim::converters::robot_retarget_detail
