@@ -11,8 +11,10 @@
 
 #include "g1_fixtures.hpp"
 #include "mmmsim/converters/motion_io.hpp"
+#include "mmmsim/core/error.hpp"
 #include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 #include "mmmsim/scenarios/scenario.hpp"
+#include "mmmsim/sim/qpos_map.hpp"
 
 namespace mmmsim {
 namespace {
@@ -70,34 +72,71 @@ Motion mmmStanding(int frames, double height_m) {
 }
 
 TEST(RobotRetarget, ZeroPoseMapsToTheRobotsZeroPose) {
-  RobotRetarget& rt = g1Retarget(1.75);
+  // A definition without retarget_reference: the MMM zero pose is the robot's zero pose.
+  const auto robot = test::g1Robot();
+  models::RobotDefinition def = *robot->definition;
+  def.retarget_reference.clear();
+  RobotRetarget rt(robot->model, robot->layout, def, 1.75);
   const Eigen::VectorXd zero = rt.zeroPoseRow();
-  // Every hinge 0, the base at the standing height (soles on the floor).
-  for (int i = 0; i < zero.size(); ++i)
+  for (int i = 0; i < zero.size(); ++i) {
     if (i != test::g1Column("base_z")) {
       EXPECT_EQ(zero[i], 0.0) << i;
     }
-  EXPECT_NEAR(zero[test::g1Column("base_z")], 793.0, 10.0);
-  const Motion out = rt.retarget(mmmStanding(20, 1.75));
+  }
+  EXPECT_NEAR(zero[test::g1Column("base_z")], 793.0, 10.0);  // soles on the floor
+  const Motion standing = mmmStanding(20, 1.75);
+  const Motion out = rt.retarget(standing);
   for (int k = 0; k < out.frameCount(); ++k) EXPECT_LT((out.frames.row(k).transpose() - zero).cwiseAbs().maxCoeff(), 1e-6) << k;
-  for (const auto& e : rt.segmentErrorsDeg(mmmStanding(20, 1.75), out)) EXPECT_LT(*std::max_element(e.begin(), e.end()), 1e-6);
+  for (const auto& e : rt.segmentErrorsDeg(standing, out)) EXPECT_LT(*std::max_element(e.begin(), e.end()), 1e-6);
+}
+
+TEST(RobotRetarget, ZeroPoseMapsToTheDefinitionsReferencePose) {
+  // G1's definition: the hanging human forearm is G1's elbow at +π/2 (its zero points forward).
+  RobotRetarget& rt = g1Retarget(1.75);
+  const Eigen::VectorXd ref = rt.zeroPoseRow();
+  EXPECT_DOUBLE_EQ(ref[test::g1Column("left_elbow_joint")], M_PI / 2);
+  EXPECT_DOUBLE_EQ(ref[test::g1Column("right_elbow_joint")], M_PI / 2);
+  const Motion out = rt.retarget(mmmStanding(20, 1.75));
+  for (int k = 0; k < out.frameCount(); ++k) EXPECT_LT((out.frames.row(k).transpose() - ref).cwiseAbs().maxCoeff(), 1e-6) << k;
+}
+
+TEST(RobotRetarget, UnknownReferenceJointNamesTheDefinition) {
+  const auto robot = test::g1Robot();
+  models::RobotDefinition def = *robot->definition;
+  def.retarget_reference["no_such_joint"] = 0.1;
+  try {
+    RobotRetarget rt(robot->model, robot->layout, def, 1.75);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_joint"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("g1"), std::string::npos) << e.what();
+  }
 }
 
 struct Measured {
   std::string name;
   Motion mmm;
   double height_m;
+  std::map<std::string, double> p95_bound_deg;  ///< per segment group
 };
+
+// p95 bounds per segment group, measured (Release, this commit) and rounded up by ~10 %. kitml_00001:
+// G1's ankle roll (±15°), waist roll/pitch (±30°) and the head fixed on the torso leave the legs,
+// torso and head several degrees off; the arms follow within 3°. The scenarios move the arms only.
+const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 12.5}, {"forearm", 2.5}, {"hand", 2.0}, {"head", 19.0}, {"pelvis", 1.2},
+                                                     {"shank", 6.5}, {"thigh", 6.5},  {"torso", 13.0}, {"upper_arm", 3.3}};
+const std::map<std::string, double> kScenarioBoundsDeg{{"foot", 0.1}, {"forearm", 2.7}, {"hand", 2.2}, {"head", 14.0}, {"pelvis", 3.0},
+                                                       {"shank", 0.3}, {"thigh", 0.3},  {"torso", 6.0},  {"upper_arm", 8.7}};
 
 Measured kitmlMotion() {
   const converters::MotionRead r = converters::readMotionAnyDetailed(kitml(), converters::MotionFormat::Kit);
-  return {"kitml_00001", r.motion, r.height_m.value_or(1.75)};
+  return {"kitml_00001", r.motion, r.height_m.value_or(1.75), kKitmlBoundsDeg};
 }
 
 Measured scenarioMmm(const std::string& name) {
   const auto path = std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/" + name + ".json";
   const scenarios::Scenario s = scenarios::loadScenario(path, mmmLayout());
-  return {name, scenarios::scenarioMotion(s, mmmLayout()), 1.75};
+  return {name, scenarios::scenarioMotion(s, mmmLayout()), 1.75, kScenarioBoundsDeg};
 }
 
 TEST(RobotRetarget, SegmentErrorsWithinMeasuredBounds) {
@@ -115,8 +154,53 @@ TEST(RobotRetarget, SegmentErrorsWithinMeasuredBounds) {
                 rep.frames / rep.seconds, double(rep.iterations) / rep.frames, rep.frames_not_converged);
     for (size_t f = 0; f < rep.feet.size(); ++f) std::printf(" %s %d", rep.feet[f].c_str(), rep.stance_frames[f]);
     std::printf("\n");
-    for (const auto& [group, e] : groupErrors(rt, m.mmm, out))
+    for (const auto& [group, e] : groupErrors(rt, m.mmm, out)) {
       std::printf("  %-10s median %6.2f°  p95 %6.2f°  max %6.2f°\n", group.c_str(), quantile(e, 0.5), quantile(e, 0.95), quantile(e, 1.0));
+      ASSERT_TRUE(m.p95_bound_deg.count(group)) << group;
+      EXPECT_LE(quantile(e, 0.95), m.p95_bound_deg.at(group)) << group;
+    }
+  }
+}
+
+TEST(RobotRetarget, Deterministic) {
+  const Measured m = kitmlMotion();
+  const Motion a = g1Retarget(m.height_m).retarget(m.mmm);
+  const auto robot = test::g1Robot();
+  RobotRetarget fresh(robot->model, robot->layout, *robot->definition, m.height_m);
+  const Motion b = fresh.retarget(m.mmm);
+  EXPECT_EQ(a.frames, b.frames);  // bit for bit, also across instances
+}
+
+TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
+  const Measured m = kitmlMotion();
+  RobotRetarget& rt = g1Retarget(m.height_m);
+  converters::RobotRetargetReport rep;
+  const Motion out = rt.retarget(m.mmm, &rep);
+  const auto robot = test::g1Robot();
+  const mjModel* mm = robot->model.get();
+  sim::Data data(robot->model);
+  sim::QposMap map(robot->layout, robot->model);
+  Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(mm->qpos0, mm->nq);
+  ASSERT_EQ(rep.feet.size(), 2u);
+  for (size_t f = 0; f < rep.feet.size(); ++f) {
+    SCOPED_TRACE(rep.feet[f]);
+    EXPECT_GT(rep.stance_frames[f], out.frameCount() / 3);  // kitml_00001 is mostly standing
+    const int site = mj_name2id(mm, mjOBJ_SITE, (rep.feet[f] + "_foot").c_str());
+    Eigen::Vector3d pin;
+    double worst_slip_mm = 0, worst_height_mm = 0;
+    for (int k = 0; k < out.frameCount(); ++k) {
+      if (!rep.stance[f][static_cast<size_t>(k)]) continue;
+      map.toQpos(out.frames.row(k).transpose(), qpos);
+      data.setQpos(qpos.data());
+      const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(data->site_xpos + 3 * site);
+      if (k == 0 || !rep.stance[f][static_cast<size_t>(k - 1)]) pin = p;
+      worst_slip_mm = std::max(worst_slip_mm, 1e3 * (p - pin).head<2>().norm());
+      worst_height_mm = std::max(worst_height_mm, 1e3 * std::abs(p.z() - pin.z()));
+    }
+    std::printf("%s: %d stance frames, slip ≤ %.2f mm, height change ≤ %.2f mm\n", rep.feet[f].c_str(), rep.stance_frames[f],
+                worst_slip_mm, worst_height_mm);
+    EXPECT_LT(worst_slip_mm, 2.0);
+    EXPECT_LT(worst_height_mm, 2.0);
   }
 }
 

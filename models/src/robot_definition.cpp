@@ -99,6 +99,17 @@ void parseSegments(const json& obj, RobotDefinition& d) {
   }
 }
 
+void parseReference(const json& obj, RobotDefinition& d) {
+  if (!obj.is_object()) fail(d.source, "retarget_reference must be an object");
+  onlyKeys(obj, {"joints", "comment"}, "retarget_reference", d.source);
+  if (!obj.contains("joints") || !obj["joints"].is_object()) fail(d.source, "retarget_reference.joints must be an object (joint → rad)");
+  for (auto it = obj["joints"].begin(); it != obj["joints"].end(); ++it) {
+    if (!it->is_number() || !std::isfinite(it->get<double>()))
+      fail(d.source, "retarget_reference.joints." + it.key() + " must be a finite number (rad or mm)");
+    d.retarget_reference[it.key()] = it->get<double>();
+  }
+}
+
 }  // namespace
 
 std::array<std::array<double, 3>, 3> RobotDefinition::R_mmm_robot() const {
@@ -126,7 +137,8 @@ RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::
   } catch (const json::parse_error& e) {
     fail(source_name, std::string("not valid JSON: ") + e.what());
   }
-  onlyKeys(j, {"robot", "comment", "mjcf", "world_frame", "floating_base", "collision_pairs", "floor", "feet", "ground_checks", "segments"},
+  onlyKeys(j, {"robot", "comment", "mjcf", "world_frame", "floating_base", "collision_pairs", "floor", "feet", "ground_checks", "segments",
+                "retarget_reference"},
            "the definition", source_name);
   d.robot = text(j, "robot", "the definition", source_name, true);
   if (!j.contains("mjcf")) fail(source_name, "missing key 'mjcf'");
@@ -152,6 +164,7 @@ RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::
   if (d.feet.empty() != d.floor_geom.empty()) fail(source_name, "feet and floor go together (the ground checks need both)");
   if (j.contains("ground_checks")) parseGround(j["ground_checks"], d);
   if (j.contains("segments")) parseSegments(j["segments"], d);
+  if (j.contains("retarget_reference")) parseReference(j["retarget_reference"], d);
   return d;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <stdexcept>
+#include <string>
 
 #include "mmmsim/core/error.hpp"
 
@@ -50,7 +52,8 @@ Vector3d robotPoint(const mjData& d, const RobotPoint& p) {
                      : Vector3d(Eigen::Map<const Vector3d>(d.xpos + 3 * p.body));
 }
 
-Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& def, MmmPoser& mmm) {
+Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& def, MmmPoser& mmm,
+                 const Eigen::VectorXd& reference_row) {
   const mjModel& m = *robot.get();
   const std::string& src = def.source;
   auto requireBody = [&](const std::string& name, const std::string& key) {
@@ -88,12 +91,17 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
     s.floor_z_m = m.geom_pos[3 * g + 2];
   }
 
-  // The robot's zero pose: every layout joint 0 (the others at qpos0), then lifted so that the
+  // The robot's reference pose (default: every layout joint 0; the others at qpos0), then lifted so that the
   // lowest foot geom (every collision geom of the robot when the definition has no feet) touches the floor.
   sim::Data data(robot);
   mjData& d = *data.get();
   for (int i = 0; i < m.nq; ++i) d.qpos[i] = m.qpos0[i];
-  for (int adr : s.qpos_adr) d.qpos[adr] = 0.0;
+  if (reference_row.size() != 0 && reference_row.size() != n)
+    throw std::invalid_argument("robot retargeting: the reference row has " + std::to_string(reference_row.size()) + " values, the layout " +
+                                std::to_string(n));
+  for (int i = 0; i < n; ++i)
+    d.qpos[s.qpos_adr[static_cast<size_t>(i)]] = reference_row.size() ? reference_row[i] * s.scale[static_cast<size_t>(i)] : 0.0;
+  if (s.base_z >= 0) d.qpos[s.qpos_adr[static_cast<size_t>(s.base_z)]] = 0.0;
   mj_kinematics(&m, &d);
   double lowest = std::numeric_limits<double>::infinity();
   for (const models::FootDefinition& f : def.feet)
@@ -174,6 +182,7 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
       if (a.robot_body == foot.robot.body) mmm_body = a.mmm_body;
     if (mmm_body.empty()) continue;  // no MMM foot: no stance detection for it
     foot.mmm_ankle = mmm.point(mmm_body, "");
+    foot.mmm_sole = mmm.point(mmm_body, mmmLandmarkSite(mmm_body));
     foot.site_height_m = robotPoint(d, foot.robot).z() - s.floor_z_m;
     foot.mmm_standing_ankle_m = mmm.p_world_m(foot.mmm_ankle).z();
     for (size_t k = 0; k < s.landmarks.size(); ++k)

@@ -34,6 +34,7 @@ struct Foot {
   std::string name;
   RobotPoint robot;              ///< the definition's foot site
   MmmPoint mmm_ankle;            ///< stance detection
+  MmmPoint mmm_sole;             ///< the MMM floor estimate (the lowest sole point of the motion)
   double site_height_m = 0;      ///< the site above the floor in the robot's standing zero pose
   double mmm_standing_ankle_m = 0;
   int landmark = -1;             ///< the foot's landmark (its unpinned target), −1 when none
@@ -57,11 +58,13 @@ struct Setup {
   double floor_z_m = 0;
   int base_x = -1, base_y = -1, base_z = -1;  ///< layout columns, −1 without a floating base
   std::vector<Foot> feet;
-  Eigen::VectorXd zero_row_qpos;       ///< per column, MuJoCo units: the robot's standing zero pose
+  Eigen::VectorXd zero_row_qpos;       ///< per column, MuJoCo units: the robot's standing reference pose
 };
 
 /// Throws InputError naming the definition for names the model lacks.
-Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& definition, MmmPoser& mmm);
+/// `reference_row`: the robot layout row (file units) the MMM zero pose maps to; empty: every joint 0.
+Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& definition, MmmPoser& mmm,
+                 const Eigen::VectorXd& reference_row);
 
 /// World position of a robot point after mj_kinematics.
 Eigen::Vector3d robotPoint(const mjData& d, const RobotPoint& p);

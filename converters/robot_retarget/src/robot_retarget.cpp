@@ -3,7 +3,9 @@
 #include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "frame_problem.hpp"
 #include "mmmsim/core/error.hpp"
@@ -19,16 +21,41 @@ using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 constexpr int kFirstFrameIterationFactor = 10;
 
+/// The robot row the MMM zero pose maps to: the options' row, else the definition's
+/// retarget_reference (file units: mm for slides, rad for hinges), else empty (the zero pose).
+Eigen::VectorXd referenceRow(const LayoutPtr& layout, const models::RobotDefinition& def, const RobotRetargetOptions& o) {
+  if (o.reference_row.size() || def.retarget_reference.empty()) return o.reference_row;
+  Eigen::VectorXd row = Eigen::VectorXd::Zero(layout->dof());
+  for (const auto& [joint, value] : def.retarget_reference) {
+    const int c = layout->componentIndex(joint);
+    if (c < 0) throw InputError(def.source + ": retarget_reference.joints: the robot has no joint '" + joint + "'");
+    row[c] = value;
+  }
+  return row;
+}
+
 struct RobotRetarget::Impl {
   Impl(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& def, double height_m, const RobotRetargetOptions& o)
-      : model(robot), mmm(height_m), setup(buildSetup(model, layout, def, mmm)), options(o) {}
+      : model(robot), mmm(height_m), setup(buildSetup(model, layout, def, mmm, referenceRow(layout, def, o))), options(o) {}
   sim::Model model;  // shares the compiled model; setup points at this copy
   MmmPoser mmm;
   Setup setup;
   RobotRetargetOptions options;
 
-  /// The targets of one MMM frame (poser already posed).
-  void targets(const MmmPoser& p, FrameTargets& t) const {
+  /// The MMM motion's floor: its lowest sole point over all frames. Captures stand on z = 0 within
+  /// a few cm; keyframed scenarios leave the root at the origin (soles 0.93 m below it).
+  double mmmFloor(MmmPoser& p, const Motion& mmm) const {
+    if (setup.feet.empty()) return 0.0;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < mmm.frameCount(); ++k) {
+      p.pose(mmm.frames.row(k));
+      for (const Foot& f : setup.feet) lowest = std::min(lowest, p.p_world_m(f.mmm_sole).z());
+    }
+    return std::isfinite(lowest) ? lowest : 0.0;
+  }
+
+  /// The targets of one MMM frame (poser already posed); mmm_floor_z_m: the motion's floor.
+  void targets(const MmmPoser& p, double mmm_floor_z_m, FrameTargets& t) const {
     const Matrix3d& A = setup.R_robot_mmm;
     t.R_rw_segment.resize(setup.segments.size());
     for (size_t k = 0; k < setup.segments.size(); ++k)
@@ -43,7 +70,7 @@ struct RobotRetarget::Impl {
     const Vector3d p_root = p.p_world_m(setup.mmm_root);
     Vector3d horizontal = A * Vector3d(p_root.x(), p_root.y(), 0.0) * setup.leg_ratio;
     horizontal.z() = 0;
-    t.p_rw_pelvis = horizontal + Vector3d(0, 0, setup.robot_standing_base_z_m + setup.leg_ratio * (p_root.z() - p.standingRootHeight_m()));
+    t.p_rw_pelvis = horizontal + Vector3d(0, 0, setup.robot_standing_base_z_m + setup.leg_ratio * (p_root.z() - mmm_floor_z_m - p.standingRootHeight_m()));
   }
 };
 
@@ -77,15 +104,16 @@ Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) c
   MmmPoser poser = impl_->mmm;
   std::vector<FrameTargets> targets(static_cast<size_t>(frames));
   std::vector<std::vector<Vector3d>> ankles(s.feet.size(), std::vector<Vector3d>(static_cast<size_t>(frames)));
+  const double floor_z_m = impl_->mmmFloor(poser, mmm);
   for (int k = 0; k < frames; ++k) {
     poser.pose(mmm.frames.row(k));
-    impl_->targets(poser, targets[static_cast<size_t>(k)]);
+    impl_->targets(poser, floor_z_m, targets[static_cast<size_t>(k)]);
     for (size_t f = 0; f < s.feet.size(); ++f) ankles[f][static_cast<size_t>(k)] = poser.p_world_m(s.feet[f].mmm_ankle);
   }
   std::vector<std::vector<char>> stance;
   for (size_t f = 0; f < s.feet.size(); ++f)
     stance.push_back(impl_->options.foot_contact && s.base_z >= 0
-                         ? stancePhases(ankles[f], s.feet[f].mmm_standing_ankle_m, mmm.timestamps_ms, impl_->options.stance)
+                         ? stancePhases(ankles[f], floor_z_m + s.feet[f].mmm_standing_ankle_m, mmm.timestamps_ms, impl_->options.stance)
                          : std::vector<char>(static_cast<size_t>(frames), 0));
 
   FrameProblem problem(s, impl_->options);
@@ -149,6 +177,7 @@ std::vector<std::vector<double>> RobotRetarget::segmentErrorsDeg(const Motion& m
   const Setup& s = impl_->setup;
   if (mmm.frameCount() != robot.frameCount()) throw std::invalid_argument("segmentErrorsDeg: different frame counts");
   MmmPoser poser = impl_->mmm;
+  const double floor_z_m = impl_->mmmFloor(poser, mmm);
   sim::Data data(impl_->model);
   mjData* d = data.get();
   const mjModel* m = impl_->model.get();
@@ -157,7 +186,7 @@ std::vector<std::vector<double>> RobotRetarget::segmentErrorsDeg(const Motion& m
   FrameTargets t;
   for (int k = 0; k < mmm.frameCount(); ++k) {
     poser.pose(mmm.frames.row(k));
-    impl_->targets(poser, t);
+    impl_->targets(poser, floor_z_m, t);
     for (size_t i = 0; i < s.qpos_adr.size(); ++i) d->qpos[s.qpos_adr[i]] = robot.frames(k, static_cast<Eigen::Index>(i)) * s.scale[i];
     mj_kinematics(m, d);
     for (size_t j = 0; j < s.segments.size(); ++j) {

@@ -1,6 +1,6 @@
 #pragma once
 // Stance phases of one MMM foot: its ankle near its standing height and slow (the MMM world: the
-// floor at z = 0, SPEC §1–2).
+// floor at the motion's lowest sole point).
 #include <Eigen/Core>
 #include <vector>
 

@@ -59,6 +59,9 @@ struct RobotDefinition {
   std::vector<FootDefinition> feet;    ///< empty: no ground checks
   GroundThresholds ground;
   std::map<std::string, SegmentCorrespondence> segments;  ///< keyed by segment name ("pelvis", "hand_left", …)
+  /// The robot pose the MMM zero pose corresponds to in retargeting (joint → rad, or mm for a
+  /// slide); joints not named are 0. Empty: the robot's zero pose.
+  std::map<std::string, double> retarget_reference;
 
   /// The ground checks apply: the definition has a floor and at least one foot.
   bool hasGround() const { return !floor_geom.empty() && !feet.empty(); }

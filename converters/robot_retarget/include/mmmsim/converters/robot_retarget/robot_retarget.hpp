@@ -9,8 +9,9 @@
 //   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m)
 //   √w_prev · (q − q_previous)                                  continuity and regularisation
 // bounds: the MJCF joint ranges (the base is unbounded).
-// Alignment (README.md): R_target_b = A · R_mw_s · A_bᵀ… see robot_retarget/README.md; in short
-// the MMM zero pose maps exactly to the robot's zero pose (q = 0, base at the standing height).
+// Alignment (README.md): the MMM zero pose maps exactly to the robot's reference pose (the
+// definition's retarget_reference, else q = 0), standing on the floor: R_target_b = A · R_mw_s · C_b
+// with A = R_robot_mmm and C_b = Aᵀ · R_rw_b(reference) (every MMM body is world-aligned at zero).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -38,6 +39,10 @@ struct RobotRetargetOptions {
   int max_iterations = 30;           ///< LM linear solves per frame (10× on the first frame)
   bool foot_contact = true;          ///< pin stance feet (needs the definition's feet and floor)
   StanceOptions stance;
+  /// The robot layout row (file units: mm, rad) the MMM zero pose maps to; empty: the
+  /// definition's retarget_reference, or every joint 0 (the robot's zero pose) when it has none.
+  /// The base columns are ignored (the base stands on the floor).
+  Eigen::VectorXd reference_row;
 };
 
 /// One segment correspondence after alignment (for reports and tests).
@@ -45,9 +50,9 @@ struct AlignedSegment {
   std::string name;        ///< the definition's key, e.g. "upper_arm_left"
   std::string mmm_body;    ///< MMM body, e.g. "LS"
   int robot_body = -1;     ///< MuJoCo body id
-  /// R_mmm_body-zero … the robot body's zero-pose orientation in MMM world axes: the target is
-  /// R_rw_b = R_robot_mmm · R_mw_s · C (C = this), so the MMM zero pose (R_mw_s = I) gives the
-  /// robot body's own zero-pose orientation.
+  /// The robot body's reference-pose orientation in MMM world axes: the target is
+  /// R_rw_b = R_robot_mmm · R_mw_s · C, so the MMM zero pose (R_mw_s = I) gives the robot body's
+  /// own reference-pose orientation.
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
 };
 
@@ -76,7 +81,7 @@ class RobotRetarget {
   /// the same timestamps. Deterministic.
   Motion retarget(const Motion& mmm, RobotRetargetReport* report = nullptr) const;
 
-  /// The robot layout row the MMM zero pose maps to: every hinge 0, base at the standing height.
+  /// The robot layout row the MMM zero pose maps to: the reference pose, base at the standing height.
   Eigen::VectorXd zeroPoseRow() const;
   const std::vector<AlignedSegment>& segments() const;
   /// Per segment (segments() order), per frame: the angle between the robot body of `robot`'s
