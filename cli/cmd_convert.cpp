@@ -20,12 +20,15 @@
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/converters/f3_task6d.hpp"
 #include "mmmsim/converters/layout_ranges.hpp"
+#include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/models/mmm_model.hpp"
+#include "mmmsim/models/robot_definition.hpp"
+#include "mmmsim/validate/robot.hpp"
 
 namespace mmmsim::cli {
 namespace {
@@ -77,6 +80,7 @@ class ConvertContext {
   int continuity_choices = 0;  // f2 frames where a second solution was within limits too
   std::vector<std::string> stages;  // e.g. "task6d → mmm (f3)", "mmm → armar3 (f2)"
   std::vector<std::string> warnings;  // "FILE: what" from reading and writing
+  json retarget;                      // generic retargeting: what it measured (null otherwise)
 
  private:
   std::unique_ptr<models::ModelDescription> mmm_;
@@ -221,6 +225,35 @@ void writeArmar3(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
   writeMotionText(p, out);
 }
 
+/// --to NAME is a robot given by a definition: a shipped one ("g1") or a definition .json file.
+bool isRobotDefinitionTarget(const std::string& to) {
+  return models::builtinRobotDefinition(to).has_value() || fs::path(to).extension() == ".json";
+}
+
+/// Generic retargeting MMM → the robot of a definition (converters/robot_retarget), written in the
+/// robot's layout (the seed's text format; its floating base as base_x … base_roll).
+void writeRobotByDefinition(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
+  const auto robot = validate::robotByNameAndMjcf(ctx.opt.to, ctx.opt.robot_mjcf);
+  if (!robot->definition) throw UsageError("--to " + ctx.opt.to + ": not a robot given by a definition");
+  const RobotRetarget retarget(robot->model, robot->layout, *robot->definition, ctx.heightM());
+  RobotRetargetReport rep;
+  const Motion out = retarget.retarget(mmm, &rep);
+  ctx.stages.push_back(fmt::format("mmm → {} (generic retargeting, {:.0f} frames/s)", robot->name, rep.seconds > 0 ? rep.frames / rep.seconds : 0.0));
+  json r;
+  r["robot"] = robot->name;
+  r["robot_mjcf"] = ctx.opt.robot_mjcf;
+  r["frames_not_converged"] = rep.frames_not_converged;
+  r["iterations"] = rep.iterations;
+  json stance = json::object();
+  for (size_t f = 0; f < rep.feet.size(); ++f) stance[rep.feet[f]] = rep.stance_frames[f];
+  r["stance_frames"] = stance;
+  json ratios = json::object();
+  for (const auto& [name, ratio] : retarget.limbRatios()) ratios[name] = ratio;
+  r["limb_ratios"] = ratios;
+  ctx.retarget = std::move(r);
+  writeMotionText(p, out);
+}
+
 // --- the table -----------------------------------------------------------------------------------
 
 const std::vector<Format>& formatTable() {
@@ -255,6 +288,9 @@ const Format& formatByName(const std::string& name, bool for_reading) {
 std::string formatHelp() {
   std::string s;
   for (const Format& f : formatTable()) s += "\n  " + f.name + ": " + f.description;
+  for (const std::string& r : models::builtinRobotDefinitionNames())
+    s += "\n  " + r + ": written only, by generic retargeting onto the robot of its definition (--robot-mjcf)";
+  s += "\n  ROBOT.json: the same for a robot definition file";
   return s;
 }
 
@@ -271,6 +307,7 @@ void addConvertOptions(CLI::App* sub, ConvertOptions& o) {
   sub->add_option("--profile", opt->profile, "armar3: robot profile JSON overriding joint ranges");
   sub->add_option("--bvh-mapping", opt->bvh_mapping, "bvh: skeleton mapping: " + converters::builtinBvhMappingList() + " or a .json file (default: detect from the joint names)");
   sub->add_option("--bvh-unit", opt->bvh_unit, "bvh: length unit: auto, mm, cm, m, inch, cmu (default: the mapping's; written: cm)");
+  sub->add_option("--robot-mjcf", opt->robot_mjcf, "--to a robot definition (g1, ROBOT.json): its MJCF (G1: scene.xml of ../shared/data/robots/unitree_g1)");
   sub->add_option("--height", opt->height_m, fmt::format("MMM body height [m] (default: the input's, else {})", kDefaultBodyHeight_m))->check(CLI::Range(0.5, 2.5));
   sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg] (default: the input's, else 70)")->check(CLI::Range(5.0, 300.0));
 }
@@ -278,8 +315,13 @@ void addConvertOptions(CLI::App* sub, ConvertOptions& o) {
 ConvertOutcome convertMotionFile(const ConvertOptions& o) {
   const ConvertOptions* opt = &o;
   const Format& from = formatByName(opt->from, true);
-  const Format& to = formatByName(opt->to, false);
+  const bool to_robot = isRobotDefinitionTarget(opt->to);
+  static const Format robot_format{"", "", nullptr, writeRobotByDefinition};
+  const Format& to = to_robot ? robot_format : formatByName(opt->to, false);
+  const std::string to_name = to_robot ? opt->to : to.name;
+  if (!opt->robot_mjcf.empty() && !to_robot) throw UsageError("--robot-mjcf applies to --to a robot definition (g1 or a .json) only");
   std::vector<fs::path> inputs{opt->input};
+  if (!opt->robot_mjcf.empty()) inputs.push_back(opt->robot_mjcf);
   if (!opt->torso.empty()) inputs.push_back(opt->torso);
   if (!opt->profile.empty()) inputs.push_back(opt->profile);
   ensureNotAnInput(opt->output, inputs);
@@ -306,17 +348,18 @@ ConvertOutcome convertMotionFile(const ConvertOptions& o) {
   j["input"] = opt->input;
   j["output"] = opt->output;
   j["from"] = from.name;
-  j["to"] = to.name;
+  j["to"] = to_name;
   j["stages"] = ctx.stages;
   j["frames"] = r.frames;
   j["marked_frames"] = r.marked;
   j["clamped_joints"] = ctx.clamp_count;
   j["frames_decided_by_continuity"] = ctx.continuity_choices;
   j["notes"] = ctx.notes;
+  if (!ctx.retarget.is_null()) j["retarget"] = ctx.retarget;
   const int frames = r.frames, marked = r.marked;
   std::string chain;
   for (const std::string& s : ctx.stages) chain += (chain.empty() ? "" : "; ") + s;
-  r.summary = fmt::format("{}: {} frames {} → {}{}{}: {} marked ({:.1f} %){}{}\n", opt->output, frames, from.name, to.name,
+  r.summary = fmt::format("{}: {} frames {} → {}{}{}: {} marked ({:.1f} %){}{}\n", opt->output, frames, from.name, to_name,
                            chain.empty() ? "" : " — ", chain, marked, frames ? 100.0 * marked / frames : 0.0,
                            ctx.clamp_count ? fmt::format(", {} joint values clamped", ctx.clamp_count) : "",
                            opt->flags.empty() ? "" : fmt::format("; notes in {}", opt->flags));

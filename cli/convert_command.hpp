@@ -19,6 +19,7 @@ struct ConvertOptions {
   std::string profile;        // armar3: robot profile overriding ranges
   std::string bvh_mapping;    // bvh: skeleton mapping (built-in name or JSON); empty = detect
   std::string bvh_unit;       // bvh: length unit of the file
+  std::string robot_mjcf;     // --to a robot definition (g1, my_robot.json): its MJCF (G1: scene.xml)
   std::optional<double> height_m, mass_kg;  // MMM body; default: the input's (KIT, BVH) or 1.75 m / 70 kg
 };
 

@@ -121,10 +121,13 @@ struct Measured {
 };
 
 // p95 bounds per segment group, measured (Release, this commit) and rounded up by ~10 %. kitml_00001:
-// G1's ankle roll (±15°), waist roll/pitch (±30°) and the head fixed on the torso leave the legs,
-// torso and head several degrees off; the arms follow within 3°. The scenarios move the arms only.
-const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 12.5}, {"forearm", 2.5}, {"hand", 2.0}, {"head", 19.0}, {"pelvis", 1.2},
-                                                     {"shank", 6.5}, {"thigh", 6.5},  {"torso", 13.0}, {"upper_arm", 3.3}};
+// its captured feet stand tilted by 6–8° (the unconstrained solve follows them, sinking the sole
+// 20–33 mm into the floor); with the floor residuals the stance feet stay flat, so the foot error
+// is the human's tilt (median 17°, the ankle roll's ±15° and the pinned soles pass some of it up
+// the leg and to the pelvis). The waist's ±30° and the head fixed on the torso leave torso and head
+// 6–12° off; the arms follow within 3°. The scenarios move the arms only (the legs stay exact).
+const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 24.5}, {"forearm", 2.5}, {"hand", 2.0}, {"head", 19.0}, {"pelvis", 13.5},
+                                                     {"shank", 9.5}, {"thigh", 12.0}, {"torso", 13.0}, {"upper_arm", 3.3}};
 const std::map<std::string, double> kScenarioBoundsDeg{{"foot", 0.1}, {"forearm", 2.7}, {"hand", 2.2}, {"head", 14.0}, {"pelvis", 3.0},
                                                        {"shank", 0.3}, {"thigh", 0.3},  {"torso", 6.0},  {"upper_arm", 8.7}};
 

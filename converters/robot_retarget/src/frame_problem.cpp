@@ -34,6 +34,7 @@ FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& optio
   r_segment_.resize(setup.segments.size());
   r_landmark_.resize(setup.landmarks.size());
   r_pin_.resize(setup.feet.size());
+  r_sole_.resize(setup.soles.size());
   jacp_.resize(3, m->nv), jacr_.resize(3, m->nv), jacp_root_.resize(3, m->nv);
   J_.resize(3, static_cast<Eigen::Index>(setup.qpos_adr.size()));
 }
@@ -76,6 +77,12 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
     if (!(*pins_)[f]) continue;
     r_pin_[f] = std::sqrt(options_.contact_weight) * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
     c += r_pin_[f].squaredNorm();
+  }
+  // One-sided: only a sphere below the floor has a residual (its lowest point lifted to the floor).
+  for (size_t k = 0; k < setup_.soles.size(); ++k) {
+    const double gap_m = soleCentre(d, setup_.soles[k]).z() - setup_.soles[k].radius_m - setup_.floor_z_m;
+    r_sole_[k] = gap_m < 0 ? std::sqrt(options_.floor_weight) * gap_m : 0.0;
+    c += r_sole_[k] * r_sole_[k];
   }
   c += options_.previous_weight * (x - x_previous_).squaredNorm();
   return 0.5 * c;
@@ -133,6 +140,16 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     columns(jacp_, J_);
     J_ *= std::sqrt(options_.contact_weight);
     accumulate(J_, r_pin_[f], H, g);
+  }
+  for (size_t k = 0; k < setup_.soles.size(); ++k) {
+    if (r_sole_[k] == 0.0) continue;
+    const Vector3d centre = soleCentre(*d, setup_.soles[k]);
+    mj_jac(m, d, jacp_.data(), nullptr, centre.data(), setup_.soles[k].body);
+    Eigen::RowVectorXd row(J_.cols());
+    for (size_t i = 0; i < setup_.dof_adr.size(); ++i) row[static_cast<Eigen::Index>(i)] = jacp_(2, setup_.dof_adr[i]);
+    row *= std::sqrt(options_.floor_weight);
+    H.noalias() += row.transpose() * row;
+    g.noalias() += row.transpose() * r_sole_[k];
   }
   H.diagonal().array() += options_.previous_weight;
   g.noalias() += options_.previous_weight * (x - x_previous_);

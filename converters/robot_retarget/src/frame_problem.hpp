@@ -47,6 +47,7 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   const std::vector<std::optional<Eigen::Vector3d>>* pins_ = nullptr;
   Eigen::VectorXd x_previous_;
   std::vector<Eigen::Vector3d> r_segment_, r_landmark_, r_pin_;
+  std::vector<double> r_sole_;  ///< per sole sphere; 0 when above the floor
   Eigen::Vector3d r_pelvis_ = Eigen::Vector3d::Zero();
   Jac jacp_, jacr_, jacp_root_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;

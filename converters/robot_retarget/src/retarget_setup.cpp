@@ -1,6 +1,7 @@
 // The retargeting's setup, measured from both models in their zero poses (see retarget_setup.hpp).
 #include "retarget_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -47,13 +48,18 @@ std::string landmarkRoot(const std::string& segment) {
 
 }  // namespace
 
+Vector3d soleCentre(const mjData& d, const SoleSphere& s) {
+  const Eigen::Map<const RowMat3> R(d.geom_xmat + 9 * s.geom);
+  return Eigen::Map<const Vector3d>(d.geom_xpos + 3 * s.geom) + R * s.offset_geom_m;
+}
+
 Vector3d robotPoint(const mjData& d, const RobotPoint& p) {
   return p.site >= 0 ? Vector3d(Eigen::Map<const Vector3d>(d.site_xpos + 3 * p.site))
                      : Vector3d(Eigen::Map<const Vector3d>(d.xpos + 3 * p.body));
 }
 
 Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& def, MmmPoser& mmm,
-                 const Eigen::VectorXd& reference_row) {
+                 const Eigen::VectorXd& reference_row, double limit_margin) {
   const mjModel& m = *robot.get();
   const std::string& src = def.source;
   auto requireBody = [&](const std::string& name, const std::string& key) {
@@ -80,6 +86,7 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
     const bool limited = m.jnt_limited[j] != 0;
     s.lower[i] = limited ? m.jnt_range[2 * j] : -std::numeric_limits<double>::infinity();
     s.upper[i] = limited ? m.jnt_range[2 * j + 1] : std::numeric_limits<double>::infinity();
+    if (limited && s.upper[i] - s.lower[i] > 2 * limit_margin) s.lower[i] += limit_margin, s.upper[i] -= limit_margin;
   }
   s.base_x = layout->componentIndex("base_x"), s.base_y = layout->componentIndex("base_y"), s.base_z = layout->componentIndex("base_z");
   const auto R_mmm_robot = def.R_mmm_robot();
@@ -103,13 +110,39 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
     d.qpos[s.qpos_adr[static_cast<size_t>(i)]] = reference_row.size() ? reference_row[i] * s.scale[static_cast<size_t>(i)] : 0.0;
   if (s.base_z >= 0) d.qpos[s.qpos_adr[static_cast<size_t>(s.base_z)]] = 0.0;
   mj_kinematics(&m, &d);
-  double lowest = std::numeric_limits<double>::infinity();
+  // The foot geoms that can meet the floor: the definition's sole geoms and every colliding geom of
+  // a foot body (contype/conaffinity or in a <pair>: what GROUND_PENETRATION checks; G1: also the
+  // foot boxes, 2.5 mm in the floor at `home`).
+  std::vector<int> foot_geoms;
   for (const models::FootDefinition& f : def.feet)
     for (const std::string& gname : f.geoms) {
       const int g = robot.geomId(gname);
       if (g < 0) throw InputError(src + ": feet: the robot model has no geom '" + gname + "'");
-      lowest = std::min(lowest, lowestPoint_m(m, d, g));
+      foot_geoms.push_back(g);
     }
+  std::vector<char> colliding(static_cast<size_t>(m.ngeom), 0);
+  for (int g = 0; g < m.ngeom; ++g) colliding[static_cast<size_t>(g)] = m.geom_contype[g] || m.geom_conaffinity[g];
+  for (int p = 0; p < m.npair; ++p) colliding[static_cast<size_t>(m.pair_geom1[p])] = colliding[static_cast<size_t>(m.pair_geom2[p])] = 1;
+  for (int g = 0; g < m.ngeom; ++g) {
+    if (!colliding[static_cast<size_t>(g)] || std::find(foot_geoms.begin(), foot_geoms.end(), g) != foot_geoms.end()) continue;
+    for (const models::FootDefinition& f : def.feet)
+      if (m.geom_bodyid[g] == robot.bodyId(f.body)) foot_geoms.push_back(g);
+  }
+  double lowest = std::numeric_limits<double>::infinity();
+  for (int g : foot_geoms) {
+    lowest = std::min(lowest, lowestPoint_m(m, d, g));
+    const int body = m.geom_bodyid[g];
+    const double* size = m.geom_size + 3 * g;
+    if (m.geom_type[g] == mjGEOM_CAPSULE) {
+      s.soles.push_back({g, body, Vector3d(0, 0, size[1]), size[0]});
+      s.soles.push_back({g, body, Vector3d(0, 0, -size[1]), size[0]});
+    } else if (m.geom_type[g] == mjGEOM_BOX) {
+      for (int c = 0; c < 8; ++c)
+        s.soles.push_back({g, body, Vector3d((c & 1 ? 1 : -1) * size[0], (c & 2 ? 1 : -1) * size[1], (c & 4 ? 1 : -1) * size[2]), 0.0});
+    } else {
+      s.soles.push_back({g, body, Vector3d::Zero(), m.geom_type[g] == mjGEOM_SPHERE ? size[0] : m.geom_rbound[g]});
+    }
+  }
   if (def.feet.empty())
     for (int g = 0; g < m.ngeom; ++g)
       if (m.geom_bodyid[g] > 0) lowest = std::min(lowest, lowestPoint_m(m, d, g));

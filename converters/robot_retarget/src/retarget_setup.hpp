@@ -40,6 +40,14 @@ struct Foot {
   int landmark = -1;             ///< the foot's landmark (its unpinned target), −1 when none
 };
 
+/// A sphere of a foot geom that touches the floor (a sphere, one end of a capsule, a box corner
+/// with radius 0): its lowest point must stay on or above the floor.
+struct SoleSphere {
+  int geom = -1, body = -1;
+  Eigen::Vector3d offset_geom_m = Eigen::Vector3d::Zero();  ///< centre in the geom frame
+  double radius_m = 0;
+};
+
 struct Setup {
   const sim::Model* model = nullptr;
   LayoutPtr layout;
@@ -58,13 +66,17 @@ struct Setup {
   double floor_z_m = 0;
   int base_x = -1, base_y = -1, base_z = -1;  ///< layout columns, −1 without a floating base
   std::vector<Foot> feet;
+  std::vector<SoleSphere> soles;       ///< the spheres of every foot geom the floor pairs touch (floor residuals)
   Eigen::VectorXd zero_row_qpos;       ///< per column, MuJoCo units: the robot's standing reference pose
 };
 
 /// Throws InputError naming the definition for names the model lacks.
 /// `reference_row`: the robot layout row (file units) the MMM zero pose maps to; empty: every joint 0.
 Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& definition, MmmPoser& mmm,
-                 const Eigen::VectorXd& reference_row);
+                 const Eigen::VectorXd& reference_row, double limit_margin);
+
+/// The centre of a sole sphere after mj_kinematics.
+Eigen::Vector3d soleCentre(const mjData& d, const SoleSphere& s);
 
 /// World position of a robot point after mj_kinematics.
 Eigen::Vector3d robotPoint(const mjData& d, const RobotPoint& p);

@@ -36,7 +36,7 @@ Eigen::VectorXd referenceRow(const LayoutPtr& layout, const models::RobotDefinit
 
 struct RobotRetarget::Impl {
   Impl(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& def, double height_m, const RobotRetargetOptions& o)
-      : model(robot), mmm(height_m), setup(buildSetup(model, layout, def, mmm, referenceRow(layout, def, o))), options(o) {}
+      : model(robot), mmm(height_m), setup(buildSetup(model, layout, def, mmm, referenceRow(layout, def, o), o.limit_margin)), options(o) {}
   sim::Model model;  // shares the compiled model; setup points at this copy
   MmmPoser mmm;
   Setup setup;

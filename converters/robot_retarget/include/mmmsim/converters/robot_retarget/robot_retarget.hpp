@@ -7,8 +7,9 @@
 //   √w_l · (p_rw_L(q) − p_rw_root(q) − t_L) / ℓ_L               per landmark L (fraction of ℓ_L)
 //   √w_p · (p_rw_pelvis(q) − t_pelvis) / ℓ_leg                  the base position
 //   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m)
+//   √w_f · min(0, z_lowest(q) − z_floor)                         per sole sphere (capsule ends; m)
 //   √w_prev · (q − q_previous)                                  continuity and regularisation
-// bounds: the MJCF joint ranges (the base is unbounded).
+// bounds: the MJCF joint ranges shrunk by the checker's margin (the base is unbounded).
 // Alignment (README.md): the MMM zero pose maps exactly to the robot's reference pose (the
 // definition's retarget_reference, else q = 0), standing on the floor: R_target_b = A · R_mw_s · C_b
 // with A = R_robot_mmm and C_b = Aᵀ · R_rw_b(reference) (every MMM body is world-aligned at zero).
@@ -35,6 +36,8 @@ struct RobotRetargetOptions {
   double landmark_weight = 0.5;      ///< w_l per (fraction of the limb length)²
   double pelvis_weight = 4.0;        ///< w_p per (fraction of the leg length)²
   double contact_weight = 1e4;       ///< w_c per m²: 1 cm of stance-foot slip costs as much as 1 rad of segment error
+  double floor_weight = 1e6;         ///< w_f per m² below the floor: 1 mm in costs as much as 1 rad of segment error
+  double limit_margin = 0.005;       ///< bounds = joint ranges shrunk by this (rad, m): the checker's JOINT_LIMIT margin
   double previous_weight = 1e-4;     ///< w_prev per rad² or m²: tie-break, keeps H positive definite
   int max_iterations = 30;           ///< LM linear solves per frame (10× on the first frame)
   bool foot_contact = true;          ///< pin stance feet (needs the definition's feet and floor)
