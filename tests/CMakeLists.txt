@@ -62,6 +62,7 @@ mmmsim_test(test_check_ground LIBS mmmsim_validate)  # G1 from ../shared/data/ro
 mmmsim_test(test_robot_definition LIBS mmmsim_validate)
 mmmsim_test(test_robot_retarget LIBS mmmsim_robot_retarget mmmsim_validate mmmsim_motion_io mmmsim_scenarios)
 mmmsim_test(test_cli_check_g1 LIBS mmmsim_validate nlohmann_json::nlohmann_json)
+mmmsim_test(test_cli_convert_g1 LIBS mmmsim_validate nlohmann_json::nlohmann_json)
 mmmsim_test(test_bvh_read LIBS mmmsim_bvh)
 mmmsim_test(test_report_json LIBS mmmsim_validate)
 mmmsim_test(test_report_html LIBS mmmsim_validate)
