@@ -3,6 +3,9 @@
 // being the same kinematics as the original free joint.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <map>
+
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <fstream>
@@ -33,6 +36,7 @@ TEST(RobotDefinition, ShippedG1) {
   EXPECT_EQ(def->segments.size(), 15u);
   EXPECT_EQ(def->segments.at("hand_left").robot_site, "left_palm");
   EXPECT_EQ(def->segments.at("thigh_right").mmm_body, "RH");
+  EXPECT_EQ(def->retarget_reference, (std::map<std::string, double>{{"left_elbow_joint", M_PI / 2}, {"right_elbow_joint", M_PI / 2}}));
   // G1: x forward, y left, z up → MMM x right, y forward, z up.
   const auto R = def->R_mmm_robot();
   const std::array<std::array<double, 3>, 3> expected{{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
@@ -75,6 +79,9 @@ TEST(RobotDefinition, MalformedFilesNameTheFileAndTheProblem) {
       {ok_head + R"(, "floor": {"geom": "floor"}, "feet": [{"name": "l", "body": "b", "site": "s", "geoms": []}]})", "feet[0].geoms"},
       {ok_head + R"(, "segments": {"pelvis": {"robot": "pelvis"}}})", "segments.pelvis: missing key 'mmm'"},
       {R"({"robot": "r", "mjcf": {"source": "generated"}, "world_frame": {"forward": "+x", "left": "+y", "up": "+z"}})", "mjcf.source"},
+      {ok_head + R"(, "retarget_reference": {"joints": {"knee": "bent"}}})", "retarget_reference.joints.knee must be a finite number"},
+      {ok_head + R"(, "retarget_reference": {"knee": 1}})", "retarget_reference: unknown key 'knee'"},
+      {ok_head + R"(, "retarget_reference": {}})", "retarget_reference.joints must be an object"},
   };
   for (const auto& [text, what] : cases) {
     try {
