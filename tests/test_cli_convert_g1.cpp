@@ -1,6 +1,6 @@
 // `mmmsim convert --from kit --to g1 --robot-mjcf scene.xml IN OUT`: generic retargeting of
 // kitml_00001 onto the G1, written in G1's layout, then `check --robot g1` on the result: no joint
-// limit, ground penetration or floating finding (self-collision and foot skating remain, README).
+// limit, self-collision, ground penetration or floating finding (foot skating remains, README).
 // Usage errors: --to g1 without --robot-mjcf, --robot-mjcf with another target.
 #include <gtest/gtest.h>
 
@@ -40,6 +40,7 @@ TEST(CliConvertG1, KitmlToG1ThenCheck) {
   EXPECT_EQ(report["summary"]["GROUND_PENETRATION"], 0);
   EXPECT_EQ(report["summary"]["FLOATING"], 0);
   EXPECT_EQ(report["summary"]["NONFINITE"], 0);
+  EXPECT_EQ(report["summary"]["SELF_COLLISION"], 0);  // the reference pose's 0.2 rad shoulder abduction (g1.json)
 }
 
 TEST(CliConvertG1, UsageErrors) {
