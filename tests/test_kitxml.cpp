@@ -133,6 +133,18 @@ TEST(KitXml, WriteThenReadIsBitIdentical) {
   EXPECT_TRUE(bitEqual(kitToMmm(a).motion.frames, kitToMmm(b).motion.frames));
 }
 
+// Names and comments with carriage returns (alone and before LF) come back unchanged: XML turns
+// raw CR and CR LF into LF, so the writer must write CR as a character reference (fuzz_kitxml).
+TEST(KitXml, CarriageReturnsInNamesAndCommentsSurviveWriteThenRead) {
+  KitMotion a = readKitXml(kKitFile);
+  a.name = "take\r\n1\r2";
+  a.comments = {"line one\r\nline two\rthree"};  // (the reader trims a comment's ends)
+  const KitMotion b = parseKitXml(formatKitXml(a), "rewritten");
+  EXPECT_EQ(b.name, a.name);
+  EXPECT_EQ(b.comments, a.comments);
+  EXPECT_EQ(parseKitXml(formatKitXml(b), "again").name, a.name);
+}
+
 TEST(KitXml, WrittenFileKeepsKitsLayout) {
   // The original's frame lines, byte for byte (numbers in KIT's files are already shortest form).
   const std::string original = readWholeFile(kKitFile);

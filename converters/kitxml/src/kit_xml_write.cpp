@@ -20,6 +20,9 @@ std::string escaped(const std::string& s) {
       case '>': out += "&gt;"; break;
       case '\'': out += "&apos;"; break;
       case '"': out += "&quot;"; break;
+      // A raw CR would come back as LF (XML end-of-line handling turns CR LF and CR into LF):
+      // as a character reference it survives (found by fuzz_kitxml: a name with CR LF in it).
+      case '\r': out += "&#13;"; break;
       default: out += c;
     }
   }
