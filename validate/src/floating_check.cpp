@@ -11,7 +11,8 @@ void FloatingCheck::run(const CheckInput& in, ViolationLog& log) const {
   if (!in.ground) throw std::invalid_argument("the robot has no ground setup (feet and floor)");
   const models::GroundThresholds& th = in.ground->thresholds;
   const Trajectory& t = *in.trajectory;
-  const GroundTrack track = trackGround(*in.model, t, *in.ground);
+  std::optional<GroundTrack> own;
+  const GroundTrack& track = groundTrackOf(in, own);
   const double height_m = th.floating_height_mm * 1e-3;
   // Airborne: every foot above the tolerance (a NaN frame is not airborne: it ends a stretch).
   auto airborne = [&](int k) { return (track.foot_height_m.row(k).array() > height_m).all(); };

@@ -11,7 +11,8 @@ void FootSkatingCheck::run(const CheckInput& in, ViolationLog& log) const {
   if (!in.ground) throw std::invalid_argument("the robot has no ground setup (feet and floor)");
   const models::GroundThresholds& th = in.ground->thresholds;
   const Trajectory& t = *in.trajectory;
-  const GroundTrack track = trackGround(*in.model, t, *in.ground);
+  std::optional<GroundTrack> own;
+  const GroundTrack& track = groundTrackOf(in, own);
   const double stance_m = th.stance_height_mm * 1e-3, stance_vz_m_s = th.stance_vertical_speed_mm_s * 1e-3;
   const double slip_speed_m_s = th.slip_speed_mm_s * 1e-3, slip_m = th.slip_mm * 1e-3;
   const int frames = t.frameCount();

@@ -10,7 +10,8 @@ namespace mmmsim::validate {
 void GroundPenetrationCheck::run(const CheckInput& in, ViolationLog& log) const {
   if (!in.ground) throw std::invalid_argument("the robot has no ground setup (feet and floor)");
   const GroundSetup& g = *in.ground;
-  const GroundTrack track = trackGround(*in.model, *in.trajectory, g);
+  std::optional<GroundTrack> own;
+  const GroundTrack& track = groundTrackOf(in, own);
   const double limit_mm = -g.thresholds.penetration_mm;
   for (int k = 0; k < track.geom_height_m.rows(); ++k) {
     for (int i = 0; i < track.geom_height_m.cols(); ++i) {

@@ -73,4 +73,9 @@ GroundTrack trackGround(const mjModel& model, const Trajectory& t, const GroundS
   return track;
 }
 
+const GroundTrack& groundTrackOf(const CheckInput& in, std::optional<GroundTrack>& own) {
+  if (in.ground_track) return *in.ground_track;
+  return own.emplace(trackGround(*in.model, *in.trajectory, *in.ground));
+}
+
 }  // namespace mmmsim::validate

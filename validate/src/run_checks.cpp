@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <optional>
 
 #include "mmmsim/validate/acceleration_check.hpp"
 #include "mmmsim/validate/floating_check.hpp"
 #include "mmmsim/validate/foot_skating_check.hpp"
 #include "mmmsim/validate/ground_penetration_check.hpp"
+#include "mmmsim/validate/ground_track.hpp"
 #include "mmmsim/validate/joint_limit_check.hpp"
 #include "mmmsim/validate/jump_check.hpp"
 #include "mmmsim/validate/nonfinite_check.hpp"
@@ -77,9 +79,20 @@ CheckResult check(const CheckInput& input, std::span<const std::unique_ptr<Check
   }
   if (input_ok) {
     result.frames = input.trajectory->frameCount();
+    // The ground checks share one pass over the trajectory. If it throws (e.g. a plane on a moving
+    // body), each ground check meets the error itself and reports CHECK_ERROR.
+    CheckInput shared = input;
+    std::optional<GroundTrack> track;
+    if (shared.ground && !shared.ground_track) {
+      try {
+        track = trackGround(*shared.model, *shared.trajectory, *shared.ground);
+        shared.ground_track = &*track;
+      } catch (const std::exception&) {
+      }
+    }
     for (const std::unique_ptr<Check>& c : checks) {
       try {
-        c->run(input, log);
+        c->run(shared, log);
       } catch (const std::exception& e) {
         log.add(checkError(c->code(), e.what()));
       } catch (...) {

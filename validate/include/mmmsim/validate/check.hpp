@@ -13,6 +13,8 @@
 
 namespace mmmsim::validate {
 
+struct GroundTrack;  // ground_track.hpp
+
 /// Everything a check may read. All pointers but `ground` are non-null and outlive the run;
 /// `limits` and `trajectory` have one entry per joint column. `ground` is set for legged robots
 /// (feet and a floor): only then do the ground checks run.
@@ -22,6 +24,9 @@ struct CheckInput {
   const Limits* limits = nullptr;
   const CheckOptions* options = nullptr;
   const GroundSetup* ground = nullptr;
+  /// The ground checks' shared pass over the trajectory (ground_track.hpp), filled by check() so
+  /// that the trajectory is posed once for all of them; null = each computes it itself.
+  const GroundTrack* ground_track = nullptr;
 };
 
 class Check {

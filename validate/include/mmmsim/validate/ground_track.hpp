@@ -6,8 +6,10 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
+#include "mmmsim/validate/check.hpp"
 #include "mmmsim/validate/ground.hpp"
 #include "mmmsim/validate/trajectory.hpp"
 
@@ -30,5 +32,8 @@ struct GroundTrack {
 
 /// Poses a private copy of `model` at every frame of `trajectory` and measures `ground`.
 GroundTrack trackGround(const mjModel& model, const Trajectory& trajectory, const GroundSetup& ground);
+
+/// The input's shared track when check() filled it, else one computed into `own`.
+const GroundTrack& groundTrackOf(const CheckInput& input, std::optional<GroundTrack>& own);
 
 }  // namespace mmmsim::validate
