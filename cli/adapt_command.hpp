@@ -4,6 +4,7 @@
 // same function per item.
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "check_args.hpp"
@@ -12,14 +13,15 @@
 namespace mmmsim::cli {
 
 struct AdaptArgs {
-  std::string motion, out, robot = "armar3", report, html, timing = "stretch";
+  std::string motion, out, robot = "armar3", robot_mjcf, report, html, timing = "stretch";
+  std::optional<double> height_m;  ///< MMM body height (robots by definition); default: the file's, else 1.75 m
   CheckArgs check;
   double filter_hz = 6.0, buffer_mm = 2.0;
   int filter_order = 4, max_rounds = 6;
   bool no_retarget = false, no_picture = false;
 };
 
-/// --robot, --timing, --filter-hz, --filter-order, --buffer, --max-rounds, --no-retarget,
+/// --robot, --robot-mjcf, --height, --timing, --filter-hz, --filter-order, --buffer, --max-rounds, --no-retarget,
 /// --no-picture and the check thresholds (not MOTION, --out, --report, --html).
 void addAdaptOptions(CLI::App* sub, AdaptArgs& args);
 

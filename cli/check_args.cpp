@@ -1,5 +1,7 @@
 #include "check_args.hpp"
 
+#include <iostream>
+
 #include "mmmsim/converters/motion_io.hpp"
 #include "mmmsim/converters/layout_names.hpp"
 #include "mmmsim/core/error.hpp"
@@ -43,22 +45,25 @@ std::vector<std::filesystem::path> checkInputs(const CheckArgs& a) {
 }
 
 Motion readCheckInput(const std::string& path_text, const std::string& from, const LayoutPtr& default_layout, std::string& read_as,
-                      std::vector<std::string>* warnings) {
+                      std::vector<std::string>* warnings, std::optional<double>* source_height_m) {
   const std::filesystem::path path = path_text;
   std::string ext = path.extension().string();
   for (char& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
   if (ext == ".json") {  // a scenario: its minimum-jerk keyframes
     const scenarios::Scenario s = scenarios::loadScenario(path, mmmLayout());
     read_as = s.layout;
+    if (source_height_m) *source_height_m = s.subject_height_mm * 1e-3;
     return scenarios::scenarioMotion(s, mmmLayout());
   }
   if (ext == ".c3d") throw UsageError(path_text + " holds marker trajectories: fit the MMM to them first (mmmsim fit " + path_text + " --markerset … --out M.txt)");
   if (ext == ".xml" || ext == ".bvh") {  // KIT MMM XML and BVH hold MMM motions
     if (!from.empty() && from != "mmm") throw UsageError(path_text + " is an MMM motion; --from " + from + " does not apply");
     read_as = "mmm";
-    if (!warnings) return readMotionAny(path, MotionFormat::Auto);
     MotionRead r = readMotionAnyDetailed(path, MotionFormat::Auto);
-    warnings->insert(warnings->end(), r.warnings.begin(), r.warnings.end());
+    if (warnings) warnings->insert(warnings->end(), r.warnings.begin(), r.warnings.end());
+    else
+      for (const std::string& w : r.warnings) std::cerr << "mmmsim: warning: " << w << "\n";
+    if (source_height_m) *source_height_m = r.height_m;
     return std::move(r.motion);
   }
   read_as = from.empty() ? default_layout->name() : from;

@@ -3,6 +3,7 @@
 // start state, and reading MOTION in any format the checker accepts. One place, so that adapt's
 // output passes `check` with exactly the settings the user gave both.
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "mmmsim/core/motion.hpp"
@@ -32,7 +33,8 @@ std::vector<std::filesystem::path> checkInputs(const CheckArgs& args);
 /// (MMM), or the seed's text format in layout `from` (a layout name; empty: `default_layout`).
 /// `read_as` receives the layout name. A C3D file is refused with a pointer to `mmmsim fit`.
 /// Reading warnings go to `warnings` when given, else to stderr ("mmmsim: warning: …").
+/// `source_height_m` receives the subject height the file states (KIT MMM XML, a scenario), if any.
 Motion readCheckInput(const std::string& path, const std::string& from, const LayoutPtr& default_layout, std::string& read_as,
-                      std::vector<std::string>* warnings = nullptr);
+                      std::vector<std::string>* warnings = nullptr, std::optional<double>* source_height_m = nullptr);
 
 }  // namespace mmmsim::cli

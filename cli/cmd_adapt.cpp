@@ -45,6 +45,8 @@ validate::WorstFramePicture deviationPicture(const adapt::AdaptResult& r) {
 int runAdapt(const CLI::App& sub, const AdaptArgs& a) {
   std::vector<std::filesystem::path> inputs = checkInputs(a.check);
   inputs.push_back(a.motion);
+  if (!a.robot_mjcf.empty()) inputs.push_back(a.robot_mjcf);
+  if (std::filesystem::path(a.robot).extension() == ".json") inputs.push_back(a.robot);
   for (const std::string& out : {a.out, a.report, a.html})
     if (!out.empty()) ensureNotAnInput(out, inputs);
   if (a.out == a.report || a.out == a.html || (!a.report.empty() && a.report == a.html)) throw UsageError("--out, --report and --html must name different files");
@@ -56,7 +58,7 @@ int runAdapt(const CLI::App& sub, const AdaptArgs& a) {
 
 }  // namespace
 
-std::shared_ptr<const validate::Robot> adaptCommandRobot(const AdaptArgs& a) { return validate::robotByName(a.robot); }
+std::shared_ptr<const validate::Robot> adaptCommandRobot(const AdaptArgs& a) { return validate::robotByNameAndMjcf(a.robot, a.robot_mjcf); }
 
 AdaptOutcome adaptMotionFile(const CLI::App& sub, const AdaptArgs& a, const std::shared_ptr<const validate::Robot>& robot, bool want_json,
                              bool want_html) {
@@ -64,7 +66,8 @@ AdaptOutcome adaptMotionFile(const CLI::App& sub, const AdaptArgs& a, const std:
   if (!(a.filter_hz >= 0) || !std::isfinite(a.filter_hz)) throw UsageError("--filter-hz must be ≥ 0 (0: off)");
   if (!(a.buffer_mm >= 0) || a.buffer_mm > 30) throw UsageError("--buffer must be within 0–30 mm");
   std::string read_as;
-  const Motion mmm = readCheckInput(a.motion, "mmm", mmmLayout(), read_as);
+  std::optional<double> source_height_m;
+  const Motion mmm = readCheckInput(a.motion, "mmm", mmmLayout(), read_as, nullptr, &source_height_m);
   adapt::AdaptOptions options;
   options.filter.cutoff_hz = a.filter_hz;
   options.filter.order = a.filter_order;
@@ -73,6 +76,7 @@ AdaptOutcome adaptMotionFile(const CLI::App& sub, const AdaptArgs& a, const std:
   options.timing = a.timing == "keep" ? adapt::TimingMode::Keep : adapt::TimingMode::Stretch;
   options.max_rounds = a.max_rounds;
   options.check = checkSettings(sub, a.check, *robot);
+  options.mmm_height_m = a.height_m.value_or(source_height_m.value_or(kDefaultBodyHeight_m));
   AdaptOutcome o{adapt::adaptMotion(mmm, robot, options), {}, {}, {}, {}};
   const adapt::AdaptResult& result = o.result;
   const adapt::AdaptReportInfo info{robot->name, a.motion, a.out, a.check.profile, MMMSIM_VERSION};
@@ -86,7 +90,10 @@ AdaptOutcome adaptMotionFile(const CLI::App& sub, const AdaptArgs& a, const std:
 
 void addAdaptOptions(CLI::App* sub, AdaptArgs& args) {
   AdaptArgs* a = &args;
-  sub->add_option("--robot", a->robot, "robot: armar3")->capture_default_str();
+  sub->add_option("--robot", a->robot, "robot: armar3 (f2), g1 (needs --robot-mjcf), or a robot definition .json (models/README.md)")->capture_default_str();
+  sub->add_option("--robot-mjcf", a->robot_mjcf, "the MJCF of a robot given by a definition (G1: its scene.xml, with floor and contact pairs)");
+  sub->add_option("--height", a->height_m, "MMM body height [m] for a robot given by a definition (default: the file's, else 1.75)")
+      ->check(CLI::Range(0.5, 2.5));
   sub->add_option("--timing", a->timing, "stretch: re-time under the velocity/acceleration limits; keep: keep timestamps, smooth")->capture_default_str();
   sub->add_option("--filter-hz", a->filter_hz, "capture-noise low-pass cutoff [Hz] (zero-phase Butterworth; 0: off)")->capture_default_str();
   sub->add_option("--filter-order", a->filter_order, "Butterworth order of one pass")->capture_default_str();

@@ -130,6 +130,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME ArchitectureDoc.DependencyTableMatchesCMake COMMAND ${Python3_EXECUTABLE} ${MMMSIM_SOURCE_DIR}/scripts/check_architecture.py ${MMMSIM_SOURCE_DIR})
 endif()
 mmmsim_test(test_cli_adapt LIBS mmmsim_core nlohmann_json::nlohmann_json)
+mmmsim_test(test_cli_adapt_g1 LIBS mmmsim_validate nlohmann_json::nlohmann_json)
 mmmsim_test(test_batch LIBS mmmsim_batch)
 mmmsim_test(test_cli_batch LIBS mmmsim_core nlohmann_json::nlohmann_json)
 # A real one-node Slurm cluster (munged, slurmctld, slurmd on localhost) runs `mmmsim batch check`

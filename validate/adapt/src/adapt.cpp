@@ -15,21 +15,10 @@
 #include "mmmsim/validate/collision_probe.hpp"
 #include "mmmsim/validate/report.hpp"
 #include "mmmsim/validate/adapt/robot_setup.hpp"
+#include "adapt_steps.hpp"
 
 namespace mmmsim::adapt {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-/// A robot-layout motion (file units) from a trajectory matrix (MuJoCo units).
-Motion toMotion(const validate::Trajectory& binding, const LayoutPtr& layout, const FrameMatrix& q, const std::vector<double>& t_ms) {
-  Motion m(layout, static_cast<int>(q.rows()));
-  m.timestamps_ms = t_ms;
-  for (int k = 0; k < q.rows(); ++k)
-    for (int j = 0; j < q.cols(); ++j) m.frames(k, j) = binding.joints[static_cast<size_t>(j)].toFileUnits(q(k, j));
-  return m;
-}
 
 /// Marks the path frames behind output frames [first, last] (and `pad` on each side) for another
 /// solve with a larger buffer.
@@ -48,32 +37,6 @@ void forcePathFrames(const std::vector<double>& path_s, int first, int last, int
   }
 }
 
-std::string subjectOf(const validate::Violation& v, const validate::CheckInput& in) {
-  if (v.geom_a >= 0) return validate::geomName(*in.model, v.geom_a) + " / " + validate::geomName(*in.model, v.geom_b);
-  return validate::jointNameOf(v, *in.trajectory);
-}
-
-Unresolved describe(const validate::Violation& v, const validate::CheckInput& in, const std::vector<char>& infeasible_path, const std::vector<double>& path_s) {
-  Unresolved u;
-  u.code = validate::codeName(v.code);
-  u.subject = subjectOf(v, in);
-  u.frame_first = v.frame_first;
-  u.frame_last = v.frame_last;
-  const std::string where = v.frame_first == v.frame_last ? fmt::format("frame {}", v.frame_first) : fmt::format("frames {}–{}", v.frame_first, v.frame_last);
-  const std::string unit = validate::unitOf(v, *in.trajectory);
-  bool reachable = true;
-  for (int k = v.frame_first; k <= v.frame_last && k < static_cast<int>(path_s.size()); ++k) {
-    const int p = std::clamp(static_cast<int>(std::lround(path_s[static_cast<size_t>(k)])), 0, static_cast<int>(infeasible_path.size()) - 1);
-    if (infeasible_path[static_cast<size_t>(p)]) reachable = false;
-  }
-  if (v.code == validate::ReasonCode::SelfCollision)
-    u.message = fmt::format("{}: clearance {:.1f} mm not reached in {} (distance {:.1f} mm){}", u.subject, v.limit, where, v.value,
-                            reachable ? "" : " without leaving the joint ranges");
-  else
-    u.message = fmt::format("{} {}: {:.4g} {} against the limit {:.4g} in {}", u.code, u.subject, v.value, unit, v.limit, where);
-  return u;
-}
-
 /// Smallest self-distance per frame [mm], +∞ when no checked pair is within kTimelineHorizon_mm.
 std::vector<double> clearanceTimeline(const validate::Robot& robot, const validate::Trajectory& t) {
   constexpr double kTimelineHorizon_mm = 100.0;
@@ -86,37 +49,12 @@ std::vector<double> clearanceTimeline(const validate::Robot& robot, const valida
   return out;
 }
 
-struct TimedOutput {
-  FrameMatrix q;
-  std::vector<double> t_ms;
-  std::vector<double> path_s;  ///< per output frame: where on the path it lies
-};
-
-/// Stage 3 in the chosen mode, planned against `limit_fraction` of the limits.
-TimedOutput timePath(const FrameMatrix& path, const validate::Trajectory& reference, const PlanningBounds& bounds, const AdaptOptions& options,
-                     double limit_fraction, AdaptResult& out) {
-  TimedOutput timed;
-  if (options.timing == TimingMode::Stretch) {
-    RetimeOptions ro = options.retime;
-    ro.limit_fraction = limit_fraction;
-    TimedPath t = retimeStretch(path, reference.timestamps_ms, bounds.rates, ro, &out.retime);
-    out.retimed = out.retime.retimed;
-    return {std::move(t.q), std::move(t.timestamps_ms), std::move(t.path_s)};
-  }
-  SmoothOptions so = options.smooth;
-  so.limit_fraction = limit_fraction;
-  timed.q = smoothKeep(path, reference.timestamps_ms, bounds.rates, bounds.lower, bounds.upper, so, &out.smooth);
-  timed.t_ms = reference.timestamps_ms;
-  timed.path_s.resize(static_cast<size_t>(path.rows()));
-  for (int k = 0; k < path.rows(); ++k) timed.path_s[static_cast<size_t>(k)] = k;
-  return timed;
-}
-
 }  // namespace
 
 AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate::Robot>& robot, const AdaptOptions& options) {
   if (!mmm.layout || mmm.layout->name() != mmmLayout()->name()) throw InputError("adapt takes an MMM motion (layout mmm)");
   if (mmm.frameCount() < 1) throw InputError("the motion has no frame");
+  if (robot && robot->definition && !hasClosedFormConverter(*robot)) return adaptOnDefinition(mmm, robot, options);
   const RobotSetup setup = robotSetup(robot);
   AdaptResult out;
 
@@ -165,7 +103,7 @@ AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate:
     const auto t_timing = Clock::now();
     TimedOutput timed;
     try {
-      timed = timePath(path, reference, bounds, options, limit_fraction, out);
+      timed = timePath(path, reference.timestamps_ms, bounds, bounds.rates, options, limit_fraction, out);
     } catch (const std::runtime_error& e) {  // no plan meets the limits: reported, nothing written
       out.seconds_timing += secondsSince(t_timing);
       timing_failure = e.what();
@@ -220,7 +158,7 @@ AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate:
     out.unresolved.push_back(u);
   } else if (!out.pass) {
     const validate::CheckInput in = out.output_check.input();
-    for (const validate::Violation& v : out.output_check.result.violations) out.unresolved.push_back(describe(v, in, infeasible, path_s));
+    for (const validate::Violation& v : out.output_check.result.violations) out.unresolved.push_back(describeUnresolved(v, in, infeasible, path_s));
   }
 
   // Deviation of the adapted geometry from the pure f2 result.

@@ -29,7 +29,8 @@ std::string verdictTable(const AdaptResult& r) {
     for (validate::ReasonCode code : validate::kAllReasonCodes) t += fmt::format("<td class=\"{}\">{}</td>", c.count(code) ? "bad" : "ok", c.count(code));
     return t + "</tr>\n";
   };
-  s += row("input (f2, as `check --from mmm`)", r.input_check.result);
+  const std::string input_row = r.converter == "f2" ? std::string("input (f2, as `check --from mmm`)") : "input (" + r.converter + ", as `convert --to` gives it)";
+  s += row(input_row.c_str(), r.input_check.result);
   s += row("output (adapted)", r.output_check.result);
   return s + "</table>\n";
 }
@@ -41,6 +42,13 @@ std::string stageTable(const AdaptResult& r, const AdaptOptions& o) {
                                                   r.filter.order, r.filter.sample_rate_hz, r.filter.frames_changed, r.filter.frames)
                                     : std::string("off"));
   const long solved = std::count(r.path_frame_solved.begin(), r.path_frame_solved.end(), 1);
+  if (r.converter != "f2") {
+    std::string stance;
+    for (size_t f = 0; f < r.robot_retarget.feet.size() && f < r.robot_retarget.stance_frames.size(); ++f)
+      stance += fmt::format("{}{} {}", stance.empty() ? "" : ", ", r.robot_retarget.feet[f], r.robot_retarget.stance_frames[f]);
+    s += fmt::format("<tr><td>2. {}</td><td>{} frames ({} not converged), {} LM iterations; stance frames pinned: {}</td></tr>\n", r.converter,
+                     r.robot_retarget.frames, r.robot_retarget.frames_not_converged, r.robot_retarget.iterations, stance.empty() ? "none" : stance);
+  } else
   s += fmt::format("<tr><td>2. constrained retargeting</td><td>{}</td></tr>\n",
                    o.retarget ? fmt::format("{} of {} frames solved (the others are f2's output bit for bit); {} LM iterations in the last round; "
                                             "smallest self-distance {:.1f} mm before, {:.1f} mm after",
@@ -49,8 +57,9 @@ std::string stageTable(const AdaptResult& r, const AdaptOptions& o) {
                               : std::string("off"));
   if (o.timing == TimingMode::Stretch)
     s += fmt::format("<tr><td>3. timing: stretch</td><td>{}</td></tr>\n",
-                     r.retime.retimed ? fmt::format("re-timed under the velocity and acceleration limits: ×{:.3f} ({:.2f} s → {:.2f} s, {} frames)", r.retime.stretch,
-                                                    r.retime.input_duration_s, r.retime.output_duration_s, r.retime.output_frames)
+                     r.retime.retimed ? fmt::format("re-timed under the velocity and acceleration limits{}: ×{:.3f} ({:.2f} s → {:.2f} s, {} frames)",
+                                                    r.dynamics_acceleration_cap > 0 ? fmt::format(" (accelerations capped at {:.3g} × the path's peaks for the dynamics)", r.dynamics_acceleration_cap) : "",
+                                                    r.retime.stretch, r.retime.input_duration_s, r.retime.output_duration_s, r.retime.output_frames)
                                       : std::string("the path already met the limits: timestamps kept, stretch 1"));
   else {
     double worst = 0;
@@ -64,7 +73,25 @@ std::string stageTable(const AdaptResult& r, const AdaptOptions& o) {
   return s + "</table>\n";
 }
 
+/// Robots by definition: the path against the MMM motion (what `score --to ROBOT` measures) and
+/// where the feet were.
+std::string scoreTable(const AdaptResult& r) {
+  std::string s = "<h2>Segments against the MMM motion</h2>\n<p class=\"note\">Per frame of the adapted path: the angle between each robot "
+                  "body and its aligned MMM segment (the generic retargeting's alignment), against the unfiltered input.</p>\n";
+  s += "<table><tr><th>segment</th><th>robot body</th><th>median [°]</th><th>p95 [°]</th><th>max [°]</th></tr>\n";
+  for (const SegmentDeviation& d : r.score)
+    s += fmt::format("<tr><td>{}</td><td>{}</td><td>{:.2f}</td><td>{:.2f}</td><td>{:.2f}</td></tr>\n", d.segment, d.body, d.deg.median, d.deg.p95, d.deg.max);
+  s += "</table>\n";
+  if (r.feet.empty()) return s;
+  s += "<h2>Feet in the output</h2>\n<table><tr><th>foot</th><th>lowest [mm]</th><th>highest [mm]</th><th>stance slip max [mm]</th><th>stance frames</th></tr>\n";
+  for (const FootFigures& f : r.feet)
+    s += fmt::format("<tr><td>{}</td><td>{:.1f}</td><td>{:.1f}</td><td>{:.1f}</td><td>{}</td></tr>\n", f.foot, f.lowest_mm, f.highest_mm, f.stance_slip_max_mm,
+                     f.stance_frames);
+  return s + "</table>\n";
+}
+
 std::string deviationTable(const AdaptResult& r) {
+  if (r.converter != "f2") return scoreTable(r);
   std::string s = "<h2>Deviation from the pure f2 result</h2>\n<p class=\"note\">Per frame of the adapted path against f2 of the unfiltered input "
                   "(filter and retargeting together; for keep also the smoother).</p>\n";
   s += "<table><tr><th>segment</th><th>body</th><th>mean [°]</th><th>p95 [°]</th><th>max [°]</th></tr>\n";
@@ -95,6 +122,7 @@ std::string stretchPlot(const AdaptResult& r, const AdaptOptions& o) {
 }
 
 std::string clearancePlot(const AdaptResult& r, const AdaptOptions& o) {
+  if (r.clearance_f2_mm.empty() && r.clearance_out_mm.empty()) return "";
   const std::vector<double> t_in = secondsFromStart(r.f2_raw.timestamps_ms), t_out = secondsFromStart(r.output.timestamps_ms);
   const auto clip = [](std::vector<double> v) {
     for (double& x : v) x = std::isfinite(x) ? std::min(x, 100.0) : 100.0;
@@ -121,7 +149,7 @@ std::string jointPlots(const AdaptResult& r) {
   const validate::Trajectory& after = r.output_check.trajectory;
   const validate::Limits& limits = r.output_check.limits;
   const std::vector<double> t_in = secondsFromStart(before.timestamps_ms), t_out = secondsFromStart(after.timestamps_ms);
-  std::string s = "<h2>Joints against their limits, before and after</h2>\n<p class=\"note\">Grey: f2's output of the input; blue: adapted; "
+  std::string s = "<h2>Joints against their limits, before and after</h2>\n<p class=\"note\">Grey: " + r.converter + "'s output of the input; blue: adapted; "
                   "red: the joint's range, dashed: range minus the margin.</p>\n";
   for (int j = 0; j < after.jointCount() && j < before.jointCount(); ++j) {
     const validate::JointBinding& b = after.joints[static_cast<size_t>(j)];
@@ -184,7 +212,7 @@ img.pose{border:1px solid #999;max-width:100%}
   }
   s += stageTable(r, o);
   s += deviationTable(r);
-  s += "<h2>Frame with the largest deviation</h2>\n";
+  s += r.converter == "f2" ? "<h2>Frame with the largest deviation</h2>\n" : "<h2>The human and the robot</h2>\n";
   if (picture.png && !picture.png->empty())
     s += fmt::format(R"(<img class="pose" alt="f2 and adapted" src="data:image/png;base64,{}">)", svg::base64(*picture.png)) +
          fmt::format("<p class=\"note\">{}</p>\n", escape(picture.caption));

@@ -1,6 +1,7 @@
 // adapt's JSON report and stdout summary (docs/adapt_report_schema.md).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "mmmsim/validate/adapt/adapt_report.hpp"
@@ -16,6 +17,8 @@ json summaryJson(const validate::Summary& s, double scale = 1.0) {
 }
 
 json finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
+
+bool isGeneric(const AdaptResult& r) { return r.converter != "f2"; }
 
 json countsJson(const validate::CheckResult& r) {
   json counts = json::object();
@@ -58,6 +61,7 @@ json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptRep
   j["mmmsim_version"] = info.version;
   j["robot"] = info.robot;
   j["motion"] = info.motion;
+  j["converter"] = r.converter;
   j["verdict"] = r.pass ? "pass" : "fail";
   j["output"] = r.pass && !info.output.empty() ? json(info.output) : json(nullptr);
   j["options"] = {{"filter_hz", o.filter.cutoff_hz},
@@ -85,7 +89,15 @@ json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptRep
                    {"min_distance_in_mm", finite(r.retarget.min_distance_in_m * 1000.0)},
                    {"min_distance_out_mm", finite(r.retarget.min_distance_out_m * 1000.0)},
                    {"solved_frames", frameRanges(r.path_frame_solved)}};
+  if (isGeneric(r)) {
+    const converters::RobotRetargetReport& g = r.robot_retarget;
+    json stance = json::object();
+    for (size_t f = 0; f < g.feet.size() && f < g.stance_frames.size(); ++f) stance[g.feet[f]] = g.stance_frames[f];
+    retarget = {{"enabled", true}, {"converter", r.converter}, {"frames", g.frames}, {"iterations", g.iterations},
+                {"frames_not_converged", g.frames_not_converged}, {"stance_frames", stance}, {"seconds", g.seconds}};
+  }
   json timing = {{"mode", timingName(o.timing)}};
+  if (isGeneric(r)) timing["dynamics_acceleration_cap"] = r.dynamics_acceleration_cap > 0 ? json(r.dynamics_acceleration_cap) : json(nullptr);
   if (o.timing == TimingMode::Stretch) {
     timing["retimed"] = r.retime.retimed;
     timing["stretch"] = r.retime.stretch;
@@ -110,10 +122,19 @@ json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptRep
   for (const SegmentDeviation& s : r.segments) segments.push_back({{"segment", s.segment}, {"body", s.body}, {"deg", summaryJson(s.deg)}});
   for (const HandDeviation& h : r.hands)
     hands.push_back({{"hand", h.hand}, {"arm_length_mm", h.arm_length_mm}, {"mm", summaryJson(h.mm)}, {"arm_fraction", summaryJson(h.arm_fraction)}});
-  j["deviation"] = {{"from", "f2 of the unfiltered input"},
-                    {"segments", segments},
-                    {"hands", hands},
-                    {"largest", {{"frame", r.frame_largest_deviation}, {"deg", r.largest_deviation_deg}}}};
+  if (!isGeneric(r))
+    j["deviation"] = {{"from", "f2 of the unfiltered input"},
+                      {"segments", segments},
+                      {"hands", hands},
+                      {"largest", {{"frame", r.frame_largest_deviation}, {"deg", r.largest_deviation_deg}}}};
+  json score = json::array();
+  for (const SegmentDeviation& s : r.score) score.push_back({{"segment", s.segment}, {"body", s.body}, {"deg", summaryJson(s.deg)}});
+  if (isGeneric(r)) j["score"] = {{"against", "the MMM motion (unfiltered), per path frame"}, {"segments", score}};
+  json feet = json::array();
+  for (const FootFigures& f : r.feet)
+    feet.push_back({{"foot", f.foot}, {"lowest_mm", f.lowest_mm}, {"highest_mm", f.highest_mm}, {"stance_slip_max_mm", f.stance_slip_max_mm},
+                    {"stance_frames", f.stance_frames}});
+  if (!r.feet.empty()) j["feet"] = feet;
   json rounds = json::array();
   for (const AdaptRound& a : r.rounds) {
     json counts = json::object();
@@ -132,14 +153,23 @@ json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptRep
 }
 
 std::string adaptSummary(const AdaptResult& r, const AdaptOptions& o, const AdaptReportInfo& info) {
-  std::string s = fmt::format("{} adapt on {}: {} (input as f2 gives it: {}, {} violations)\n", r.pass ? "PASS" : "FAIL", info.robot,
-                              info.motion, r.input_check.result.pass ? "pass" : "fail", r.input_check.result.violations.size());
+  std::string s = fmt::format("{} adapt on {}: {} (input as {} gives it: {}, {} violations)\n", r.pass ? "PASS" : "FAIL", info.robot,
+                              info.motion, r.converter, r.input_check.result.pass ? "pass" : "fail", r.input_check.result.violations.size());
   s += fmt::format("  filter: {}\n", r.filter.applied ? fmt::format("{:g} Hz, {} of {} frames changed", r.filter.cutoff_hz, r.filter.frames_changed, r.filter.frames)
                                                       : std::string("off"));
-  s += fmt::format("  retarget: {} of {} frames solved, {} still infeasible\n",
-                   std::count(r.path_frame_solved.begin(), r.path_frame_solved.end(), 1), r.retarget.frames, r.retarget.frames_infeasible);
+  if (isGeneric(r)) {
+    std::string stance;
+    for (size_t f = 0; f < r.robot_retarget.feet.size() && f < r.robot_retarget.stance_frames.size(); ++f)
+      stance += fmt::format("{}{} {}", stance.empty() ? "" : ", ", r.robot_retarget.feet[f], r.robot_retarget.stance_frames[f]);
+    s += fmt::format("  retarget (generic): {} frames, {} not converged; stance frames: {}\n", r.robot_retarget.frames,
+                     r.robot_retarget.frames_not_converged, stance.empty() ? "none" : stance);
+  } else {
+    s += fmt::format("  retarget: {} of {} frames solved, {} still infeasible\n",
+                     std::count(r.path_frame_solved.begin(), r.path_frame_solved.end(), 1), r.retarget.frames, r.retarget.frames_infeasible);
+  }
   if (o.timing == TimingMode::Stretch)
-    s += fmt::format("  timing: stretch ×{:.3f} ({:.2f} s → {:.2f} s)\n", r.retime.stretch, r.retime.input_duration_s, r.retime.output_duration_s);
+    s += fmt::format("  timing: stretch ×{:.3f} ({:.2f} s → {:.2f} s){}\n", r.retime.stretch, r.retime.input_duration_s, r.retime.output_duration_s,
+                     r.dynamics_acceleration_cap > 0 ? fmt::format(", accelerations capped at {:.3g} × the path's peaks", r.dynamics_acceleration_cap) : "");
   else
     s += fmt::format("  timing: keep ({})\n", r.smooth.changed ? "smoothed" : "unchanged");
   double worst_seg = 0, worst_hand = 0;
@@ -148,8 +178,17 @@ std::string adaptSummary(const AdaptResult& r, const AdaptOptions& o, const Adap
     if (d.deg.p95 >= worst_seg) worst_seg = d.deg.p95, worst_seg_name = d.segment;
   for (const HandDeviation& h : r.hands)
     if (h.mm.p95 >= worst_hand) worst_hand = h.mm.p95, worst_hand_name = h.hand;
-  s += fmt::format("  deviation from f2: largest segment p95 {:.2f}° ({}), hand p95 {:.1f} mm ({}); largest {:.2f}° at frame {}\n", worst_seg,
-                   worst_seg_name, worst_hand, worst_hand_name, r.largest_deviation_deg, r.frame_largest_deviation);
+  if (!isGeneric(r))
+    s += fmt::format("  deviation from f2: largest segment p95 {:.2f}° ({}), hand p95 {:.1f} mm ({}); largest {:.2f}° at frame {}\n", worst_seg,
+                     worst_seg_name, worst_hand, worst_hand_name, r.largest_deviation_deg, r.frame_largest_deviation);
+  if (!r.score.empty()) {
+    const auto worst = std::max_element(r.score.begin(), r.score.end(), [](const SegmentDeviation& a, const SegmentDeviation& b) { return a.deg.median < b.deg.median; });
+    s += fmt::format("  segments against the MMM: median ≤ {:.1f}° (worst {}), p95 ≤ {:.1f}°\n", worst->deg.median, worst->segment,
+                     std::max_element(r.score.begin(), r.score.end(), [](const SegmentDeviation& a, const SegmentDeviation& b) { return a.deg.p95 < b.deg.p95; })->deg.p95);
+  }
+  for (const FootFigures& f : r.feet)
+    s += fmt::format("  foot {}: {:.1f} … {:.1f} mm above the floor, stance slip ≤ {:.1f} mm ({} stance frames)\n", f.foot, f.lowest_mm, f.highest_mm,
+                     f.stance_slip_max_mm, f.stance_frames);
   s += fmt::format("  output check: {} after {} round(s)\n", r.output_check.result.pass ? "pass" : "fail", r.rounds.size());
   for (size_t i = 0; i < r.unresolved.size() && i < 10; ++i) s += "  unresolved: " + r.unresolved[i].message + "\n";
   if (r.unresolved.size() > 10) s += fmt::format("  … {} more unresolved (see the report)\n", r.unresolved.size() - 10);

@@ -34,8 +34,10 @@ void setQpos(sim::Data& data, const validate::Trajectory& t, const double* row) 
 
 }  // namespace
 
+bool hasClosedFormConverter(const validate::Robot& robot) { return robot.description && robot.name == "armar3"; }
+
 RobotSetup robotSetup(const std::shared_ptr<const validate::Robot>& robot) {
-  if (!robot || !robot->description || robot->name != "armar3")
+  if (!robot || !hasClosedFormConverter(*robot))
     throw UsageError("adapt needs a robot with an MMM converter (known: armar3)");
   RobotSetup s;
   s.robot = robot;

@@ -17,6 +17,8 @@
 #include "mmmsim/converters/adapt/constrained_retarget.hpp"
 #include "mmmsim/converters/adapt/limit_smoother.hpp"
 #include "mmmsim/converters/adapt/time_parameterization.hpp"
+#include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/validate/check_on_robot.hpp"
 #include "mmmsim/validate/converter_score.hpp"
 
@@ -34,6 +36,12 @@ struct AdaptOptions {
   int max_rounds = 6;              ///< re-check rounds before giving up
   double max_buffer_m = 0.03;      ///< the largest planning buffer a round may ask for
   validate::RobotCheckSettings check;  ///< profile and thresholds: the same for planning and the final check
+  // Robots given by a definition (G1; adapt_definition.cpp):
+  double mmm_height_m = kDefaultBodyHeight_m;       ///< the MMM body height the motion was recorded with
+  converters::RobotRetargetOptions robot_retarget;  ///< the generic retargeting (stage 2)
+  /// Each round whose check finds TORQUE_LIMIT, BALANCE or a rate limit plans the next one with the
+  /// accelerations capped at this fraction of the output's peaks (dynamics scale with 1/stretch²).
+  double dynamics_slowdown = 0.5;
 };
 
 /// How far the adapted motion is from the pure f2 result (unfiltered input), per segment and hand.
@@ -58,6 +66,15 @@ struct AdaptRound {
   double limit_fraction = 0;       ///< timing plan's fraction of the limits
 };
 
+/// Where a legged robot's feet were in the output (from the check's ground track), per foot.
+struct FootFigures {
+  std::string foot;                ///< the definition's name, "left" / "right"
+  double lowest_mm = 0;            ///< lowest point of its geoms above the floor (negative: in it)
+  double highest_mm = 0;
+  double stance_slip_max_mm = 0;   ///< the largest slide of the foot in stance (validate::footSlides: what FOOT_SKATING measures)
+  int stance_frames = 0;           ///< output frames with the foot at most the stance height above the floor
+};
+
 /// Something the rounds could not satisfy, in words and where.
 struct Unresolved {
   std::string code;     ///< reason code
@@ -68,8 +85,9 @@ struct Unresolved {
 
 struct AdaptResult {
   bool pass = false;               ///< the final check passed: the output may be written
+  std::string converter = "f2";    ///< stage 2's converter: "f2" (ARMAR-III) or "generic retargeting" (a robot definition)
   Motion output;                   ///< robot layout, file units (mm, rad, ms)
-  Motion f2_raw;                   ///< f2 of the unfiltered input (what `check --from mmm` checks)
+  Motion f2_raw;                   ///< the converter's output for the unfiltered input (ARMAR-III: f2, what `check --from mmm` checks)
   Motion path;                     ///< adapted path before timing (f2 frames, robot layout)
   std::vector<char> path_frame_solved;   ///< per path frame: solved by the retargeting (any round)
   validate::RobotCheck input_check;      ///< the check of f2_raw
@@ -86,14 +104,26 @@ struct AdaptResult {
   /// Smallest self-distance per frame [mm] (+∞ when no checked pair is within 100 mm): of f2_raw
   /// (per input frame) and of output (per output frame), for the report's clearance timeline.
   std::vector<double> clearance_f2_mm, clearance_out_mm;
+  // Robots given by a definition:
+  converters::RobotRetargetReport robot_retarget;  ///< the retargeting of the filtered motion
+  /// The adapted path against the MMM motion it came from (unfiltered), per definition segment:
+  /// what `mmmsim score --to ROBOT` measures (RobotRetarget::segmentErrorsDeg).
+  std::vector<SegmentDeviation> score;
+  std::vector<FootFigures> feet;   ///< of the final output (legged robots)
+  double dynamics_acceleration_cap = 0;  ///< the last round's cap as a fraction of the peaks (0: none was needed)
   std::vector<AdaptRound> rounds;
   std::vector<Unresolved> unresolved;  ///< empty when pass
   double seconds_filter = 0, seconds_retarget = 0, seconds_timing = 0, seconds_check = 0;
 };
 
-/// Runs the four stages on `mmm` (mmmLayout(), file units) for `robot` (ARMAR-III: it has f2).
-/// Throws UsageError for a robot without an MMM converter, InputError for input the checker
+/// Runs the four stages on `mmm` (mmmLayout(), file units) for `robot`: ARMAR-III through f2 and
+/// the constrained retargeting; a robot given by a definition (G1) through the generic retargeting
+/// (stance pins, floor, balance), its timing and dynamics rounds (adapt_definition.cpp).
+/// Throws UsageError for a robot with neither, InputError for input the checker
 /// rejects as input (layout, sizes) or irregular timestamps the filter or timing cannot use.
 AdaptResult adaptMotion(const Motion& mmm, const std::shared_ptr<const validate::Robot>& robot, const AdaptOptions& options);
+
+/// The definition robot's pipeline on its own (adaptMotion calls it for such robots).
+AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const validate::Robot>& robot, const AdaptOptions& options);
 
 }  // namespace mmmsim::adapt

@@ -29,6 +29,9 @@ struct RobotSetup {
   std::vector<Hand> hands;
 };
 
+/// True for the robots adapt reaches through a closed-form converter (ARMAR-III: f2).
+bool hasClosedFormConverter(const validate::Robot& robot);
+
 /// ARMAR-III's setup; UsageError for a robot without an MMM converter.
 RobotSetup robotSetup(const std::shared_ptr<const validate::Robot>& robot);
 

@@ -1,0 +1,71 @@
+// `mmmsim adapt --robot g1 --robot-mjcf scene.xml`: the generic retargeting inside adapt's
+// pipeline. A scenario comes out passing `check --robot g1` with the same settings, with the
+// score against the MMM and the feet in the report; an unsatisfiable one (hands clapping into each
+// other) writes nothing and names the pair; a missing --robot-mjcf is a usage error (exit 2).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli_runner.hpp"
+#include "g1_fixtures.hpp"
+
+namespace fs = std::filesystem;
+using mmmsim::test::runCli;
+using mmmsim::test::TempDir;
+
+namespace {
+const std::string kScenarios = MMMSIM_SOURCE_DIR "/scenarios/data/";
+std::string g1Args() { return "--robot g1 --robot-mjcf " + mmmsim::test::g1SceneXml(); }
+nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(std::ifstream(path)); }
+}  // namespace
+
+TEST(CliAdaptG1, ScenarioComesOutPassingTheCheck) {
+  TempDir d("mmmsim_adapt_g1");
+  const auto r = runCli("adapt " + g1Args() + " " + kScenarios + "wave.json --out " + (d / "traj.txt") + " --report " + (d / "r.json") + " --html " +
+                        (d / "r.html") + " --no-picture");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("PASS adapt on g1"), std::string::npos) << r.out;
+  const auto after = runCli("check " + g1Args() + " " + (d / "traj.txt") + " --report " + (d / "check.json"));
+  EXPECT_EQ(after.exit_code, 0) << after.out;
+  const auto j = readJson(d / "r.json");
+  EXPECT_EQ(j["robot"], "g1");
+  EXPECT_EQ(j["converter"], "generic retargeting");
+  EXPECT_EQ(j["output_check"]["frames"], readJson(d / "check.json")["frames"]);
+  EXPECT_FALSE(j.contains("deviation")) << "the f2 deviation block is ARMAR-III's";
+  ASSERT_EQ(j["score"]["segments"].size(), 15u);  // every segment of models/robots/g1.json
+  for (const auto& s : j["score"]["segments"]) {
+    EXPECT_GE(s["deg"]["median"].get<double>(), 0.0);
+    EXPECT_LT(s["deg"]["median"].get<double>(), 20.0) << s.dump();
+  }
+  ASSERT_EQ(j["feet"].size(), 2u);
+  for (const auto& f : j["feet"]) {
+    EXPECT_GT(f["lowest_mm"].get<double>(), -5.0) << f.dump();  // GROUND_PENETRATION's tolerance
+    EXPECT_LT(f["stance_slip_max_mm"].get<double>(), 20.0) << f.dump();
+  }
+  EXPECT_GT(j["stages"]["retarget"]["stance_frames"]["left"].get<int>(), 0);
+  std::ifstream html(d / "r.html");
+  const std::string page((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("Segments against the MMM motion"), std::string::npos);
+  EXPECT_NE(page.find("Feet in the output"), std::string::npos);
+}
+
+TEST(CliAdaptG1, UnsatisfiableWritesNothingAndSaysWhat) {
+  TempDir d("mmmsim_adapt_g1");
+  const auto r = runCli("adapt " + g1Args() + " " + kScenarios + "clap.json --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
+  ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_FALSE(fs::exists(d / "traj.txt"));
+  const auto j = readJson(d / "r.json");
+  EXPECT_EQ(j["verdict"], "fail");
+  ASSERT_FALSE(j["unresolved"].empty());
+  EXPECT_NE(j["unresolved"][0]["message"].get<std::string>().find("hand"), std::string::npos) << j["unresolved"].dump();
+}
+
+TEST(CliAdaptG1, DefinitionRobotNeedsItsMjcf) {
+  TempDir d("mmmsim_adapt_g1");
+  const auto r = runCli("adapt --robot g1 " + kScenarios + "wave.json --out " + (d / "traj.txt"));
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--robot-mjcf"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "traj.txt"));
+}

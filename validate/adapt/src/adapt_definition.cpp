@@ -1,0 +1,184 @@
+// adapt for a robot given by a definition (G1): filter → generic retargeting (segment
+// orientations, scaled landmarks, stance feet pinned, soles above the floor, balance) → timing →
+// re-check with the unchanged checker. A round whose check finds a dynamics or rate finding plans
+// the next one slower; geometry findings (ground, self-collision, limits) are the retargeting's and
+// no later stage can repair them, so they end the rounds and are reported.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "adapt_steps.hpp"
+#include "mmmsim/core/error.hpp"
+#include "mmmsim/validate/adapt/adapt.hpp"
+#include "mmmsim/validate/adapt/adapt_report.hpp"
+#include "mmmsim/validate/adapt/robot_setup.hpp"
+#include "mmmsim/validate/foot_skating_check.hpp"
+#include "mmmsim/validate/ground_track.hpp"
+
+namespace mmmsim::adapt {
+namespace {
+
+/// Findings a slower plan can remove: rates, jumps and (with --dynamics) torques and balance,
+/// whose inertial part scales with 1/stretch².
+bool slowerHelps(validate::ReasonCode code) {
+  switch (code) {
+    case validate::ReasonCode::VelocityLimit:
+    case validate::ReasonCode::AccelerationLimit:
+    case validate::ReasonCode::Jump:
+    case validate::ReasonCode::TorqueLimit: return true;
+    default: return false;
+  }
+}
+
+/// Per column the largest |velocity| and |acceleration| of `q` on its time grid (the checker's
+/// finite differences), MuJoCo units per s and s².
+RateLimits peakRates(const FrameMatrix& q, const std::vector<double>& t_ms) {
+  const int n = static_cast<int>(q.cols());
+  RateLimits peak{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  for (int k = 1; k < q.rows(); ++k) {
+    const double dt1 = (t_ms[static_cast<size_t>(k)] - t_ms[static_cast<size_t>(k - 1)]) * 1e-3;
+    if (!(dt1 > 0)) continue;
+    for (int j = 0; j < n; ++j) {
+      const double v1 = (q(k, j) - q(k - 1, j)) / dt1;
+      peak.velocity[j] = std::max(peak.velocity[j], std::abs(v1));
+      if (k < 2) continue;
+      const double dt0 = (t_ms[static_cast<size_t>(k - 1)] - t_ms[static_cast<size_t>(k - 2)]) * 1e-3;
+      if (!(dt0 > 0)) continue;
+      const double v0 = (q(k - 1, j) - q(k - 2, j)) / dt0;
+      peak.acceleration[j] = std::max(peak.acceleration[j], std::abs(v1 - v0) / (0.5 * (dt0 + dt1)));
+    }
+  }
+  return peak;
+}
+
+/// The robot's rate limits with every column also capped at `fraction` of the input path's peak
+/// acceleration (and √fraction of its peak velocity): a uniform slow-down by about 1/√fraction
+/// where the path is fastest, expressed as limits so that the time-optimal stage keeps the rest.
+RateLimits cappedRates(const RateLimits& robot, const RateLimits& peak, double fraction) {
+  constexpr double kFloor = 1e-3;  // a column that does not move: any positive limit holds
+  RateLimits r = robot;
+  for (int j = 0; j < r.velocity.size(); ++j) {
+    r.velocity[j] = std::min(r.velocity[j], std::max(kFloor, std::sqrt(fraction) * peak.velocity[j]));
+    r.acceleration[j] = std::min(r.acceleration[j], std::max(kFloor, fraction * peak.acceleration[j]));
+  }
+  return r;
+}
+
+std::vector<FootFigures> footFigures(const validate::RobotCheck& check) {
+  std::vector<FootFigures> out;
+  const validate::GroundSetup* ground = check.robot->ground ? &*check.robot->ground : nullptr;
+  if (!ground || check.trajectory.frameCount() == 0) return out;
+  const validate::GroundTrack track = validate::trackGround(*check.robot->model.get(), check.trajectory, *ground);
+  const double stance_m = ground->thresholds.stance_height_mm * 1e-3;
+  for (size_t f = 0; f < ground->feet.size(); ++f) {
+    const auto h = track.foot_height_m.col(static_cast<int>(f));
+    FootFigures fig;
+    fig.foot = ground->feet[f].name;
+    fig.lowest_mm = h.minCoeff() * 1e3;
+    fig.highest_mm = h.maxCoeff() * 1e3;
+    fig.stance_frames = static_cast<int>((h.array() <= stance_m).count());
+    out.push_back(fig);
+  }
+  for (const validate::FootSlide& s : validate::footSlides(check.trajectory, *ground, track))
+    out[static_cast<size_t>(s.foot)].stance_slip_max_mm = std::max(out[static_cast<size_t>(s.foot)].stance_slip_max_mm, s.farthest_m * 1e3);
+  return out;
+}
+
+}  // namespace
+
+AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const validate::Robot>& robot, const AdaptOptions& options) {
+  if (!mmm.layout || mmm.layout->name() != mmmLayout()->name()) throw InputError("adapt takes an MMM motion (layout mmm)");
+  if (mmm.frameCount() < 1) throw InputError("the motion has no frame");
+  if (!robot || !robot->definition) throw UsageError("adapt: the robot has no definition and no MMM converter");
+  AdaptResult out;
+  out.converter = "generic retargeting";
+  const converters::RobotRetarget retarget(robot->model, robot->layout, *robot->definition, options.mmm_height_m, options.robot_retarget);
+
+  // The input's own verdict: the retargeting of the unfiltered motion, as `convert --to` gives it.
+  auto t0 = Clock::now();
+  converters::RobotRetargetReport raw_report;
+  out.f2_raw = retarget.retarget(mmm, &raw_report);
+  out.seconds_retarget += secondsSince(t0);
+  t0 = Clock::now();
+  out.input_check = validate::checkOnRobot(robot, out.f2_raw, options.check);
+  out.seconds_check += secondsSince(t0);
+
+  // 1. Filter; 2. retargeting of the filtered motion (the same retargeting: it holds the feet
+  // and the floor itself, so there is no second, constrained pass as for ARMAR-III).
+  t0 = Clock::now();
+  const Motion filtered = filterMmmMotion(mmm, options.filter, &out.filter);
+  out.seconds_filter = secondsSince(t0);
+  t0 = Clock::now();
+  if (out.filter.applied) {
+    out.path = retarget.retarget(filtered, &out.robot_retarget);
+  } else {
+    out.path = out.f2_raw;
+    out.robot_retarget = raw_report;
+  }
+  out.seconds_retarget += secondsSince(t0);
+  out.path_frame_solved.assign(static_cast<size_t>(out.path.frameCount()), 1);
+
+  const std::vector<std::vector<double>> errors_deg = retarget.segmentErrorsDeg(mmm, out.path);
+  for (size_t s = 0; s < retarget.segments().size(); ++s) {
+    const converters::AlignedSegment& a = retarget.segments()[s];
+    out.score.push_back({a.name, mj_id2name(robot->model.get(), mjOBJ_BODY, a.robot_body), validate::summarize(errors_deg[s])});
+  }
+
+  // 3. Timing and 4. re-check, in rounds.
+  const validate::Trajectory reference = validate::bindTrajectory(robot->model, out.path);
+  const validate::Limits limits = validate::robotLimitsFor(*robot, reference, options.check);
+  const PlanningBounds bounds = planningBounds(reference, limits, options.check.options);
+  const RateLimits peak = peakRates(reference.q, reference.timestamps_ms);
+  const double limit_fraction = options.timing == TimingMode::Stretch ? options.retime.limit_fraction : options.smooth.limit_fraction;
+  double cap = 0;  // 0: the robot's limits alone
+  std::vector<double> path_s;
+  std::string timing_failure;
+  for (int round = 0; round < std::max(1, options.max_rounds); ++round) {
+    t0 = Clock::now();
+    TimedOutput timed;
+    try {
+      timed = timePath(reference.q, reference.timestamps_ms, bounds, cap > 0 ? cappedRates(bounds.rates, peak, cap) : bounds.rates, options,
+                       limit_fraction, out);
+    } catch (const std::runtime_error& e) {
+      out.seconds_timing += secondsSince(t0);
+      timing_failure = e.what();
+      break;
+    }
+    out.seconds_timing += secondsSince(t0);
+    path_s = std::move(timed.path_s);
+
+    t0 = Clock::now();
+    out.output = toMotion(reference, robot->layout, timed.q, timed.t_ms);
+    out.output_check = validate::checkOnRobot(robot, out.output, options.check);
+    out.seconds_check += secondsSince(t0);
+
+    AdaptRound r;
+    r.pass = out.output_check.result.pass;
+    r.count_per_code = out.output_check.result.count_per_code;
+    r.limit_fraction = cap > 0 ? cap : limit_fraction;
+    out.rounds.push_back(r);
+    out.dynamics_acceleration_cap = cap;
+    if (r.pass) break;
+    bool slower = false, other = false;
+    for (const validate::Violation& v : out.output_check.result.violations) (slowerHelps(v.code) ? slower : other) = true;
+    if (!slower || other) break;  // nothing the timing can change, or findings it cannot repair as well
+    cap = cap > 0 ? cap * options.dynamics_slowdown : options.dynamics_slowdown;
+  }
+
+  out.pass = timing_failure.empty() && out.output_check.result.pass;
+  if (!timing_failure.empty()) {
+    Unresolved u;
+    u.code = validate::codeName(validate::ReasonCode::AccelerationLimit);
+    u.subject = "timing";
+    u.message = "timing (" + timingName(options.timing) + "): " + timing_failure;
+    out.unresolved.push_back(u);
+  } else if (!out.pass) {
+    const validate::CheckInput in = out.output_check.input();
+    for (const validate::Violation& v : out.output_check.result.violations) out.unresolved.push_back(describeUnresolved(v, in, {}, path_s));
+  }
+  if (out.output_check.robot) out.feet = footFigures(out.output_check);
+  return out;
+}
+
+}  // namespace mmmsim::adapt
