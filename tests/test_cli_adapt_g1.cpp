@@ -51,15 +51,30 @@ TEST(CliAdaptG1, ScenarioComesOutPassingTheCheck) {
   EXPECT_NE(page.find("Feet in the output"), std::string::npos);
 }
 
-TEST(CliAdaptG1, UnsatisfiableWritesNothingAndSaysWhat) {
+// clap drives the hands into each other (on ARMAR-III its expected verdict is SELF_COLLISION);
+// the retargeting's self-distance term keeps them apart, and a round with a larger buffer clears
+// what the check still finds between frames.
+TEST(CliAdaptG1, ClappingHandsAreKeptApart) {
   TempDir d("mmmsim_adapt_g1");
   const auto r = runCli("adapt " + g1Args() + " " + kScenarios + "clap.json --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = readJson(d / "r.json");
+  EXPECT_EQ(j["input_check"]["counts"]["SELF_COLLISION"], 1) << "the direct conversion without the adapt rounds";
+  EXPECT_EQ(runCli("check " + g1Args() + " " + (d / "traj.txt")).exit_code, 0);
+}
+
+TEST(CliAdaptG1, UnsatisfiableWritesNothingAndSaysWhat) {
+  TempDir d("mmmsim_adapt_g1");
+  // One round only: the 2 mm buffer leaves the clapping hands touching between frames, and no
+  // second round may widen it.
+  const auto r = runCli("adapt " + g1Args() + " " + kScenarios + "clap.json --max-rounds 1 --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
   ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_FALSE(fs::exists(d / "traj.txt"));
   const auto j = readJson(d / "r.json");
   EXPECT_EQ(j["verdict"], "fail");
   ASSERT_FALSE(j["unresolved"].empty());
-  EXPECT_NE(j["unresolved"][0]["message"].get<std::string>().find("hand"), std::string::npos) << j["unresolved"].dump();
+  EXPECT_EQ(j["unresolved"][0]["code"], "SELF_COLLISION") << j["unresolved"].dump();
+  EXPECT_NE(j["unresolved"][0]["subject"].get<std::string>().find("hand"), std::string::npos) << j["unresolved"].dump();
 }
 
 TEST(CliAdaptG1, DefinitionRobotNeedsItsMjcf) {

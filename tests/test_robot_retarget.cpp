@@ -15,6 +15,7 @@
 #include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 #include "mmmsim/scenarios/scenario.hpp"
 #include "mmmsim/sim/qpos_map.hpp"
+#include "mmmsim/validate/check_on_robot.hpp"
 
 namespace mmmsim {
 namespace {
@@ -126,10 +127,16 @@ struct Measured {
 // is the human's tilt (median 17°, the ankle roll's ±15° and the pinned soles pass some of it up
 // the leg and to the pelvis). The waist's ±30° and the head fixed on the torso leave torso and head
 // 6–12° off; the arms follow within 3°. The scenarios move the arms only (the legs stay exact).
+// The self-distance term (hands kept off the hip capsules) costs the legs of kitml_00001 about 2°
+// at p95 (shank 8.6 → 9.7°, thigh 9.0 → 12.2°).
 const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 24.0}, {"forearm", 2.4}, {"hand", 2.3}, {"head", 18.0}, {"pelvis", 15.5},
-                                                     {"shank", 9.5}, {"thigh", 10.0}, {"torso", 14.0}, {"upper_arm", 3.2}};
+                                                     {"shank", 10.7}, {"thigh", 13.5}, {"torso", 14.0}, {"upper_arm", 3.2}};
 const std::map<std::string, double> kScenarioBoundsDeg{{"foot", 0.1}, {"forearm", 7.3}, {"hand", 2.0}, {"head", 13.0}, {"pelvis", 4.6},
                                                        {"shank", 0.6}, {"thigh", 0.6},  {"torso", 5.0},  {"upper_arm", 9.2}};
+// clap brings the hands together through each other: the self-distance term stops them 2 mm
+// apart, so its arms are off by what that costs (upper arm p95 16.2°, forearm 9.2°, hand 7.6°).
+const std::map<std::string, double> kClapBoundsDeg{{"foot", 0.1}, {"forearm", 10.2}, {"hand", 8.4}, {"head", 13.0}, {"pelvis", 4.6},
+                                                   {"shank", 0.6}, {"thigh", 0.6},  {"torso", 5.0},  {"upper_arm", 18.0}};
 
 Measured kitmlMotion() {
   const converters::MotionRead r = converters::readMotionAnyDetailed(kitml(), converters::MotionFormat::Kit);
@@ -139,7 +146,7 @@ Measured kitmlMotion() {
 Measured scenarioMmm(const std::string& name) {
   const auto path = std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/" + name + ".json";
   const scenarios::Scenario s = scenarios::loadScenario(path, mmmLayout());
-  return {name, scenarios::scenarioMotion(s, mmmLayout()), 1.75, kScenarioBoundsDeg};
+  return {name, scenarios::scenarioMotion(s, mmmLayout()), 1.75, name == "clap" ? kClapBoundsDeg : kScenarioBoundsDeg};
 }
 
 TEST(RobotRetarget, SegmentErrorsWithinMeasuredBounds) {
@@ -161,6 +168,33 @@ TEST(RobotRetarget, SegmentErrorsWithinMeasuredBounds) {
       std::printf("  %-10s median %6.2f°  p95 %6.2f°  max %6.2f°\n", group.c_str(), quantile(e, 0.5), quantile(e, 0.95), quantile(e, 1.0));
       ASSERT_TRUE(m.p95_bound_deg.count(group)) << group;
       EXPECT_LE(quantile(e, 0.95), m.p95_bound_deg.at(group)) << group;
+    }
+  }
+}
+
+// The self-distance term: clap drives G1's hands into each other. Without the term the check
+// finds the hand pair penetrating at the frames; with it every frame keeps the pair apart (the
+// frames themselves; between frames is adapt's re-check round).
+TEST(RobotRetarget, SelfDistanceTermKeepsTheHandsApart) {
+  const Measured m = scenarioMmm("clap");
+  const auto robot = test::g1Robot();
+  validate::RobotCheckSettings frames_only;
+  frames_only.options.check_between_frames = false;
+  for (const bool term : {false, true}) {
+    SCOPED_TRACE(term ? "with the term" : "without");
+    converters::RobotRetargetOptions o;
+    o.self_collision = term;
+    const RobotRetarget rt(robot->model, robot->layout, *robot->definition, m.height_m, o);
+    const validate::RobotCheck c = validate::checkOnRobot(robot, rt.retarget(m.mmm), frames_only);
+    const int collisions = c.result.count(validate::ReasonCode::SelfCollision);
+    if (!term) {
+      ASSERT_GE(collisions, 1);
+      double deepest_mm = 0;
+      for (const validate::Violation& v : c.result.violations) deepest_mm = std::min(deepest_mm, v.value);
+      EXPECT_LT(deepest_mm, -20.0) << "the hands go well into each other";
+    } else {
+      EXPECT_EQ(collisions, 0);
+      EXPECT_TRUE(c.result.pass) << c.result.violations.size();
     }
   }
 }

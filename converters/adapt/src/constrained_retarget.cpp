@@ -3,11 +3,11 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 #include "mmmsim/converters/solve/bounded_lm.hpp"
 #include "mmmsim/sim/contact_tuning.hpp"
+#include "mmmsim/sim/self_distance.hpp"
 
 namespace mmmsim::adapt {
 namespace {
@@ -59,7 +59,6 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
     p_target_.resize(setup.hands.size());
     jacp_.resize(3, m->nv);
     jacr_.resize(3, m->nv);
-    jacp2_.resize(3, m->nv);
     J_.resize(3, n);
     Jd_.resize(n);
     active_.reserve(static_cast<size_t>(m->nconmax));
@@ -130,12 +129,7 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
   double minDistance(const Eigen::VectorXd& q) {
     pose(q);
     mj_collision(copy_.model(), copy_.data());
-    const mjModel* m = copy_.model();
-    const mjData* d = copy_.data();
-    double best = std::numeric_limits<double>::infinity();
-    for (int c = 0; c < d->ncon; ++c)
-      if (sim::isSelfContact(*m, d->contact[c])) best = std::min(best, d->contact[c].dist);
-    return best;
+    return sim::smallestSelfDistance(*copy_.model(), *copy_.data());
   }
 
   bool inBounds(const Eigen::VectorXd& q) const {
@@ -161,12 +155,9 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
     }
     cost += options_.prior_weight * (x - q_ref_).squaredNorm();
     if (has_previous_) cost += options_.previous_weight * (x - q_previous_).squaredNorm();
-    active_.clear();
-    for (int c = 0; c < d->ncon; ++c) {
-      const mjContact& con = d->contact[c];
-      if (!sim::isSelfContact(*m, con) || !(con.dist < target_distance_m_)) continue;
-      active_.push_back(c);
-      const double violation = target_distance_m_ - con.dist;
+    sim::selfContactsCloserThan(*m, *d, target_distance_m_, active_);
+    for (int c : active_) {
+      const double violation = target_distance_m_ - d->contact[c].dist;
       cost += options_.collision_weight * violation * violation;
     }
     return 0.5 * cost;
@@ -202,17 +193,8 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
       g += options_.previous_weight * (x - q_previous_);
     }
     for (int c : active_) {
-      // d(dist)/dq = nᵀ(J(b2, p2) − J(b1, p1)), p1/p2 the witness points on geom1/geom2.
       const mjContact& con = d->contact[c];
-      const Vector3d normal(con.frame[0], con.frame[1], con.frame[2]);  // from geom1 towards geom2
-      const Vector3d mid(con.pos[0], con.pos[1], con.pos[2]);
-      const Vector3d p1 = mid - 0.5 * con.dist * normal, p2 = mid + 0.5 * con.dist * normal;
-      mj_jac(m, d, jacp_.data(), nullptr, p1.data(), m->geom_bodyid[con.geom1]);
-      mj_jac(m, d, jacp2_.data(), nullptr, p2.data(), m->geom_bodyid[con.geom2]);
-      for (int i = 0; i < n; ++i) {
-        const int dof = dof_adr_[static_cast<size_t>(i)];
-        Jd_[i] = normal.dot(jacp2_.col(dof) - jacp_.col(dof));
-      }
+      distance_gradient_.compute(*m, *d, con, dof_adr_, Jd_);
       const double violation = target_distance_m_ - con.dist;  // residual √w·violation, d(residual)/dq = −√w·Jd
       H.noalias() += options_.collision_weight * Jd_ * Jd_.transpose();
       g.noalias() -= options_.collision_weight * violation * Jd_;
@@ -253,7 +235,8 @@ class ConstrainedRetarget::Problem final : public solve::LeastSquaresProblem<Eig
   double target_distance_m_ = 0;
   double carried_shift_m_ = 0;
   Eigen::VectorXd last_ref_;  // the targets of the last frame solved (for the step box)
-  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_, jacp2_;  // MuJoCo's 3 × nv, row-major
+  Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jacp_, jacr_;  // MuJoCo's 3 × nv, row-major
+  sim::SelfDistanceGradient distance_gradient_{*copy_.model()};
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
   Eigen::VectorXd Jd_;
   std::vector<int> active_;  // contacts of the last cost() closer than the target distance

@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "mmmsim/sim/contact_tuning.hpp"
+
 namespace mmmsim::converters::robot_retarget_detail {
 namespace {
 
@@ -17,6 +19,12 @@ Vector3d rotationError(const Matrix3d& R, const Matrix3d& R_target) {
   return aa.angle() * aa.axis();
 }
 
+// Pairs are reported up to this far beyond the clearance (room to see a pair approach before its
+// residual switches on); the shifted-penalty rounds and when a distance counts as reached.
+constexpr double kContactHorizon_m = 0.04;
+constexpr int kPenaltyRounds = 6;
+constexpr double kDistanceTolerance_m = 1e-5;
+
 solve::LmSettings frameSettings() {
   solve::LmSettings s;
   s.step_tolerance = 1e-6;   // rad / m: far below what the checks or the scores resolve
@@ -27,9 +35,13 @@ solve::LmSettings frameSettings() {
 }  // namespace
 
 FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& options)
-    : setup_(setup), options_(options), data_(*setup.model), lm_(setup.lower, setup.upper, frameSettings()) {
-  const mjModel* m = setup.model->get();
-  mjData* d = data_.get();
+    : setup_(setup),
+      options_(options),
+      copy_(*setup.model, [c = options.self_clearance_m](mjModel& m) { sim::tuneForContactQueries(m, c + kContactHorizon_m); }),
+      lm_(setup.lower, setup.upper, frameSettings()),
+      distance_gradient_(*copy_.model()) {
+  const mjModel* m = copy_.model();
+  mjData* d = copy_.data();
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i];
   r_segment_.resize(setup.segments.size());
   r_landmark_.resize(setup.landmarks.size());
@@ -39,10 +51,12 @@ FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& optio
   J_.resize(3, static_cast<Eigen::Index>(setup.qpos_adr.size()));
 }
 
-void FrameProblem::pose(const Eigen::VectorXd& x) {
-  mjData* d = data_.get();
-  for (size_t i = 0; i < setup_.qpos_adr.size(); ++i) d->qpos[setup_.qpos_adr[i]] = x[static_cast<Eigen::Index>(i)];
-  mj_kinematics(setup_.model->get(), d);
+void FrameProblem::pose(const Eigen::VectorXd& x) { copy_.setQposAt(setup_.qpos_adr, x.data()); }
+
+double FrameProblem::minSelfDistance(const Eigen::VectorXd& x) {
+  pose(x);
+  mj_collision(copy_.model(), copy_.data());
+  return sim::smallestSelfDistance(*copy_.model(), *copy_.data());
 }
 
 solve::LmResult FrameProblem::solve(const FrameTargets& targets, const std::vector<std::optional<Vector3d>>& pins,
@@ -50,12 +64,34 @@ solve::LmResult FrameProblem::solve(const FrameTargets& targets, const std::vect
   targets_ = &targets;
   pins_ = &pins;
   x_previous_ = x_previous;
-  return lm_.solve(*this, x, max_iterations);
+  if (!options_.self_collision) {
+    target_distance_m_ = -INFINITY;  // no pair pays
+    return lm_.solve(*this, x, max_iterations);
+  }
+  // The penalty's optimum lies a little inside its target (where the other terms' pull balances
+  // it); moving the target out by the deficit and solving again (the shifted-penalty form of the
+  // augmented Lagrangian method, as adapt's constrained retargeting) reaches the constraint.
+  const double wanted_m = options_.self_clearance_m + options_.self_buffer_m;
+  double shift_m = carried_shift_m_;
+  solve::LmResult total;
+  for (int round = 0; round < kPenaltyRounds; ++round) {
+    target_distance_m_ = wanted_m + shift_m;
+    const solve::LmResult r = lm_.solve(*this, x, max_iterations);
+    total.iterations += r.iterations;
+    total.converged = r.converged;
+    total.cost = r.cost;
+    const double d_min = minSelfDistance(x);
+    if (d_min >= target_distance_m_) shift_m = 0;  // no pair was held back: the next frame starts unshifted
+    if (d_min >= wanted_m - kDistanceTolerance_m) break;
+    shift_m += wanted_m - d_min + kDistanceTolerance_m;
+  }
+  carried_shift_m_ = shift_m;
+  return total;
 }
 
 double FrameProblem::cost(const Eigen::VectorXd& x) {
   pose(x);
-  const mjData& d = *data_.get();
+  const mjData& d = *copy_.data();
   const double so = std::sqrt(options_.orientation_weight), sl = std::sqrt(options_.landmark_weight);
   double c = 0;
   for (size_t k = 0; k < setup_.segments.size(); ++k) {
@@ -85,6 +121,15 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
     c += r_sole_[k] * r_sole_[k];
   }
   c += options_.previous_weight * (x - x_previous_).squaredNorm();
+  active_.clear();
+  if (options_.self_collision) {
+    mj_collision(copy_.model(), copy_.data());
+    sim::selfContactsCloserThan(*copy_.model(), d, target_distance_m_, active_);
+    for (int k : active_) {
+      const double violation_m = target_distance_m_ - d.contact[k].dist;
+      c += options_.collision_weight * violation_m * violation_m;
+    }
+  }
   return 0.5 * c;
 }
 
@@ -99,8 +144,8 @@ void FrameProblem::accumulate(const Eigen::Matrix<double, 3, Eigen::Dynamic>& J,
 }
 
 void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H, Eigen::VectorXd& g) {
-  const mjModel* m = setup_.model->get();
-  mjData* d = data_.get();
+  const mjModel* m = copy_.model();
+  mjData* d = copy_.data();
   mj_comPos(m, d);  // mj_jac needs cdof and the subtree centres of this configuration
   H.setZero();
   g.setZero();
@@ -150,6 +195,13 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     row *= std::sqrt(options_.floor_weight);
     H.noalias() += row.transpose() * row;
     g.noalias() += row.transpose() * r_sole_[k];
+  }
+  // Self-distance: residual √w·(target − dist), d(residual)/dq = −√w·∂dist/∂q.
+  for (int k : active_) {
+    const mjContact& con = d->contact[k];
+    distance_gradient_.compute(*m, *d, con, setup_.dof_adr, Jd_);
+    H.noalias() += options_.collision_weight * Jd_ * Jd_.transpose();
+    g.noalias() -= options_.collision_weight * (target_distance_m_ - con.dist) * Jd_;
   }
   H.diagonal().array() += options_.previous_weight;
   g.noalias() += options_.previous_weight * (x - x_previous_);

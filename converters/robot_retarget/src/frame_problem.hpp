@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "mmmsim/converters/solve/bounded_lm.hpp"
+#include "mmmsim/sim/self_distance.hpp"
 #include "retarget_setup.hpp"
 
 namespace mmmsim::converters::robot_retarget_detail {
@@ -22,7 +23,9 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   FrameProblem(const Setup& setup, const RobotRetargetOptions& options);
 
   /// Solves for x (in: start, out: solution; MuJoCo units per layout column). `pins`: per foot,
-  /// the pinned site position or nullopt.
+  /// the pinned site position or nullopt. With options.self_collision, the self-distance penalty
+  /// is solved in shifted-penalty rounds until every checked pair is clearance + buffer apart (or
+  /// the rounds run out; the result's iterations are those of all rounds).
   solve::LmResult solve(const FrameTargets& targets, const std::vector<std::optional<Eigen::Vector3d>>& pins,
                         const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations);
 
@@ -31,7 +34,10 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
 
   /// Kinematics at x (for reading positions after a solve).
   void pose(const Eigen::VectorXd& x);
-  const mjData& data() const { return *data_.get(); }
+  const mjData& data() const { return *copy_.data(); }
+
+  /// The smallest self-distance at x [m] (+∞ when no checked pair is within the horizon).
+  double minSelfDistance(const Eigen::VectorXd& x);
 
  private:
   using Jac = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
@@ -41,7 +47,7 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
 
   const Setup& setup_;
   RobotRetargetOptions options_;
-  sim::Data data_;
+  sim::ModelCopy copy_;  ///< the robot, tuned for self-distance queries (kinematics unchanged)
   solve::BoundedLm<Eigen::Dynamic> lm_;
   const FrameTargets* targets_ = nullptr;
   const std::vector<std::optional<Eigen::Vector3d>>* pins_ = nullptr;
@@ -49,6 +55,11 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   std::vector<Eigen::Vector3d> r_segment_, r_landmark_, r_pin_;
   std::vector<double> r_sole_;  ///< per sole sphere; 0 when above the floor
   Eigen::Vector3d r_pelvis_ = Eigen::Vector3d::Zero();
+  double target_distance_m_ = 0;   ///< self-distance penalty: pairs closer than this pay
+  double carried_shift_m_ = 0;     ///< the last frame's penalty shift (consecutive frames need about the same)
+  std::vector<int> active_;        ///< contacts of the last cost() closer than the target distance
+  sim::SelfDistanceGradient distance_gradient_;
+  Eigen::VectorXd Jd_;
   Jac jacp_, jacr_, jacp_root_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
 };

@@ -93,7 +93,10 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
   if (!robot || !robot->definition) throw UsageError("adapt: the robot has no definition and no MMM converter");
   AdaptResult out;
   out.converter = "generic retargeting";
-  const converters::RobotRetarget retarget(robot->model, robot->layout, *robot->definition, options.mmm_height_m, options.robot_retarget);
+  converters::RobotRetargetOptions retarget_options = options.robot_retarget;
+  retarget_options.self_clearance_m = options.check.options.clearance_mm * 1e-3;  // plan against what the check asks
+  retarget_options.self_buffer_m = options.retarget_options.buffer_m;             // --buffer
+  const converters::RobotRetarget retarget(robot->model, robot->layout, *robot->definition, options.mmm_height_m, retarget_options);
 
   // The input's own verdict: the retargeting of the unfiltered motion, as `convert --to` gives it.
   auto t0 = Clock::now();
@@ -126,10 +129,10 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
   }
 
   // 3. Timing and 4. re-check, in rounds.
-  const validate::Trajectory reference = validate::bindTrajectory(robot->model, out.path);
+  validate::Trajectory reference = validate::bindTrajectory(robot->model, out.path);
   const validate::Limits limits = validate::robotLimitsFor(*robot, reference, options.check);
   const PlanningBounds bounds = planningBounds(reference, limits, options.check.options);
-  const RateLimits peak = peakRates(reference.q, reference.timestamps_ms);
+  const RateLimits peak = peakRates(reference.q, reference.timestamps_ms);  // of the first path: the caps' scale
   const double limit_fraction = options.timing == TimingMode::Stretch ? options.retime.limit_fraction : options.smooth.limit_fraction;
   double cap = 0;  // 0: the robot's limits alone
   std::vector<double> path_s;
@@ -157,12 +160,28 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
     r.pass = out.output_check.result.pass;
     r.count_per_code = out.output_check.result.count_per_code;
     r.limit_fraction = cap > 0 ? cap : limit_fraction;
+    r.max_buffer_m = retarget_options.self_buffer_m;
     out.rounds.push_back(r);
     out.dynamics_acceleration_cap = cap;
     if (r.pass) break;
-    bool slower = false, other = false;
-    for (const validate::Violation& v : out.output_check.result.violations) (slowerHelps(v.code) ? slower : other) = true;
-    if (!slower || other) break;  // nothing the timing can change, or findings it cannot repair as well
+    bool collides = false, unrepairable = false;
+    for (const validate::Violation& v : out.output_check.result.violations) {
+      if (v.code == validate::ReasonCode::SelfCollision) collides = true;
+      else if (!slowerHelps(v.code)) unrepairable = true;
+    }
+    if (unrepairable) break;  // ground, limits, input: the rounds cannot change them
+    if (collides) {
+      // Plan the whole path again with twice the buffer (a pair the solve left at the buffer can
+      // still touch between frames or after the timing's resampling).
+      if (!(retarget_options.self_buffer_m * 2 <= options.max_buffer_m)) break;
+      retarget_options.self_buffer_m *= 2;
+      t0 = Clock::now();
+      const converters::RobotRetarget again(robot->model, robot->layout, *robot->definition, options.mmm_height_m, retarget_options);
+      out.path = again.retarget(out.filter.applied ? filtered : mmm, &out.robot_retarget);
+      out.seconds_retarget += secondsSince(t0);
+      reference = validate::bindTrajectory(robot->model, out.path);
+      continue;
+    }
     cap = cap > 0 ? cap * options.dynamics_slowdown : options.dynamics_slowdown;
   }
 

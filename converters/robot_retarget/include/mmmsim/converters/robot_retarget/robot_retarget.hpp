@@ -9,6 +9,7 @@
 //   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m)
 //   √w_f · min(0, z_lowest(q) − z_floor)                         per sole sphere (capsule ends; m)
 //   √w_prev · (q − q_previous)                                  continuity and regularisation
+//   √w_s · max(0, d_target − d_pair(q))                          per checked self-contact pair (m)
 // bounds: the MJCF joint ranges shrunk by the checker's margin (the base is unbounded).
 // Alignment (README.md): the MMM zero pose maps exactly to the robot's reference pose (the
 // definition's retarget_reference, else q = 0), standing on the floor: R_target_b = A · R_mw_s · C_b
@@ -41,6 +42,14 @@ struct RobotRetargetOptions {
   double previous_weight = 1e-4;     ///< w_prev per rad² or m²: tie-break, keeps H positive definite
   int max_iterations = 30;           ///< LM linear solves per frame (10× on the first frame)
   bool foot_contact = true;          ///< pin stance feet (needs the definition's feet and floor)
+  /// Self-collision as a constraint: every pair the checker's SELF_COLLISION checks (the model's
+  /// contact pairs between moving bodies) kept self_clearance_m + self_buffer_m apart, by a
+  /// one-sided penalty solved in shifted-penalty rounds (sim/self_distance.hpp, as adapt's
+  /// constrained retargeting of ARMAR-III).
+  bool self_collision = true;
+  double self_clearance_m = 0.0;     ///< the checker's clearance (SELF_COLLISION, --clearance)
+  double self_buffer_m = 0.002;      ///< planned beyond it (the check also looks between frames)
+  double collision_weight = 1e6;     ///< per m² inside the target distance: 1 mm costs as much as 1 rad of segment error
   StanceOptions stance;
   /// The robot layout row (file units: mm, rad) the MMM zero pose maps to; empty: the
   /// definition's retarget_reference, or every joint 0 (the robot's zero pose) when it has none.
