@@ -54,4 +54,26 @@ TEST(CliConvertG1, UsageErrors) {
 }
 
 }  // namespace
+// `score --to g1`: the generic retargeting's segment errors, one entry per definition segment with
+// the robot body; the arms of kitml_00001 within a few degrees (converters/robot_retarget/README.md).
+TEST(CliScoreG1, KitmlSegmentsWithTheirRobotBodies) {
+  const auto r = runCli("score --to g1 --robot-mjcf " + test::g1SceneXml() + " " + kitml() + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["to"], "g1");
+  EXPECT_EQ(j["frames"], 378);
+  ASSERT_EQ(j["segments"].size(), 15u);
+  EXPECT_EQ(j["segments"]["upper_arm_left"]["robot_body"], "left_shoulder_yaw_link");
+  EXPECT_EQ(j["segments"]["upper_arm_left"]["mmm_body"], "LS");
+  for (const char* arm : {"upper_arm_left", "upper_arm_right", "forearm_left", "forearm_right"})
+    EXPECT_LT(j["segments"][arm]["orientation_error_deg"]["median"].get<double>(), 3.0) << arm;
+  EXPECT_TRUE(j["hands"].empty());
+}
+
+TEST(CliScoreG1, RobotMjcfOnlyWithADefinition) {
+  const auto r = runCli("score --to armar3 --robot-mjcf " + test::g1SceneXml() + " " + kitml());
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--robot-mjcf"), std::string::npos) << r.err;
+}
+
 }  // namespace mmmsim

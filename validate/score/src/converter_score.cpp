@@ -71,7 +71,7 @@ ConverterScore scoreMmmToArmar(const Motion& mmm, const models::ModelDescription
   };
   std::vector<Pair> pairs;
   for (const converters::SegmentCorrespondence& s : corr->segments()) {
-    out.segments.push_back({s.segment, s.mmm_body, s.armar_body, s.exact, {}, {}});
+    out.segments.push_back({s.segment, s.mmm_body, s.armar_body, s.exact, {}, {}});  // robot_body = ARMAR-III's
     pairs.push_back({human.body(s.mmm_body), robot.body(s.armar_body), s.R_link_segment});
   }
   const ArmBodies mmm_arm[2] = {{human.body("LS"), human.body("LE"), human.body("LW")}, {human.body("RS"), human.body("RE"), human.body("RW")}};

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "mmmsim/converters/f2_armar.hpp"
+#include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 #include "mmmsim/core/motion.hpp"
 #include "mmmsim/models/model_description.hpp"
 
@@ -20,7 +21,7 @@ Summary summarize(std::vector<double> values);
 
 struct SegmentScore {
   std::string segment;     ///< "torso", "head", "upperarm_l", ... (converters::SegmentCorrespondence)
-  std::string mmm_body, armar_body;
+  std::string mmm_body, robot_body;  ///< the robot's body: ARMAR-III's, or the definition robot's
   bool exact_by_structure = true;  ///< false: the structures differ here, the error is expected
   std::vector<double> error_deg;   ///< per frame: angle between the two segment frames [deg]
   Summary summary;
@@ -52,6 +53,15 @@ struct ConverterScore {
 struct ScoreOptions {
   bool clamp = false;  ///< score the clamped conversion (clampToRanges) instead of the raw one
 };
+
+/// The generic retargeting (converters/robot_retarget) of `mmm` onto a robot given by its
+/// definition, scored per definition segment: the angle between the robot body and its aligned
+/// MMM segment (RobotRetarget::segmentErrorsDeg: the alignment maps the MMM zero pose to the
+/// robot's reference pose). No hand scores (the retargeting scales the hands' landmarks by the limb
+/// ratio, so a position error would measure the scaling). `robot_model`: the model the retarget
+/// was made for (body names); `to` = robot_name.
+ConverterScore scoreMmmToRobot(const Motion& mmm, const converters::RobotRetarget& retarget, const mjModel& robot_model,
+                               const std::string& robot_name);
 
 /// Converts `mmm` (mmmLayout()) with f2 and scores it. `mmm_model` and `armar_model` are the
 /// descriptions both MuJoCo models are compiled from (buildMmm / buildArmar3, maybe profiled).
