@@ -1,12 +1,15 @@
-// mmmsim view MOTION [--robot armar3] [--video out.mp4]: replays an MMM motion (seed text format)
-// on the MMM and, side by side, its ARMAR-III conversion (f2), collisions highlighted; in a GLFW
-// window, or recorded headless into a video.
+// mmmsim view MOTION [--robot armar3 | --robot g1 --robot-mjcf scene.xml] [--video out.mp4]:
+// replays an MMM motion on the MMM and, side by side, its conversion to the robot (ARMAR-III: f2;
+// a robot definition: the generic retargeting), collisions highlighted; in a GLFW window, or
+// recorded headless into a video.
 #include <fmt/format.h>
 
 #include <iostream>
 #include <optional>
 
+#include "check_args.hpp"
 #include "command.hpp"
+#include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/core/atomic_file.hpp"
 #include "mmmsim/core/body_height.hpp"
@@ -16,24 +19,28 @@
 #include "mmmsim/models/mmm_model.hpp"
 #include "mmmsim/render/motion_view.hpp"
 #include "mmmsim/render/viewer.hpp"
+#include "mmmsim/validate/robot.hpp"
 
 namespace mmmsim::cli {
 
 void registerView(CLI::App& app) {
   struct Options {
-    std::string motion, robot, video, gl = "auto";
+    std::string motion, robot, robot_mjcf, video, gl = "auto";
     double height_m = kDefaultBodyHeight_m, speed = 1.0, fps = 0;
     int width = 1280, pixels_high = 720, quit_after = 0;
+    bool height_given = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand(
-      "view", "Replay an MMM motion on the MMM and its ARMAR-III conversion side by side, collisions highlighted");
-  sub->add_option("MOTION", opt->motion, "MMM motion in the seed's text format (52 values + time in ms per frame)")
+      "view", "Replay an MMM motion on the MMM and its robot conversion (ARMAR-III, G1, …) side by side, collisions highlighted");
+  sub->add_option("MOTION", opt->motion, "MMM motion: the seed's text format (52 values + time in ms per frame), KIT MMM XML, BVH or a scenario .json")
       ->required()
       ->check(CLI::ExistingFile);
-  sub->add_option("--robot", opt->robot, "also show the motion converted to this robot (f2)")->check(CLI::IsMember({"armar3"}));
+  sub->add_option("--robot", opt->robot, "also show the motion on this robot: armar3 (f2), g1 or a robot definition .json (generic retargeting, needs --robot-mjcf)");
+  sub->add_option("--robot-mjcf", opt->robot_mjcf, "the MJCF of a robot given by a definition (G1: its scene.xml)");
   sub->add_option("--video", opt->video, "record the view headless into this .mp4 (or .avi) instead of opening a window");
-  sub->add_option("--height", opt->height_m, "body height of the MMM model [m]")->check(CLI::Range(0.5, 2.5));
+  sub->add_option_function<double>("--height", [opt](double h) { opt->height_m = h, opt->height_given = true; }, "body height of the MMM model [m] (default: the file's, else 1.75)")
+      ->check(CLI::Range(0.5, 2.5));
   sub->add_option("--fps", opt->fps, "video frame rate (default: the motion's, at most 60)")->check(CLI::NonNegativeNumber);
   sub->add_option("--speed", opt->speed, "window playback speed (1 = real time)")->check(CLI::PositiveNumber);
   sub->add_option("--width", opt->width, "window/video width [px]")->check(CLI::Range(64, 4096));
@@ -42,16 +49,29 @@ void registerView(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "glfw", "egl"}));
   sub->add_option("--quit-after", opt->quit_after, "close the window after N drawn frames (for tests)")->group("");
   addCommand(app, sub, [opt] {
-    if (!opt->video.empty()) ensureNotAnInput(opt->video, {opt->motion});
-    Motion mmm = readMotionText(opt->motion, mmmLayout());
+    if (!opt->video.empty()) ensureNotAnInput(opt->video, {opt->motion, opt->robot_mjcf});
+    std::string read_as;
+    std::optional<double> file_height_m;
+    Motion mmm = readCheckInput(opt->motion, "mmm", mmmLayout(), read_as, nullptr, &file_height_m);
+    if (read_as != "mmm") throw UsageError(opt->motion + ": view takes an MMM motion");
     models::MmmParams mmm_params;
-    mmm_params.height_m = opt->height_m;
+    mmm_params.height_m = opt->height_given ? opt->height_m : file_height_m.value_or(opt->height_m);
     const models::ModelDescription human = models::buildMmm(mmm_params);
-    std::optional<std::pair<models::ModelDescription, Motion>> robot;
+    std::optional<render::ViewRobot> robot;
     if (opt->robot == "armar3") {
+      if (!opt->robot_mjcf.empty()) throw UsageError("--robot-mjcf goes with a robot given by a definition (g1, ROBOT.json), not armar3");
       models::ModelDescription armar = models::buildArmar3();
       Motion converted = converters::MmmToArmar(armar).convert(mmm);
-      robot.emplace(std::move(armar), std::move(converted));
+      robot = render::ViewRobot{sim::Model::fromDescription(armar), std::move(converted), Eigen::Matrix3d::Identity()};
+    } else if (!opt->robot.empty()) {
+      const auto target = validate::robotByNameAndMjcf(opt->robot, opt->robot_mjcf);
+      if (!target->definition) throw UsageError("--robot " + opt->robot + ": not a robot given by a definition");
+      const converters::RobotRetarget retarget(target->model, target->layout, *target->definition, mmm_params.height_m);
+      const auto R = target->definition->R_mmm_robot();
+      Eigen::Matrix3d R_mmm_robot;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) R_mmm_robot(r, c) = R[static_cast<size_t>(r)][static_cast<size_t>(c)];
+      robot = render::ViewRobot{target->model, retarget.retarget(mmm), R_mmm_robot};
     }
     render::MotionView view(human, std::move(mmm), std::move(robot));
     render::ViewerOptions options;

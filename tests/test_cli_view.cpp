@@ -67,6 +67,26 @@ TEST_F(CliView, VideoRecordsEveryFrameHeadless) {
   EXPECT_GT(contrast(first), 5.0) << "a blank video";
 }
 
+// --robot g1 --robot-mjcf: the same replay with the generic retargeting onto the user's G1 model,
+// drawn turned into the MMM's world; the picture differs from ARMAR-III's (another robot is drawn
+// at the same place, with the same camera).
+TEST_F(CliView, RobotByDefinitionIsDrawnBesideTheMmm) {
+  const std::string wave = std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/wave.json";
+  const std::string g1 = std::string(MMMSIM_SHARED_DIR) + "/data/robots/unitree_g1/scene.xml";
+  const std::string size = " --fps 5 --width 320 --pixels-high 240";
+  ASSERT_EQ(runCli("view " + wave + " --robot g1 --robot-mjcf " + g1 + " --video " + file("g1.avi") + size).exit_code, 0);
+  ASSERT_EQ(runCli("view " + wave + " --robot armar3 --video " + file("armar.avi") + size).exit_code, 0);
+  cv::VideoCapture a(file("g1.avi")), b(file("armar.avi"));
+  cv::Mat fa, fb;
+  ASSERT_TRUE(a.read(fa) && b.read(fb));
+  EXPECT_GT(contrast(fa), 5.0) << "a blank video";
+  cv::Mat diff;
+  cv::absdiff(fa, fb, diff);
+  EXPECT_GT(cv::mean(diff)[0], 0.5) << "the G1 view looks like the ARMAR-III one";
+  EXPECT_EQ(runCli("view " + wave + " --robot g1 --video " + file("x.avi")).exit_code, 2) << "g1 needs --robot-mjcf";
+  EXPECT_FALSE(fs::exists(file("x.avi")));
+}
+
 TEST_F(CliView, BadInputExitsTwoAndWritesNothing) {
   { std::ofstream(file("bad.txt")) << "1 2 3\n"; }
   const CliResult r = runCli("view " + file("bad.txt") + " --video " + file("v.avi"));

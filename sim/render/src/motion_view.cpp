@@ -72,16 +72,27 @@ void MotionView::Part::pose(int f, double collision_depth_m) {
   }
 }
 
+namespace {
+std::optional<ViewRobot> compiled(std::optional<std::pair<models::ModelDescription, Motion>> robot) {
+  if (!robot) return std::nullopt;
+  return ViewRobot{sim::Model::fromDescription(robot->first), std::move(robot->second), Eigen::Matrix3d::Identity()};
+}
+}  // namespace
+
 MotionView::MotionView(const models::ModelDescription& mmm_model, Motion mmm,
                        std::optional<std::pair<models::ModelDescription, Motion>> robot, const MotionViewOptions& options)
+    : MotionView(mmm_model, std::move(mmm), compiled(std::move(robot)), options) {}
+
+MotionView::MotionView(const models::ModelDescription& mmm_model, Motion mmm, std::optional<ViewRobot> robot, const MotionViewOptions& options)
     : options_(options),
       mmm_(mmm),
       human_(sim::Model::fromMjcf(humanDisplayMjcf(mmm_model), mmm_model.name() + "_view.xml"), std::move(mmm)) {
   if (mmm_.frameCount() == 0) throw std::invalid_argument("the motion has no frames");
   if (robot) {
-    if (robot->second.frameCount() != mmm_.frameCount())
+    if (robot->motion.frameCount() != mmm_.frameCount())
       throw std::invalid_argument("robot motion and MMM motion differ in frame count");
-    robot_ = std::make_unique<Part>(sim::Model::fromDescription(robot->first), std::move(robot->second));
+    R_mmm_robot_ = robot->R_mmm_robot;
+    robot_ = std::make_unique<Part>(std::move(robot->model), std::move(robot->motion));
   }
   setFrame(0);
   // Heading and right side of the MMM at frame 0 from its root body's axes (y = forward, x = right).
@@ -117,9 +128,16 @@ void MotionView::fillScene(const mjvOption& option, mjvCamera& camera, mjvScene&
   highlight(0, human_);
   if (!robot_) return;
   const int first = scene.ngeom;
-  mjv_addGeoms(robot_->model.get(), robot_->data.get(), &option, &perturb, mjCAT_ALL, &scene);
-  for (int i = first; i < scene.ngeom; ++i)
-    for (int k = 0; k < 3; ++k) scene.geoms[i].pos[k] += static_cast<float>(robot_shift_m_[k]);
+  // Not the robot's static geoms: a floor of its own would lie in the MMM's (turned and shifted).
+  mjv_addGeoms(robot_->model.get(), robot_->data.get(), &option, &perturb, mjCAT_DYNAMIC | mjCAT_DECOR, &scene);
+  for (int i = first; i < scene.ngeom; ++i) {
+    mjvGeom& g = scene.geoms[i];
+    const Eigen::Vector3d p = R_mmm_robot_ * Eigen::Vector3d(g.pos[0], g.pos[1], g.pos[2]) + robot_shift_m_;
+    const Eigen::Matrix3d R = R_mmm_robot_ * Eigen::Map<const Eigen::Matrix<float, 3, 3, Eigen::RowMajor>>(g.mat).cast<double>();
+    for (int k = 0; k < 3; ++k) g.pos[k] = static_cast<float>(p[k]);
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) g.mat[3 * r + c] = static_cast<float>(R(r, c));
+  }
   highlight(first, *robot_);
 }
 

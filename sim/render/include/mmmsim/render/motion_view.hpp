@@ -28,12 +28,23 @@ struct MotionViewOptions {
   double collision_depth_m = 0.0;
 };
 
+/// A robot given as a compiled model (e.g. the user's MJCF of a robot definition) with its motion
+/// in that model's layout, and how its world turns into the MMM's for display (G1: x forward, y
+/// left; the MMM: x right, y forward).
+struct ViewRobot {
+  sim::Model model;
+  Motion motion;
+  Eigen::Matrix3d R_mmm_robot = Eigen::Matrix3d::Identity();
+};
+
 class MotionView {
  public:
   /// `mmm_model` must contain the MMM layout's joints; `robot` (optional) is the robot's model and
   /// its motion in that model's layout (same number of frames as `mmm`).
   MotionView(const models::ModelDescription& mmm_model, Motion mmm,
              std::optional<std::pair<models::ModelDescription, Motion>> robot, const MotionViewOptions& options = {});
+  /// The same with the robot as a compiled model, drawn turned by robot.R_mmm_robot.
+  MotionView(const models::ModelDescription& mmm_model, Motion mmm, std::optional<ViewRobot> robot, const MotionViewOptions& options = {});
 
   int frameCount() const { return mmm_.frameCount(); }
   int frame() const { return frame_; }
@@ -73,6 +84,7 @@ class MotionView {
   int frame_ = -1;
   Eigen::Vector2d heading_{0, 1};  // the MMM's facing direction at frame 0 (world xy, unit)
   Eigen::Vector3d robot_shift_m_ = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d R_mmm_robot_ = Eigen::Matrix3d::Identity();  // display only
 };
 
 }  // namespace mmmsim::render
