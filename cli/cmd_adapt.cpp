@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 
 #include "adapt_command.hpp"
 #include "command.hpp"
@@ -17,6 +18,9 @@
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/sim/qpos_map.hpp"
 #include "mmmsim/validate/adapt/adapt_report.hpp"
+#include "mmmsim/models/mmm_model.hpp"
+#include "mmmsim/render/motion_view.hpp"
+#include "mmmsim/render/viewer.hpp"
 #include "report_pictures.hpp"
 
 namespace mmmsim::cli {
@@ -40,6 +44,33 @@ validate::WorstFramePicture deviationPicture(const adapt::AdaptResult& r) {
   return twoPosePicture(*robot.model.get(), before, after, lookat_m,
                         fmt::format("frame {} ({:.2f}° largest segment deviation): left f2's output, right adapted", r.frame_largest_deviation,
                                     r.largest_deviation_deg));
+}
+
+/// Robots by definition: the human and the robot side by side at the path frame with the largest
+/// segment error against the MMM (the view's picture: the robot turned into the MMM's world).
+validate::WorstFramePicture humanAndRobotPicture(const adapt::AdaptResult& r, const Motion& mmm, double mmm_height_m) {
+  if (r.frame_largest_deviation < 0 || r.path.frameCount() != mmm.frameCount()) return {std::nullopt, "no path"};
+  try {
+    const validate::Robot& robot = *r.input_check.robot;
+    models::MmmParams p;
+    p.height_m = mmm_height_m;
+    p.allowed_collisions = false;
+    const auto R = robot.definition->R_mmm_robot();
+    Eigen::Matrix3d R_mmm_robot;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) R_mmm_robot(i, j) = R[static_cast<size_t>(i)][static_cast<size_t>(j)];
+    render::MotionView view(models::buildMmm(p), mmm, render::ViewRobot{robot.model, r.path, R_mmm_robot});
+    render::ViewerOptions o;
+    o.width = 960;
+    o.height = 540;
+    std::vector<unsigned char> png;
+    if (!cv::imencode(".png", render::renderViewFrame(view, r.frame_largest_deviation, o), png)) throw std::runtime_error("cannot encode the PNG");
+    return {std::string(png.begin(), png.end()),
+            fmt::format("frame {} ({:.1f}° largest segment error against the MMM): the human (MMM) and the adapted {}", r.frame_largest_deviation,
+                        r.largest_deviation_deg, robot.name)};
+  } catch (const std::exception& e) {
+    return {std::nullopt, std::string("rendering failed: ") + e.what()};
+  }
 }
 
 int runAdapt(const CLI::App& sub, const AdaptArgs& a) {
@@ -83,7 +114,10 @@ AdaptOutcome adaptMotionFile(const CLI::App& sub, const AdaptArgs& a, const std:
   if (result.pass) o.trajectory = formatMotionText(result.output);
   if (want_json) o.json = adapt::adaptReportJson(result, options, info).dump(2) + "\n";
   if (want_html)
-    o.html = adapt::adaptReportHtml(result, options, info, a.no_picture ? validate::WorstFramePicture{std::nullopt, "not rendered (--no-picture)"} : deviationPicture(result));
+    o.html = adapt::adaptReportHtml(result, options, info,
+                                    a.no_picture            ? validate::WorstFramePicture{std::nullopt, "not rendered (--no-picture)"}
+                                    : result.converter == "f2" ? deviationPicture(result)
+                                                               : humanAndRobotPicture(result, mmm, options.mmm_height_m));
   o.summary = adapt::adaptSummary(result, options, info);
   return o;
 }

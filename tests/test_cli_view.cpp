@@ -87,6 +87,20 @@ TEST_F(CliView, RobotByDefinitionIsDrawnBesideTheMmm) {
   EXPECT_FALSE(fs::exists(file("x.avi")));
 }
 
+// adapt's HTML report on a robot by definition shows the human and the robot at the frame with the
+// largest segment error (rendered like `view`, so it lives with the display tests).
+TEST_F(CliView, AdaptReportOnG1ShowsTheHumanAndTheRobot) {
+  const std::string g1 = std::string(MMMSIM_SHARED_DIR) + "/data/robots/unitree_g1/scene.xml";
+  const CliResult r = runCli("adapt --robot g1 --robot-mjcf " + g1 + " " + std::string(MMMSIM_SOURCE_DIR) + "/scenarios/data/wave.json --out " +
+                             file("t.txt") + " --html " + file("r.html"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  std::ifstream in(file("r.html"));
+  const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(page.find("<h2>The human and the robot</h2>"), std::string::npos);
+  EXPECT_NE(page.find("data:image/png;base64,"), std::string::npos) << "no picture in the report";
+  EXPECT_NE(page.find("largest segment error against the MMM"), std::string::npos);
+}
+
 TEST_F(CliView, BadInputExitsTwoAndWritesNothing) {
   { std::ofstream(file("bad.txt")) << "1 2 3\n"; }
   const CliResult r = runCli("view " + file("bad.txt") + " --video " + file("v.avi"));

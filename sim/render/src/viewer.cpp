@@ -179,6 +179,33 @@ void runViewer(MotionView& view, const ViewerOptions& options) {
   mjv_freeScene(&s.scene);
 }
 
+namespace {
+/// The headless renderer's settings for the view (video and single frames alike).
+RenderSettings offscreenSettings(const ViewerOptions& options) {
+  RenderSettings settings;
+  settings.width = options.width;
+  settings.height = options.height;
+  settings.offsamples = 4;
+  settings.skybox = true;
+  settings.max_geoms = 6000;
+  return settings;
+}
+}  // namespace
+
+cv::Mat renderViewFrame(MotionView& view, int frame, const ViewerOptions& options) {
+  auto gl = GlContext::create(options.backend);
+  OffscreenRenderer renderer(view.primaryModel(), offscreenSettings(options));
+  mjvOption option;
+  mjv_defaultOption(&option);
+  mjvCamera camera;
+  view.setFrame(frame);
+  view.frameCamera(camera);
+  view.fillScene(option, camera, renderer.scene());
+  RenderedImages images;
+  renderer.renderFilledScene(images, [&](const mjrRect& viewport, const mjrContext& con) { drawOverlay(view, true, false, viewport, con); });
+  return images.bgr.clone();
+}
+
 int recordVideo(MotionView& view, const std::filesystem::path& path, const ViewerOptions& options, double fps) {
   if (fps <= 0) {
     const double duration_ms = view.timeMs(view.frameCount() - 1) - view.timeMs(0);
@@ -195,13 +222,7 @@ int recordVideo(MotionView& view, const std::filesystem::path& path, const Viewe
   partial.replace_filename(path.stem().string() + ".partial" + ext);
 
   auto gl = GlContext::create(options.backend);
-  RenderSettings settings;
-  settings.width = options.width;
-  settings.height = options.height;
-  settings.offsamples = 4;
-  settings.skybox = true;
-  settings.max_geoms = 6000;
-  OffscreenRenderer renderer(view.primaryModel(), settings);
+  OffscreenRenderer renderer(view.primaryModel(), offscreenSettings(options));
   cv::VideoWriter writer(partial.string(), fourcc, fps, cv::Size(options.width, options.height));
   if (!writer.isOpened()) throw std::runtime_error("OpenCV cannot open a video writer for " + path.string());
   mjvOption option;

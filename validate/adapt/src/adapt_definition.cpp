@@ -123,9 +123,12 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
   out.path_frame_solved.assign(static_cast<size_t>(out.path.frameCount()), 1);
 
   const std::vector<std::vector<double>> errors_deg = retarget.segmentErrorsDeg(mmm, out.path);
+  out.largest_deviation_deg = 0;
   for (size_t s = 0; s < retarget.segments().size(); ++s) {
     const converters::AlignedSegment& a = retarget.segments()[s];
     out.score.push_back({a.name, mj_id2name(robot->model.get(), mjOBJ_BODY, a.robot_body), validate::summarize(errors_deg[s])});
+    for (size_t k = 0; k < errors_deg[s].size(); ++k)
+      if (errors_deg[s][k] > out.largest_deviation_deg) out.largest_deviation_deg = errors_deg[s][k], out.frame_largest_deviation = static_cast<int>(k);
   }
 
   // 3. Timing and 4. re-check, in rounds.

@@ -6,6 +6,7 @@
 // click or drag on the bar at the bottom to scrub · left drag rotate · right drag pan ·
 // scroll zoom · C collision highlight on/off · R reset the camera · Q or Esc quit.
 #include <filesystem>
+#include <opencv2/core.hpp>
 
 #include "mmmsim/render/gl_context.hpp"
 #include "mmmsim/render/motion_view.hpp"
@@ -26,5 +27,8 @@ void runViewer(MotionView& view, const ViewerOptions& options);
 /// (.mp4: mp4v codec, .avi: MJPG), atomically (a temporary file renamed into place). Returns the
 /// number of video frames.
 int recordVideo(MotionView& view, const std::filesystem::path& path, const ViewerOptions& options, double fps = 0);
+
+/// One frame of the view as the video shows it (BGR, options.width × options.height, headless).
+cv::Mat renderViewFrame(MotionView& view, int frame, const ViewerOptions& options);
 
 }  // namespace mmmsim::render

@@ -99,7 +99,7 @@ struct AdaptResult {
   SmoothReport smooth;             ///< keep mode
   std::vector<SegmentDeviation> segments;
   std::vector<HandDeviation> hands;
-  int frame_largest_deviation = -1;  ///< path frame with the largest segment deviation
+  int frame_largest_deviation = -1;  ///< path frame with the largest segment deviation (definition robots: the largest error against the MMM)
   double largest_deviation_deg = 0;
   /// Smallest self-distance per frame [mm] (+∞ when no checked pair is within 100 mm): of f2_raw
   /// (per input frame) and of output (per output frame), for the report's clearance timeline.
