@@ -121,4 +121,14 @@ TEST_F(CliView, RenderModelWritesAPictureOfEachModel) {
   }
   EXPECT_EQ(runCli("render-model robotx --out " + file("x.png")).exit_code, 2);
   EXPECT_FALSE(fs::exists(file("x.png")));
+  // A robot given by a definition, from the user's MJCF.
+  const std::string g1 = std::string(MMMSIM_SHARED_DIR) + "/data/robots/unitree_g1/scene.xml";
+  const CliResult r = runCli("render-model g1 --robot-mjcf " + g1 + " --out " + file("g1.png") + " --width 160 --pixels-high 200");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const cv::Mat image = cv::imread(file("g1.png"));
+  ASSERT_FALSE(image.empty());
+  EXPECT_EQ(image.cols, 160);
+  EXPECT_GT(contrast(image), 5.0);
+  EXPECT_EQ(runCli("render-model g1 --out " + file("y.png")).exit_code, 2) << "g1 needs its MJCF";
+  EXPECT_FALSE(fs::exists(file("y.png")));
 }
