@@ -158,7 +158,7 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", robot_mjcf: st
         timestamp_tolerance=timestamp_tolerance, between_frames=between_frames))
 
 
-def adapt(motion: Any, robot: str = "armar3", *, t_ms: Any = None, timing: str = "stretch", filter_hz: float = 6.0,
+def adapt(motion: Any, robot: str = "armar3", *, robot_mjcf: str = "", height_m: float = 1.75, t_ms: Any = None, timing: str = "stretch", filter_hz: float = 6.0,
           filter_order: int = 4, buffer_mm: float = 2.0, max_rounds: int = 6, retarget: bool = True,
           profile: str = "", start: Any = None, name: Optional[str] = None, margin_rad: Optional[float] = None,
           margin_m: Optional[float] = None, jump_rad: float = 0.5, jump_m: float = 0.5, clearance_mm: float = 0.0,
@@ -171,9 +171,12 @@ def adapt(motion: Any, robot: str = "armar3", *, t_ms: Any = None, timing: str =
     ("stretch": re-timed under the velocity and acceleration limits; "keep": the timestamps kept,
     smoothed) and the re-check with the same thresholds as :func:`check` (up to ``max_rounds``).
     motion: an MMM Motion or frames × 52 array (mm, rad; t_ms [ms]).
+    robot: "armar3" (f2 and the constrained retargeting), "g1" or a robot definition .json with
+    ``robot_mjcf`` (the user's MJCF, G1: its scene.xml): the generic retargeting of a subject
+    ``height_m`` tall, as ``mmmsim adapt --robot g1 --robot-mjcf``.
     """
     return AdaptResult(_native.adapt(
-        motion, robot, t_ms=t_ms, timing=timing, filter_hz=filter_hz, filter_order=filter_order, buffer_mm=buffer_mm,
+        motion, robot, robot_mjcf=_path(robot_mjcf), height_m=height_m, t_ms=t_ms, timing=timing, filter_hz=filter_hz, filter_order=filter_order, buffer_mm=buffer_mm,
         max_rounds=max_rounds, retarget=retarget, profile=_path(profile), start=_path(start), name=name,
         margin_rad=margin_rad, margin_m=margin_m, jump_rad=jump_rad, jump_m=jump_m, clearance_mm=clearance_mm,
         collision_step_rad=collision_step_rad, start_tolerance_rad=start_tolerance_rad,

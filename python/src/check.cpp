@@ -4,6 +4,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include "mmmsim/converters/robot_motion.hpp"
+#include "mmmsim/core/body_height.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/validate/adapt/adapt.hpp"
@@ -87,10 +88,10 @@ struct PyAdapt {
   adapt::AdaptReportInfo info;
 };
 
-PyAdapt adaptMotion(const py::object& motion, const std::string& robot_name, const py::object& t_ms, const std::string& timing,
-                    double filter_hz, int filter_order, double buffer_mm, int max_rounds, bool retarget, const Thresholds& thresholds,
-                    const std::optional<std::string>& name) {
-  const auto robot = validate::robotByName(robot_name);
+PyAdapt adaptMotion(const py::object& motion, const std::string& robot_name, const std::string& robot_mjcf, double height_m,
+                    const py::object& t_ms, const std::string& timing, double filter_hz, int filter_order, double buffer_mm, int max_rounds,
+                    bool retarget, const Thresholds& thresholds, const std::optional<std::string>& name) {
+  const auto robot = validate::robotByNameAndMjcf(robot_name, robot_mjcf);
   const PyMotionPtr in = asMotion(motion, mmmLayout(), t_ms);
   if (timing != "stretch" && timing != "keep") throw UsageError("timing is stretch or keep, not '" + timing + "'");
   PyAdapt out;
@@ -102,6 +103,7 @@ PyAdapt adaptMotion(const py::object& motion, const std::string& robot_name, con
   o.timing = timing == "keep" ? adapt::TimingMode::Keep : adapt::TimingMode::Stretch;
   o.max_rounds = max_rounds;
   o.check = thresholds.settings(*robot);
+  o.mmm_height_m = height_m;
   {
     py::gil_scoped_release release;
     out.result = adapt::adaptMotion(in->motion, robot, o);
@@ -174,17 +176,18 @@ void bindCheck(py::module_& m) {
 
   m.def(
       "adapt",
-      [thresholds](const py::object& motion, const std::string& robot, const py::object& t_ms, const std::string& timing, double filter_hz,
-                   int filter_order, double buffer_mm, int max_rounds, bool retarget, const std::string& profile, const py::object& start,
-                   const std::optional<std::string>& name, std::optional<double> margin_rad, std::optional<double> margin_m, double jump_rad,
-                   double jump_m, double clearance_mm, double collision_step_rad, double start_tolerance_rad, double timestamp_tolerance,
-                   bool between_frames) {
-        return adaptMotion(motion, robot, t_ms, timing, filter_hz, filter_order, buffer_mm, max_rounds, retarget,
+      [thresholds](const py::object& motion, const std::string& robot, const std::string& robot_mjcf, double height_m, const py::object& t_ms,
+                   const std::string& timing, double filter_hz, int filter_order, double buffer_mm, int max_rounds, bool retarget,
+                   const std::string& profile, const py::object& start, const std::optional<std::string>& name, std::optional<double> margin_rad,
+                   std::optional<double> margin_m, double jump_rad, double jump_m, double clearance_mm, double collision_step_rad,
+                   double start_tolerance_rad, double timestamp_tolerance, bool between_frames) {
+        return adaptMotion(motion, robot, robot_mjcf, height_m, t_ms, timing, filter_hz, filter_order, buffer_mm, max_rounds, retarget,
                            thresholds(margin_rad, margin_m, jump_rad, jump_m, clearance_mm, collision_step_rad, start_tolerance_rad,
                                       timestamp_tolerance, between_frames, profile, start),
                            name);
       },
-      py::arg("motion"), py::arg("robot") = "armar3", py::kw_only(), py::arg("t_ms") = py::none(), py::arg("timing") = "stretch",
+      py::arg("motion"), py::arg("robot") = "armar3", py::kw_only(), py::arg("robot_mjcf") = "", py::arg("height_m") = kDefaultBodyHeight_m,
+      py::arg("t_ms") = py::none(), py::arg("timing") = "stretch",
       py::arg("filter_hz") = 6.0, py::arg("filter_order") = 4, py::arg("buffer_mm") = 2.0, py::arg("max_rounds") = 6,
       py::arg("retarget") = true, py::arg("profile") = "", py::arg("start") = py::none(), py::arg("name") = py::none(),
       py::arg("margin_rad") = py::none(), py::arg("margin_m") = py::none(), py::arg("jump_rad") = d.jump_rad, py::arg("jump_m") = d.jump_m,
