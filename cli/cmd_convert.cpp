@@ -225,8 +225,13 @@ void writeArmar3(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
   writeMotionText(p, out);
 }
 
-/// --to NAME is a robot given by a definition: a shipped one ("g1") or a definition .json file.
+const std::vector<Format>& formatTable();
+
+/// --to NAME is a robot given by a definition: a shipped one ("g1") or a definition .json file. A
+/// format's name stays the format ("armar3": f2, not the generic retargeting of armar3.json).
 bool isRobotDefinitionTarget(const std::string& to) {
+  for (const Format& f : formatTable())
+    if (f.name == to) return false;
   return models::builtinRobotDefinition(to).has_value() || fs::path(to).extension() == ".json";
 }
 
@@ -235,7 +240,7 @@ bool isRobotDefinitionTarget(const std::string& to) {
 void writeRobotByDefinition(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
   const auto robot = validate::robotByNameAndMjcf(ctx.opt.to, ctx.opt.robot_mjcf);
   if (!robot->definition) throw UsageError("--to " + ctx.opt.to + ": not a robot given by a definition");
-  const RobotRetarget retarget(robot->model, robot->layout, *robot->definition, ctx.heightM());
+  const RobotRetarget retarget(robot->model, robot->layout, *robot->definition, ctx.heightM(), converters::retargetOptions(*robot->definition));
   RobotRetargetReport rep;
   const Motion out = retarget.retarget(mmm, &rep);
   ctx.stages.push_back(fmt::format("mmm → {} (generic retargeting, {:.0f} frames/s)", robot->name, rep.seconds > 0 ? rep.frames / rep.seconds : 0.0));
@@ -289,7 +294,7 @@ std::string formatHelp() {
   std::string s;
   for (const Format& f : formatTable()) s += "\n  " + f.name + ": " + f.description;
   for (const std::string& r : models::builtinRobotDefinitionNames())
-    s += "\n  " + r + ": written only, by generic retargeting onto the robot of its definition (--robot-mjcf)";
+    if (isRobotDefinitionTarget(r)) s += "\n  " + r + ": written only, by generic retargeting onto the robot of its definition (--robot-mjcf)";
   s += "\n  ROBOT.json: the same for a robot definition file";
   return s;
 }

@@ -7,9 +7,17 @@
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/profiles/armar3.json MMMSIM_ARMAR3_PROFILE_JSON)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/profiles/armar3.json)
 configure_file(src/embedded_profiles.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_profiles.cpp @ONLY)
-# The shipped robot definitions, embedded the same way (models/robots/*.json).
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/robots/g1.json MMMSIM_G1_DEFINITION_JSON)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/g1.json)
+# The shipped robot definitions, embedded the same way: every models/robots/*.json, keyed by its
+# file name (adding a robot adds a file, no code).
+file(GLOB MMMSIM_ROBOT_DEFINITION_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/robots/*.json)
+list(SORT MMMSIM_ROBOT_DEFINITION_FILES)
+set(MMMSIM_ROBOT_DEFINITIONS "")
+foreach(definition_file ${MMMSIM_ROBOT_DEFINITION_FILES})
+  get_filename_component(definition_name ${definition_file} NAME_WE)
+  file(READ ${definition_file} definition_text)
+  string(APPEND MMMSIM_ROBOT_DEFINITIONS "      {\"${definition_name}\", R\"mmmsim_json(${definition_text})mmmsim_json\"},\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${definition_file})
+endforeach()
 configure_file(src/embedded_robots.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_robots.cpp @ONLY)
 
 add_library(mmmsim_models

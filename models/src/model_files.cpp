@@ -35,6 +35,18 @@ ModelDescription buildModelByName(const std::string& name, double height_m, doub
   throw UsageError("unknown model '" + name + "' (known: mmm, armar3, hmc)");
 }
 
+LayoutPtr generatedModelLayout(const std::string& name) {
+  if (name == "mmm") return mmmLayout();
+  if (name == "armar3") return armar3Layout();
+  if (name == "hmc") return hmcLayout();
+  throw UsageError("unknown model '" + name + "' (known: mmm, armar3, hmc)");
+}
+
+std::map<std::string, std::string> generatedModelJointAliases(const std::string& name) {
+  generatedModelLayout(name);  // validates the name
+  return name == "armar3" ? armar3SimoxNameOfJoint() : std::map<std::string, std::string>{};
+}
+
 ModelFilesSummary writeModelFiles(const std::filesystem::path& dir, const ModelFilesOptions& o) {
   if (!(o.height_m >= 0.5 && o.height_m <= 2.5)) throw UsageError(fmt::format("--height {} m: expected 0.5 … 2.5", o.height_m));
   if (!(o.mass_kg >= 10 && o.mass_kg <= 300)) throw UsageError(fmt::format("--mass {} kg: expected 10 … 300", o.mass_kg));

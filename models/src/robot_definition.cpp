@@ -1,5 +1,6 @@
 #include "mmmsim/models/robot_definition.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -11,7 +12,7 @@
 namespace mmmsim::models {
 
 namespace detail {
-const char* g1DefinitionText();
+const std::vector<std::pair<std::string, const char*>>& robotDefinitionTexts();
 }
 
 namespace {
@@ -93,9 +94,16 @@ void parseSegments(const json& obj, RobotDefinition& d) {
   if (!obj.is_object()) fail(d.source, "segments must be an object");
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     const std::string where = "segments." + it.key();
-    onlyKeys(*it, {"mmm", "robot", "site", "comment"}, where, d.source);
-    d.segments[it.key()] = {text(*it, "mmm", where, d.source, true), text(*it, "robot", where, d.source, true),
+    onlyKeys(*it, {"mmm", "robot", "site", "weight", "comment"}, where, d.source);
+    SegmentCorrespondence c{text(*it, "mmm", where, d.source, true), text(*it, "robot", where, d.source, true),
                             text(*it, "site", where, d.source, false)};
+    if (it->contains("weight")) {
+      const json& w = (*it)["weight"];
+      if (!w.is_number() || !std::isfinite(w.get<double>()) || w.get<double>() < 0)
+        fail(d.source, where + ".weight must be a finite non-negative number");
+      c.weight = w.get<double>();
+    }
+    d.segments[it.key()] = c;
   }
 }
 
@@ -110,7 +118,37 @@ void parseReference(const json& obj, RobotDefinition& d) {
   }
 }
 
+void parseRetargetOptions(const json& obj, RobotDefinition& d) {
+  if (!obj.is_object()) fail(d.source, "retarget_options must be an object");
+  const std::vector<std::string>& keys = retargetOptionKeys();
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    if (it.key() == "comment") continue;
+    if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) fail(d.source, "retarget_options: unknown key '" + it.key() + "'");
+    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0)
+      fail(d.source, "retarget_options." + it.key() + " must be a finite non-negative number");
+    if (it.key() == "max_iterations" && (!it->is_number_integer() || it->get<long long>() < 1))
+      fail(d.source, "retarget_options.max_iterations must be a positive integer");
+    d.retarget_options[it.key()] = it->get<double>();
+  }
+}
+
+void parseMjcf(const json& obj, RobotDefinition& d) {
+  onlyKeys(obj, {"source", "hint", "model", "comment"}, "mjcf", d.source);
+  d.mjcf_source = text(obj, "source", "mjcf", d.source, true);
+  if (d.mjcf_source != "user" && d.mjcf_source != "generated")
+    fail(d.source, "mjcf.source must be \"user\" (the MJCF given with --robot-mjcf) or \"generated\" (mmmsim builds it: mjcf.model)");
+  d.mjcf_hint = text(obj, "hint", "mjcf", d.source, false);
+  d.mjcf_model = text(obj, "model", "mjcf", d.source, d.generated());
+  if (!d.generated() && !d.mjcf_model.empty()) fail(d.source, "mjcf.model applies to \"source\": \"generated\" only");
+}
+
 }  // namespace
+
+const std::vector<std::string>& retargetOptionKeys() {
+  static const std::vector<std::string> keys{"orientation_weight", "landmark_weight", "pelvis_weight", "contact_weight",
+                                             "floor_weight",       "previous_weight", "limit_margin",  "max_iterations"};
+  return keys;
+}
 
 std::array<std::array<double, 3>, 3> RobotDefinition::R_mmm_robot() const {
   // Column j of R_mmm_robot is the robot's world axis j in MMM coordinates. MMM: forward = +y,
@@ -138,14 +176,12 @@ RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::
     fail(source_name, std::string("not valid JSON: ") + e.what());
   }
   onlyKeys(j, {"robot", "comment", "mjcf", "world_frame", "floating_base", "collision_pairs", "floor", "feet", "ground_checks", "segments",
-                "retarget_reference"},
+                "retarget_reference", "retarget_options", "profile"},
            "the definition", source_name);
   d.robot = text(j, "robot", "the definition", source_name, true);
   if (!j.contains("mjcf")) fail(source_name, "missing key 'mjcf'");
-  onlyKeys(j["mjcf"], {"source", "hint", "comment"}, "mjcf", source_name);
-  d.mjcf_source = text(j["mjcf"], "source", "mjcf", source_name, true);
-  if (d.mjcf_source != "user") fail(source_name, "mjcf.source must be \"user\" (the MJCF given with --robot-mjcf)");
-  d.mjcf_hint = text(j["mjcf"], "hint", "mjcf", source_name, false);
+  parseMjcf(j["mjcf"], d);
+  d.profile = text(j, "profile", "the definition", source_name, false);
   if (!j.contains("world_frame")) fail(source_name, "missing key 'world_frame' (the robot's forward, left and up axes)");
   parseWorldFrame(j["world_frame"], d);
   if (j.contains("floating_base")) {
@@ -153,8 +189,11 @@ RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::
     d.floating_base_joint = text(j["floating_base"], "joint", "floating_base", source_name, true);
   }
   if (j.contains("collision_pairs")) {
-    if (!j["collision_pairs"].is_string() || j["collision_pairs"].get<std::string>() != "model")
-      fail(source_name, "collision_pairs must be \"model\" (the MJCF's own pairs and contype/conaffinity)");
+    const std::string rule = j["collision_pairs"].is_string() ? j["collision_pairs"].get<std::string>() : std::string();
+    if (rule != "model" && !(rule == "generated" && d.generated()))
+      fail(source_name, std::string("collision_pairs must be \"model\" (the MJCF's own pairs and contype/conaffinity)") +
+                            (d.generated() ? " or \"generated\" (the generated allowed-collision list)" : ""));
+    d.collision_pairs = rule;
   }
   if (j.contains("floor")) {
     onlyKeys(j["floor"], {"geom", "comment"}, "floor", source_name);
@@ -165,6 +204,7 @@ RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::
   if (j.contains("ground_checks")) parseGround(j["ground_checks"], d);
   if (j.contains("segments")) parseSegments(j["segments"], d);
   if (j.contains("retarget_reference")) parseReference(j["retarget_reference"], d);
+  if (j.contains("retarget_options")) parseRetargetOptions(j["retarget_options"], d);
   return d;
 }
 
@@ -181,10 +221,15 @@ const std::array<std::string, 6>& floatingBaseColumns() {
   return names;
 }
 
-std::vector<std::string> builtinRobotDefinitionNames() { return {"g1"}; }
+std::vector<std::string> builtinRobotDefinitionNames() {
+  std::vector<std::string> names;
+  for (const auto& [name, text] : detail::robotDefinitionTexts()) names.push_back(name);
+  return names;
+}
 
 std::optional<RobotDefinition> builtinRobotDefinition(const std::string& name) {
-  if (name == "g1") return RobotDefinition::parse(detail::g1DefinitionText(), "models/robots/g1.json");
+  for (const auto& [file_name, text] : detail::robotDefinitionTexts())
+    if (file_name == name) return RobotDefinition::parse(text, "models/robots/" + name + ".json");
   return std::nullopt;
 }
 

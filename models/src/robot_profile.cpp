@@ -135,4 +135,9 @@ const RobotProfile& armar3DefaultProfile() {
   return p;
 }
 
+std::optional<RobotProfile> builtinRobotProfile(const std::string& name) {
+  if (name == "armar3") return armar3DefaultProfile();
+  return std::nullopt;
+}
+
 }  // namespace mmmsim::models

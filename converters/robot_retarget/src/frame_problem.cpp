@@ -60,7 +60,7 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
   double c = 0;
   for (size_t k = 0; k < setup_.segments.size(); ++k) {
     const Matrix3d R = Eigen::Map<const RowMat3>(d.xmat + 9 * setup_.segments[k].robot_body);
-    r_segment_[k] = so * rotationError(R, targets_->R_rw_segment[k]);
+    r_segment_[k] = so * std::sqrt(setup_.segments[k].weight) * rotationError(R, targets_->R_rw_segment[k]);
     c += r_segment_[k].squaredNorm();
   }
   for (size_t k = 0; k < setup_.landmarks.size(); ++k) {
@@ -68,11 +68,9 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
     r_landmark_[k] = sl / L.length_m * (robotPoint(d, L.robot) - robotPoint(d, L.robot_root) - targets_->v_rw_landmark[k]);
     c += r_landmark_[k].squaredNorm();
   }
-  if (setup_.base_z >= 0) {
-    r_pelvis_ = std::sqrt(options_.pelvis_weight) / setup_.leg_length_m *
-                (Vector3d(Eigen::Map<const Vector3d>(d.xpos + 3 * setup_.pelvis_body)) - targets_->p_rw_pelvis);
-    c += r_pelvis_.squaredNorm();
-  }
+  r_pelvis_ = std::sqrt(options_.pelvis_weight) / setup_.leg_length_m *
+              (Vector3d(Eigen::Map<const Vector3d>(d.xpos + 3 * setup_.pelvis_body)) - targets_->p_rw_pelvis).cwiseProduct(setup_.pelvis_axes);
+  c += r_pelvis_.squaredNorm();
   for (size_t f = 0; f < setup_.feet.size(); ++f) {
     if (!(*pins_)[f]) continue;
     r_pin_[f] = std::sqrt(options_.contact_weight) * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
@@ -110,7 +108,7 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
   for (size_t k = 0; k < setup_.segments.size(); ++k) {
     mj_jacBody(m, d, nullptr, jacr_.data(), setup_.segments[k].robot_body);
     columns(jacr_, J_);
-    J_ *= so;
+    J_ *= so * std::sqrt(setup_.segments[k].weight);
     accumulate(J_, r_segment_[k], H, g);
   }
   auto pointJac = [&](const RobotPoint& p, Jac& out) {
@@ -128,10 +126,10 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     J_ *= sl / L.length_m;
     accumulate(J_, r_landmark_[k], H, g);
   }
-  if (setup_.base_z >= 0) {
+  if (setup_.pelvis_axes.any()) {
     mj_jacBody(m, d, jacp_.data(), nullptr, setup_.pelvis_body);
     columns(jacp_, J_);
-    J_ *= std::sqrt(options_.pelvis_weight) / setup_.leg_length_m;
+    J_ = (std::sqrt(options_.pelvis_weight) / setup_.leg_length_m * setup_.pelvis_axes).asDiagonal() * J_;
     accumulate(J_, r_pelvis_, H, g);
   }
   for (size_t f = 0; f < setup_.feet.size(); ++f) {

@@ -171,6 +171,7 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
     }
     const Matrix3d R_rw_b0 = Eigen::Map<const RowMat3>(d.xmat + 9 * a.robot_body);
     a.C = s.R_robot_mmm.transpose() * R_rw_b0 * mmm.R_world_body(mp.body).transpose();
+    a.weight = c.weight;
     segment_index[key] = static_cast<int>(s.segments.size());
     s.segments.push_back(a);
     s.segment_mmm.push_back(mp);
@@ -180,6 +181,17 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
   s.pelvis_segment = pelvis->second;
   s.pelvis_body = s.segments[static_cast<size_t>(pelvis->second)].robot_body;
   s.mmm_root = s.segment_mmm[static_cast<size_t>(pelvis->second)];
+  s.p_rw_pelvis_ref = Eigen::Map<const Vector3d>(d.xpos + 3 * s.pelvis_body);
+  {
+    mj_comPos(&m, &d);  // mj_jacBody needs the subtree centres of this configuration
+    Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor> jac(3, m.nv);
+    mj_jacBody(&m, &d, jac.data(), nullptr, s.pelvis_body);
+    for (int axis = 0; axis < 3; ++axis) {
+      double largest = 0;
+      for (int dof : s.dof_adr) largest = std::max(largest, std::abs(jac(axis, dof)));
+      s.pelvis_axes[axis] = largest > 1e-9 ? 1.0 : 0.0;
+    }
+  }
 
   // Landmarks: the segments with a robot site, measured from their root segment.
   for (const auto& [key, c] : def.segments) {

@@ -60,6 +60,12 @@ struct Setup {
   std::vector<Landmark> landmarks;
   int pelvis_body = -1;                ///< robot body of the "pelvis" segment (base position residual)
   int pelvis_segment = -1;             ///< its index in segments
+  /// The pelvis body's position in the reference pose (robot world, m): without a floating base
+  /// the MMM's world origin maps to it (no floor, no standing height: ARMAR-III, the MMM as a robot).
+  Eigen::Vector3d p_rw_pelvis_ref = Eigen::Vector3d::Zero();
+  /// Per robot world axis 1 where the layout's joints move the pelvis body, else 0 (ARMAR-III's
+  /// platform: x, y; a fixed base: none): the pelvis residual leaves out what no joint can change.
+  Eigen::Vector3d pelvis_axes = Eigen::Vector3d::Ones();
   MmmPoint mmm_root;
   double leg_ratio = 1, leg_length_m = 1;
   double robot_standing_base_z_m = 0;  ///< base_z with the soles on the floor in the zero pose

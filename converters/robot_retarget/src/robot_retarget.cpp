@@ -67,7 +67,13 @@ struct RobotRetarget::Impl {
       t.v_rw_landmark[k] = A * v;
     }
     // The hip centre scaled by the leg ratio about the standing pose: standing maps to standing.
+    // Without a floating base there is no standing height: the MMM's world origin maps to the
+    // pelvis's reference position (ARMAR-III's platform follows the root horizontally).
     const Vector3d p_root = p.p_world_m(setup.mmm_root);
+    if (setup.base_z < 0) {
+      t.p_rw_pelvis = setup.p_rw_pelvis_ref + setup.leg_ratio * (A * p_root);
+      return;
+    }
     Vector3d horizontal = A * Vector3d(p_root.x(), p_root.y(), 0.0) * setup.leg_ratio;
     horizontal.z() = 0;
     t.p_rw_pelvis = horizontal + Vector3d(0, 0, setup.robot_standing_base_z_m + setup.leg_ratio * (p_root.z() - mmm_floor_z_m - p.standingRootHeight_m()));

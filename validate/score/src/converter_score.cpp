@@ -52,41 +52,91 @@ double armLength(Replay& r, const ArmBodies& a) {
          1000.0;
 }
 
-}  // namespace
+/// Replays both models frame by frame and fills the segment and hand scores.
+class SegmentScorer {
+ public:
+  SegmentScorer(const models::ModelDescription& mmm_model, const models::ModelDescription& armar_model, ConverterScore& out)
+      : corr_(armar_model), human_(mmm_model, mmmLayout()), robot_(armar_model, models::armar3Layout()), out_(out) {
+    for (const converters::SegmentCorrespondence& s : corr_.segments()) {
+      out.segments.push_back({s.segment, s.mmm_body, s.armar_body, s.exact, {}, {}});
+      pairs_.push_back({human_.body(s.mmm_body), robot_.body(s.armar_body), s.R_link_segment});
+    }
+    mmm_arm_[0] = {human_.body("LS"), human_.body("LE"), human_.body("LW")};
+    mmm_arm_[1] = {human_.body("RS"), human_.body("RE"), human_.body("RW")};
+    armar_arm_[0] = {robot_.body("Shoulder_1_L"), robot_.body("Elbow_L"), robot_.body("Wrist_1_L")};
+    armar_arm_[1] = {robot_.body("Shoulder_1_R"), robot_.body("Elbow_R"), robot_.body("Wrist_1_R")};
+    for (int side = 0; side < 2; ++side) {
+      HandScore h;
+      h.side.assign(1, side == 0 ? 'l' : 'r');  // (not `= "l"`: GCC 12 warns -Wrestrict falsely)
+      h.mmm_arm_length_mm = armLength(human_, mmm_arm_[side]);
+      h.armar_arm_length_mm = armLength(robot_, armar_arm_[side]);
+      out.hands.push_back(h);
+    }
+    mmm_torso_ = human_.body("BT");
+    armar_torso_ = robot_.body(corr_.segment("torso").armar_body);
+    C_torso_ = corr_.segment("torso").R_link_segment;
+  }
+  const converters::ArmarCorrespondence& correspondence() const { return corr_; }
 
-ConverterScore scoreMmmToArmar(const Motion& mmm, const models::ModelDescription& mmm_model, const models::ModelDescription& armar_model,
-                               const ScoreOptions& options) {
-  if (!mmm.layout || mmm.layout->name() != mmmLayout()->name()) throw std::invalid_argument("scoreMmmToArmar: the motion is not in the mmm layout");
-  const auto corr = std::make_shared<const converters::ArmarCorrespondence>(armar_model);
-  const converters::MmmToArmar f2(corr);
-  Replay human(mmm_model, mmmLayout()), robot(armar_model, models::armar3Layout());
+  /// One frame: the MMM row (mmmLayout) and the ARMAR-III row (armar3Layout).
+  void add(const double* mmm_row, const double* armar_row) {
+    human_.set(mmm_row);
+    robot_.set(armar_row);
+    const mjData* dh = human_.data.get();
+    const mjData* dr = robot_.data.get();
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+      const Matrix3d R_mmm = bodyRotation(dh, pairs_[k].mmm_body);
+      const Matrix3d R_armar = bodyRotation(dr, pairs_[k].armar_body) * pairs_[k].R_link_segment;
+      out_.segments[k].error_deg.push_back(rotationDistance(R_mmm, R_armar) * 180.0 / M_PI);
+    }
+    const Matrix3d R_world_torso_mmm = bodyRotation(dh, mmm_torso_);
+    const Matrix3d R_world_torso_armar = bodyRotation(dr, armar_torso_) * C_torso_;
+    for (int side = 0; side < 2; ++side) {
+      HandScore& h = out_.hands[static_cast<size_t>(side)];
+      const Vector3d d_mmm = R_world_torso_mmm.transpose() *
+                             (bodyPosition(dh, mmm_arm_[side].wrist) - bodyPosition(dh, mmm_arm_[side].shoulder)) * 1000.0 / h.mmm_arm_length_mm;
+      const Vector3d d_armar = R_world_torso_armar.transpose() *
+                               (bodyPosition(dr, armar_arm_[side].wrist) - bodyPosition(dr, armar_arm_[side].shoulder)) * 1000.0 /
+                               h.armar_arm_length_mm;
+      h.error.push_back((d_mmm - d_armar).norm());
+    }
+  }
 
-  ConverterScore out;
-  out.frames = mmm.frameCount();
-  out.clamped = options.clamp;
-  out.flags.resize(static_cast<size_t>(mmm.frameCount()));
+  void summarizeAll() {
+    for (SegmentScore& s : out_.segments) s.summary = summarize(s.error_deg);
+    for (HandScore& h : out_.hands) h.summary = summarize(h.error);
+  }
+
+ private:
   struct Pair {
     int mmm_body, armar_body;
     Matrix3d R_link_segment;
   };
-  std::vector<Pair> pairs;
-  for (const converters::SegmentCorrespondence& s : corr->segments()) {
-    out.segments.push_back({s.segment, s.mmm_body, s.armar_body, s.exact, {}, {}});
-    pairs.push_back({human.body(s.mmm_body), robot.body(s.armar_body), s.R_link_segment});
-  }
-  const ArmBodies mmm_arm[2] = {{human.body("LS"), human.body("LE"), human.body("LW")}, {human.body("RS"), human.body("RE"), human.body("RW")}};
-  const ArmBodies armar_arm[2] = {{robot.body("Shoulder_1_L"), robot.body("Elbow_L"), robot.body("Wrist_1_L")},
-                                  {robot.body("Shoulder_1_R"), robot.body("Elbow_R"), robot.body("Wrist_1_R")}};
-  for (int side = 0; side < 2; ++side) {
-    HandScore h;
-    h.side.assign(1, side == 0 ? 'l' : 'r');  // (not `= "l"`: GCC 12 warns -Wrestrict falsely)
-    h.mmm_arm_length_mm = armLength(human, mmm_arm[side]);
-    h.armar_arm_length_mm = armLength(robot, armar_arm[side]);
-    out.hands.push_back(h);
-  }
-  const int mmm_torso = human.body("BT"), armar_torso = robot.body(corr->segment("torso").armar_body);
-  const Matrix3d C_torso = corr->segment("torso").R_link_segment;
+  converters::ArmarCorrespondence corr_;
+  Replay human_, robot_;
+  ConverterScore& out_;
+  std::vector<Pair> pairs_;
+  ArmBodies mmm_arm_[2]{}, armar_arm_[2]{};
+  int mmm_torso_ = -1, armar_torso_ = -1;
+  Matrix3d C_torso_ = Matrix3d::Identity();
+};
 
+void requireMmm(const Motion& mmm, const char* who) {
+  if (!mmm.layout || mmm.layout->name() != mmmLayout()->name()) throw std::invalid_argument(std::string(who) + ": the motion is not in the mmm layout");
+}
+
+}  // namespace
+
+ConverterScore scoreMmmToArmar(const Motion& mmm, const models::ModelDescription& mmm_model, const models::ModelDescription& armar_model,
+                               const ScoreOptions& options) {
+  requireMmm(mmm, "scoreMmmToArmar");
+  ConverterScore out;
+  out.frames = mmm.frameCount();
+  out.clamped = options.clamp;
+  out.flags.resize(static_cast<size_t>(mmm.frameCount()));
+  SegmentScorer scorer(mmm_model, armar_model, out);
+  const auto corr = std::make_shared<const converters::ArmarCorrespondence>(scorer.correspondence());
+  const converters::MmmToArmar f2(corr);
   std::vector<double> armar(static_cast<size_t>(converters::kArmarDof)), previous(armar.size());
   for (int f = 0; f < mmm.frameCount(); ++f) {
     converters::F2Flags& flags = out.flags[static_cast<size_t>(f)];
@@ -94,30 +144,25 @@ ConverterScore scoreMmmToArmar(const Motion& mmm, const models::ModelDescription
     previous = armar;  // continuity follows the unclamped conversion, as `mmmsim convert` does
     if (options.clamp && converters::clampToRanges(*corr, armar.data(), flags) > 0) ++out.clamped_frames;
     out.marked_frames += flags.marked();
-    human.set(mmm.frames.row(f).data());
-    robot.set(armar.data());
-    const mjData* dh = human.data.get();
-    const mjData* dr = robot.data.get();
-    for (size_t k = 0; k < pairs.size(); ++k) {
-      const Matrix3d R_mmm = bodyRotation(dh, pairs[k].mmm_body);
-      const Matrix3d R_armar = bodyRotation(dr, pairs[k].armar_body) * pairs[k].R_link_segment;
-      out.segments[k].error_deg.push_back(rotationDistance(R_mmm, R_armar) * 180.0 / M_PI);
-    }
-    const Matrix3d R_world_torso_mmm = bodyRotation(dh, mmm_torso);
-    const Matrix3d R_world_torso_armar = bodyRotation(dr, armar_torso) * C_torso;
-    for (int side = 0; side < 2; ++side) {
-      HandScore& h = out.hands[static_cast<size_t>(side)];
-      const Vector3d d_mmm = R_world_torso_mmm.transpose() *
-                             (bodyPosition(dh, mmm_arm[side].wrist) - bodyPosition(dh, mmm_arm[side].shoulder)) * 1000.0 / h.mmm_arm_length_mm;
-      const Vector3d d_armar = R_world_torso_armar.transpose() *
-                               (bodyPosition(dr, armar_arm[side].wrist) - bodyPosition(dr, armar_arm[side].shoulder)) * 1000.0 /
-                               h.armar_arm_length_mm;
-      h.error.push_back((d_mmm - d_armar).norm());
-    }
+    scorer.add(mmm.frames.row(f).data(), armar.data());
   }
   out.marked_share = out.frames ? static_cast<double>(out.marked_frames) / out.frames : 0.0;
-  for (SegmentScore& s : out.segments) s.summary = summarize(s.error_deg);
-  for (HandScore& h : out.hands) h.summary = summarize(h.error);
+  scorer.summarizeAll();
+  return out;
+}
+
+ConverterScore scoreArmarMotion(const Motion& mmm, const Motion& armar, const models::ModelDescription& mmm_model,
+                                const models::ModelDescription& armar_model) {
+  requireMmm(mmm, "scoreArmarMotion");
+  if (!armar.layout || armar.layout->name() != models::armar3Layout()->name() || armar.dof() != models::armar3Layout()->dof())
+    throw std::invalid_argument("scoreArmarMotion: the robot motion is not in the armar3 layout");
+  if (armar.frameCount() != mmm.frameCount()) throw std::invalid_argument("scoreArmarMotion: different frame counts");
+  ConverterScore out;
+  out.frames = mmm.frameCount();
+  out.flags.resize(static_cast<size_t>(mmm.frameCount()));
+  SegmentScorer scorer(mmm_model, armar_model, out);
+  for (int f = 0; f < mmm.frameCount(); ++f) scorer.add(mmm.frames.row(f).data(), armar.frames.row(f).data());
+  scorer.summarizeAll();
   return out;
 }
 

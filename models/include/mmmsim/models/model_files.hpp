@@ -3,10 +3,12 @@
 // armar3.xml, hmc.xml (MJCF with their generated allowed-collision lists), <model>_collisions.txt
 // and .json (the lists' reports) and armar3_profile.json. Same options → identical bytes.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "mmmsim/core/body_height.hpp"
+#include "mmmsim/core/joint_layout.hpp"
 #include "mmmsim/models/allowed_collisions.hpp"
 #include "mmmsim/models/model_description.hpp"
 
@@ -35,6 +37,11 @@ struct ModelFilesSummary {
 /// allowed-collision list is sampled only when asked: it takes seconds, pictures and FK need none).
 /// Throws UsageError for any other name.
 ModelDescription buildModelByName(const std::string& name, double height_m, double mass_kg, bool allowed_collisions);
+/// The joint layout of a generated model's trajectories (armar3Layout(), mmmLayout(), hmcLayout())
+/// and its joint aliases (MJCF name → original name: ARMAR-III's Simox names; none for the others).
+/// Throws UsageError for any other name.
+LayoutPtr generatedModelLayout(const std::string& name);
+std::map<std::string, std::string> generatedModelJointAliases(const std::string& name);
 
 /// Writes every file into `dir` (created if missing), each atomically. Throws UsageError for
 /// options outside their ranges or a folder that cannot be created.

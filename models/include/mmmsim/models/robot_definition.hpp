@@ -1,8 +1,8 @@
 #pragma once
 // A robot definition (JSON, one per robot: models/robots/<name>.json): what mmmsim needs to know
-// about a robot whose MJCF it did not generate — where the MJCF comes from, its world frame, its
-// floating base, its feet and floor (for the ground checks) and which robot bodies carry the MMM's
-// segments (for retargeting). Plain data, validated on parse; names are checked against the
+// about a robot — where the MJCF comes from (the user's, or one mmmsim generates), its world frame,
+// its floating base, its feet and floor (for the ground checks), its profile and collision rule,
+// and which robot bodies carry the MMM's segments (for retargeting, with the retargeting's weights). Plain data, validated on parse; names are checked against the
 // compiled model later (validate::robotFromDefinition), where the model is known.
 // Format and defaults: models/README.md ("Robot definitions").
 #include <array>
@@ -38,14 +38,19 @@ struct GroundThresholds {
 /// G1 left_shoulder_yaw_link), with an optional landmark site on the robot body.
 struct SegmentCorrespondence {
   std::string mmm_body, robot_body, robot_site;  ///< robot_site may be empty
+  double weight = 1.0;  ///< multiplies the orientation weight of this segment (e.g. a segment the robot can follow only in part)
 };
 
 struct RobotDefinition {
   std::string robot;   ///< the name `--robot` takes
   std::string source;  ///< file name, for messages
   /// "user": the MJCF is given with --robot-mjcf PATH (mjcf_hint says which file); "generated":
-  /// mmmsim builds it (ARMAR-III; not yet expressed as a definition).
-  std::string mjcf_source = "user", mjcf_hint;
+  /// mmmsim builds it (mjcf_model: "armar3", "mmm" or "hmc", models::buildModelByName).
+  std::string mjcf_source = "user", mjcf_hint, mjcf_model;
+  bool generated() const { return mjcf_source == "generated"; }
+  /// The default robot profile: a shipped one by name ("armar3": models/profiles/armar3.json),
+  /// or a .json file (relative to the definition file). Empty: none.
+  std::string profile;
   /// The robot's world axes in its own MJCF: forward, left, up, each "+x", "-y", … (a right-handed
   /// set). R_mmm_robot() turns a vector of the robot's world into the MMM's (x right, y forward, z up).
   std::array<std::string, 3> world_forward_left_up{"+y", "-x", "+z"};
@@ -53,7 +58,8 @@ struct RobotDefinition {
   /// The free joint that carries the base, or empty for a fixed-base robot. Its 7 qpos become 6
   /// layout columns (floatingBaseColumns()).
   std::string floating_base_joint;
-  /// "model": the MJCF's own contact pairs and contype/conaffinity filter (G1's <pair>s).
+  /// "model": the MJCF's own contact pairs and contype/conaffinity filter (G1's <pair>s);
+  /// "generated": the generated model's allowed-collision list (models/allowed_collisions.hpp).
   std::string collision_pairs = "model";
   std::string floor_geom;              ///< empty: no floor, no ground checks
   std::vector<FootDefinition> feet;    ///< empty: no ground checks
@@ -62,6 +68,9 @@ struct RobotDefinition {
   /// The robot pose the MMM zero pose corresponds to in retargeting (joint → rad, or mm for a
   /// slide); joints not named are 0. Empty: the robot's zero pose.
   std::map<std::string, double> retarget_reference;
+  /// Options of the generic retargeting for this robot (retargetOptionKeys(): "landmark_weight" →
+  /// 0.5, …); keys not named keep the converter's defaults.
+  std::map<std::string, double> retarget_options;
 
   /// The ground checks apply: the definition has a floor and at least one foot.
   bool hasGround() const { return !floor_geom.empty() && !feet.empty(); }
@@ -78,7 +87,12 @@ struct RobotDefinition {
 /// files), base_yaw, base_pitch, base_roll (rotations, rad): R_world_base = Rz(yaw)·Ry(pitch)·Rx(roll).
 const std::array<std::string, 6>& floatingBaseColumns();
 
-/// Definitions shipped with mmmsim (models/robots/*.json, embedded at build time): "g1".
+/// The keys a definition's `retarget_options` may set (converters::RobotRetargetOptions' fields of
+/// the same names): weights, limit_margin, max_iterations.
+const std::vector<std::string>& retargetOptionKeys();
+
+/// Definitions shipped with mmmsim (models/robots/*.json, embedded at build time), by file name:
+/// "armar3", "g1", …
 std::vector<std::string> builtinRobotDefinitionNames();
 /// A shipped definition by name; nullopt when there is none.
 std::optional<RobotDefinition> builtinRobotDefinition(const std::string& name);

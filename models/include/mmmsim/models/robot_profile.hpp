@@ -47,5 +47,7 @@ struct RobotProfile {
 const std::string& armar3ProfileJson();
 /// armar3ProfileJson() parsed (source "models/profiles/armar3.json").
 const RobotProfile& armar3DefaultProfile();
+/// A profile shipped in models/profiles/ by name ("armar3"); nullopt when there is none.
+std::optional<RobotProfile> builtinRobotProfile(const std::string& name);
 
 }  // namespace mmmsim::models

@@ -58,4 +58,9 @@ struct ScoreOptions {
 ConverterScore scoreMmmToArmar(const Motion& mmm, const models::ModelDescription& mmm_model,
                                const models::ModelDescription& armar_model, const ScoreOptions& options = {});
 
+/// Scores an ARMAR-III motion made by any converter (armar3Layout(), same frames as `mmm`; e.g. the
+/// generic retargeting) with the same measure: segments and hands as scoreMmmToArmar, no flags.
+ConverterScore scoreArmarMotion(const Motion& mmm, const Motion& armar, const models::ModelDescription& mmm_model,
+                                const models::ModelDescription& armar_model);
+
 }  // namespace mmmsim::validate

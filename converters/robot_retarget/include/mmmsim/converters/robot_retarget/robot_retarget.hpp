@@ -3,9 +3,9 @@
 // Per frame a bounded nonlinear least-squares problem in the robot's layout joints (floating base
 // + hinges, MuJoCo units inside), solved with the project's one LM (converters/solve), warm-started
 // from the previous frame:
-//   √w_o · log(R_rw_b(q) · R_target_bᵀ)                        per segment b (rad)
+//   √(w_o·w_b) · log(R_rw_b(q) · R_target_bᵀ)                  per segment b (rad; w_b: the definition's weight)
 //   √w_l · (p_rw_L(q) − p_rw_root(q) − t_L) / ℓ_L               per landmark L (fraction of ℓ_L)
-//   √w_p · (p_rw_pelvis(q) − t_pelvis) / ℓ_leg                  the base position
+//   √w_p · (p_rw_pelvis(q) − t_pelvis) / ℓ_leg                  the base position (the axes the joints move)
 //   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m)
 //   √w_f · min(0, z_lowest(q) − z_floor)                         per sole sphere (capsule ends; m)
 //   √w_prev · (q − q_previous)                                  continuity and regularisation
@@ -48,6 +48,10 @@ struct RobotRetargetOptions {
   Eigen::VectorXd reference_row;
 };
 
+/// The options for a robot: the defaults with the definition's `retarget_options` applied
+/// (models/README.md; ARMAR-III's definition sets its own weights).
+RobotRetargetOptions retargetOptions(const models::RobotDefinition& definition);
+
 /// One segment correspondence after alignment (for reports and tests).
 struct AlignedSegment {
   std::string name;        ///< the definition's key, e.g. "upper_arm_left"
@@ -57,6 +61,7 @@ struct AlignedSegment {
   /// R_rw_b = R_robot_mmm · R_mw_s · C, so the MMM zero pose (R_mw_s = I) gives the robot body's
   /// own reference-pose orientation.
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
+  double weight = 1.0;     ///< the definition's segment weight (× orientation_weight)
 };
 
 struct RobotRetargetReport {
