@@ -61,6 +61,8 @@ mmmsim_test(test_check_compose LIBS mmmsim_validate)
 mmmsim_test(test_check_ground LIBS mmmsim_validate)  # G1 from ../shared/data/robots
 mmmsim_test(test_robot_definition LIBS mmmsim_validate)
 mmmsim_test(test_robot_retarget LIBS mmmsim_robot_retarget mmmsim_validate mmmsim_motion_io mmmsim_scenarios)
+mmmsim_test(test_robot_retarget_armar LIBS mmmsim_robot_retarget mmmsim_validate mmmsim_score mmmsim_retarget mmmsim_motion_io mmmsim_scenarios)
+mmmsim_test(test_robot_retarget_mmm LIBS mmmsim_robot_retarget mmmsim_validate mmmsim_motion_io mmmsim_scenarios)
 mmmsim_test(test_cli_check_g1 LIBS mmmsim_validate nlohmann_json::nlohmann_json)
 mmmsim_test(test_cli_convert_g1 LIBS mmmsim_validate nlohmann_json::nlohmann_json)
 mmmsim_test(test_bvh_read LIBS mmmsim_bvh)
