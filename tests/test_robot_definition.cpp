@@ -3,7 +3,9 @@
 // being the same kinematics as the original free joint.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 
 #include <Eigen/Geometry>
@@ -16,7 +18,9 @@
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/rotation.hpp"
 #include "mmmsim/models/robot_definition.hpp"
+#include "mmmsim/models/armar3_model.hpp"
 #include "mmmsim/validate/ground_track.hpp"
+#include "mmmsim/validate/robot.hpp"
 
 namespace mmmsim {
 namespace {
@@ -45,6 +49,48 @@ TEST(RobotDefinition, ShippedG1) {
   const std::array<std::array<double, 3>, 3> expected{{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
   EXPECT_EQ(R, expected);
   EXPECT_FALSE(models::builtinRobotDefinition("nao"));
+}
+
+TEST(RobotDefinition, ShippedArmar3IsGeneratedWithoutFloatingBaseOrGround) {
+  const auto def = models::builtinRobotDefinition("armar3");
+  ASSERT_TRUE(def);
+  EXPECT_EQ(def->robot, "armar3");
+  EXPECT_TRUE(def->generated());
+  EXPECT_EQ(def->mjcf_model, "armar3");
+  EXPECT_EQ(def->profile, "armar3");
+  EXPECT_EQ(def->collision_pairs, "generated");
+  EXPECT_TRUE(def->floating_base_joint.empty());
+  EXPECT_FALSE(def->hasGround());
+  EXPECT_EQ(def->segments.size(), 10u);
+  EXPECT_EQ(def->segments.at("pelvis").robot_body, "Platform");
+  EXPECT_LT(def->segments.at("neck").weight, 0.1);
+  EXPECT_EQ(def->segments.at("head").weight, 1.0);
+  // The names embedded are the files of models/robots.
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(MMMSIM_SOURCE_DIR) + "/models/robots"))
+    if (e.path().extension() == ".json") files.push_back(e.path().stem().string());
+  std::sort(files.begin(), files.end());
+  EXPECT_EQ(models::builtinRobotDefinitionNames(), files);
+}
+
+TEST(RobotDefinition, Armar3RobotIsItsDefinitionAndChecksAsBefore) {
+  // check --robot armar3: the generated model with its allowed-collision list, the shipped
+  // profile, Simox aliases, no ground; --robot-mjcf does not apply.
+  const auto robot = validate::armar3Robot();
+  EXPECT_EQ(validate::robotByNameAndMjcf("armar3", ""), robot);
+  ASSERT_TRUE(robot->definition && robot->description && robot->default_profile);
+  EXPECT_EQ(robot->layout, models::armar3Layout());
+  EXPECT_EQ(robot->default_profile->source, "models/profiles/armar3.json");
+  EXPECT_EQ(robot->alias.at("Hip_Pitch"), "Hip Pitch");
+  EXPECT_FALSE(robot->ground);
+  EXPECT_EQ(robot->description->excludes().size(), 35u);  // models/README.md: 26 adjacent + 9 zero pose
+  EXPECT_THROW(validate::robotByNameAndMjcf("armar3", "x.xml"), UsageError);
+  // The definition file itself works the same (no --robot-mjcf).
+  const auto from_file = validate::robotByNameAndMjcf(std::string(MMMSIM_SOURCE_DIR) + "/models/robots/armar3.json", "");
+  EXPECT_EQ(from_file->name, "armar3");
+  EXPECT_EQ(from_file->model->nbody, robot->model->nbody);
+  EXPECT_EQ(from_file->model->nexclude, robot->model->nexclude);
+  EXPECT_THROW(validate::robotByNameAndMjcf(std::string(MMMSIM_SOURCE_DIR) + "/models/robots/armar3.json", "x.xml"), UsageError);
 }
 
 TEST(RobotDefinition, WorldFrameOfARobotInTheMmmsOwnFrameIsTheIdentity) {
@@ -81,7 +127,15 @@ TEST(RobotDefinition, MalformedFilesNameTheFileAndTheProblem) {
       {ok_head + R"(, "ground_checks": {"slip": 1}})", "ground_checks: unknown key 'slip'"},
       {ok_head + R"(, "floor": {"geom": "floor"}, "feet": [{"name": "l", "body": "b", "site": "s", "geoms": []}]})", "feet[0].geoms"},
       {ok_head + R"(, "segments": {"pelvis": {"robot": "pelvis"}}})", "segments.pelvis: missing key 'mmm'"},
-      {R"({"robot": "r", "mjcf": {"source": "generated"}, "world_frame": {"forward": "+x", "left": "+y", "up": "+z"}})", "mjcf.source"},
+      {R"({"robot": "r", "mjcf": {"source": "web"}, "world_frame": {"forward": "+x", "left": "+y", "up": "+z"}})", "mjcf.source"},
+      {R"({"robot": "r", "mjcf": {"source": "generated"}, "world_frame": {"forward": "+x", "left": "+y", "up": "+z"}})", "missing key 'model'"},
+      {R"({"robot": "r", "mjcf": {"source": "user", "model": "armar3"}, "world_frame": {"forward": "+x", "left": "+y", "up": "+z"}})", "mjcf.model"},
+      {ok_head + R"(, "collision_pairs": "generated"})", "collision_pairs"},
+      {ok_head + R"(, "retarget_options": {"landmark_wieght": 1}})", "retarget_options: unknown key 'landmark_wieght'"},
+      {ok_head + R"(, "retarget_options": {"pelvis_weight": -1}})", "retarget_options.pelvis_weight"},
+      {ok_head + R"(, "retarget_options": {"max_iterations": 2.5}})", "max_iterations must be a positive integer"},
+      {ok_head + R"(, "segments": {"pelvis": {"mmm": "root", "robot": "p", "weight": -0.1}}})", "segments.pelvis.weight"},
+      {ok_head + R"(, "profile": ""})", "profile must be a non-empty string"},
       {ok_head + R"(, "retarget_reference": {"joints": {"knee": "bent"}}})", "retarget_reference.joints.knee must be a finite number"},
       {ok_head + R"(, "retarget_reference": {"knee": 1}})", "retarget_reference: unknown key 'knee'"},
       {ok_head + R"(, "retarget_reference": {}})", "retarget_reference.joints must be an object"},
