@@ -44,6 +44,16 @@ Case scenario(const std::string& name) {
   return {name, scenarios::scenarioMotion(s, mmmLayout()), 1.75};
 }
 
+/// "PASS", or the violation codes with their counts ("FAIL: JOINT_LIMIT 1 SELF_COLLISION 22").
+std::string codes(const validate::CheckResult& r) {
+  if (r.pass) return "PASS";
+  std::map<std::string, int> n;
+  for (const validate::Violation& v : r.violations) ++n[std::string(validate::codeName(v.code))];
+  std::string s = "FAIL:";
+  for (const auto& [code, count] : n) s += " " + code + " " + std::to_string(count);
+  return s;
+}
+
 RobotRetarget& armarRetarget(double height_m) {
   static std::map<double, std::unique_ptr<RobotRetarget>> cache;
   auto& r = cache[height_m];
@@ -111,11 +121,12 @@ TEST(RobotRetargetArmar, SegmentErrorsWithinHalfADegreeOfF2WhereF2IsFeasible) {
     const validate::ConverterScore s_f2 = validate::scoreArmarMotion(c.mmm, by_f2, human, *robot->description);
     const validate::ConverterScore s_gen = validate::scoreArmarMotion(c.mmm, generic, human, *robot->description);
     const validate::ConverterScore s_clamped = validate::scoreMmmToArmar(c.mmm, human, *robot->description, {true});
-    const bool f2_passes = validate::checkOnRobot(robot, by_f2).result.pass;
-    const bool gen_passes = validate::checkOnRobot(robot, generic).result.pass;
+    const validate::CheckResult check_f2 = validate::checkOnRobot(robot, by_f2).result;
+    const validate::CheckResult check_gen = validate::checkOnRobot(robot, generic).result;
+    const bool f2_passes = check_f2.pass;
     feasible += f2_passes;
     std::printf("%s: %d frames, %.0f frames/s, %.1f iterations/frame; check f2 %s, generic %s\n", c.name.c_str(), rep.frames,
-                rep.frames / rep.seconds, double(rep.iterations) / rep.frames, f2_passes ? "PASS" : "FAIL", gen_passes ? "PASS" : "FAIL");
+                rep.frames / rep.seconds, double(rep.iterations) / rep.frames, codes(check_f2).c_str(), codes(check_gen).c_str());
     ASSERT_EQ(s_f2.segments.size(), s_gen.segments.size());
     for (size_t k = 0; k < s_f2.segments.size(); ++k) {
       const validate::Summary& a = s_f2.segments[k].summary;
