@@ -147,10 +147,13 @@ Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) c
         const Matrix3d turn = t.R_rw_segment[static_cast<size_t>(s.pelvis_segment)] * R_now.transpose();
         x[yaw] += std::atan2(turn(1, 0), turn(0, 0));
       }
-      // The continuity term would pull the first frame towards this start (1e-4 of the way: 0.03 mm
-      // per metre, 0.1° over a radian): solve once unpinned, then regularise towards that.
-      const Eigen::VectorXd start = x;
-      rep.iterations += problem.solve(t, pins, start, x, iterations).iterations;
+      // Without a floating base the start stays at the reference, maybe metres and radians from the
+      // target, and the continuity term would pull the first frame back towards it (1e-4 of the way:
+      // 0.03 mm per metre): solve once, then regularise towards that solution.
+      if (s.base_z < 0) {
+        const Eigen::VectorXd start = x;
+        rep.iterations += problem.solve(t, pins, start, x, iterations).iterations;
+      }
     }
     x_previous = x;
     // A foot that touches down is pinned where the unpinned solution puts it, sole on the floor.
