@@ -28,18 +28,22 @@ struct Robot {
   std::optional<models::ModelDescription> description;  ///< with the allowed-collision excludes (generated robots)
   std::optional<models::RobotProfile> default_profile;  ///< used when no --profile is given
   std::map<std::string, std::string> alias;             ///< MJCF joint name → original (e.g. Simox) name
-  std::optional<models::RobotDefinition> definition;    ///< robots given by a definition file (G1)
+  std::optional<models::RobotDefinition> definition;    ///< its definition (models/robots/*.json; none for --model FILE)
   std::optional<GroundSetup> ground;                    ///< feet and floor: the ground checks run
 };
 
-/// ARMAR-III: buildArmar3() with its allowed-collision list (seeded, memoised by models) and the
-/// shipped profile models/profiles/armar3.json. Thread-safe; the same object every call.
+/// ARMAR-III from its definition models/robots/armar3.json: buildArmar3() with its allowed-collision
+/// list (seeded, memoised by models), the shipped profile models/profiles/armar3.json, Simox aliases,
+/// armar3Layout(), no ground. Thread-safe; the same object every call.
 std::shared_ptr<const Robot> armar3Robot();
 
 /// A robot by name ("armar3"); throws UsageError for any other name.
 std::shared_ptr<const Robot> robotByName(const std::string& name);
 
-/// A robot from its definition and the user's MJCF (`mjcf`, e.g. G1's scene.xml): the MJCF
+/// A robot from its definition. Generated (mjcf.source "generated"; `mjcf` must be empty, else
+/// UsageError): the model models::buildModelByName builds (with its allowed-collision list when
+/// collision_pairs is "generated"), its own layout and aliases, the definition's profile.
+/// Otherwise with the user's MJCF (`mjcf`, e.g. G1's scene.xml): the MJCF
 /// compiled with its floating base as six joints (models/mjcf_floating_base.hpp), the layout
 /// = those joints in qpos order (base_x … base_roll first), the ground setup when the definition
 /// has feet and a floor; torque limits come from the actuators' forcerange (robotLimits). Throws
@@ -47,9 +51,9 @@ std::shared_ptr<const Robot> robotByName(const std::string& name);
 /// joint that is not a free joint, or a model MuJoCo rejects.
 std::shared_ptr<const Robot> robotFromDefinition(const models::RobotDefinition& definition, const std::filesystem::path& mjcf);
 
-/// The robot `mmmsim check --robot NAME [--robot-mjcf PATH]` means: "armar3" (generated; a
-/// robot_mjcf is a UsageError), a shipped robot definition ("g1") or a definition .json file,
-/// which needs robot_mjcf (UsageError naming what it wants). The CLI and the Python module share it.
+/// The robot `mmmsim check --robot NAME [--robot-mjcf PATH]` means: a shipped robot definition
+/// ("armar3": armar3Robot(), "g1", …) or a definition .json file; a user MJCF needs
+/// robot_mjcf (UsageError naming what it wants), a generated one refuses it. The CLI and the Python module share it.
 std::shared_ptr<const Robot> robotByNameAndMjcf(const std::string& robot, const std::string& robot_mjcf);
 
 /// Any MJCF file: its hinge and slide joints in qpos order are the layout (layoutOfModel);
