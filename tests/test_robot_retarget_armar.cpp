@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <map>
 
+#include "cli_runner.hpp"
 #include "mmmsim/converters/armar_correspondence.hpp"
 #include "mmmsim/converters/f2_armar.hpp"
 #include "mmmsim/converters/motion_io.hpp"
@@ -138,6 +139,23 @@ TEST(RobotRetargetArmar, SegmentErrorsWithinHalfADegreeOfF2WhereF2IsFeasible) {
     }
   }
   EXPECT_GT(feasible, 0);  // the acceptance was tested on something
+}
+
+TEST(RobotRetargetArmar, ConvertToTheDefinitionIsGenericToArmar3StaysF2) {
+  test::TempDir dir("mmmsim_armar_generic");
+  const std::string in = std::string(MMMSIM_SHARED_DIR) + "/data/external/mmm/kitml_00001_mmm.xml";
+  const std::string def = std::string(MMMSIM_SOURCE_DIR) + "/models/robots/armar3.json";
+  const test::CliResult generic = test::runCli("convert --from kit --to " + def + " " + in + " " + (dir / "generic.txt"));
+  ASSERT_EQ(generic.exit_code, 0) << generic.err;
+  EXPECT_NE(generic.out.find("generic retargeting"), std::string::npos) << generic.out;
+  const test::CliResult f2 = test::runCli("convert --from kit --to armar3 " + in + " " + (dir / "f2.txt"));
+  ASSERT_EQ(f2.exit_code, 0) << f2.err;
+  EXPECT_NE(f2.out.find("(f2)"), std::string::npos) << f2.out;
+  // The generic output is an ARMAR-III trajectory `check --robot armar3` reads (27 joints + time).
+  const test::CliResult check = test::runCli("check --robot armar3 " + (dir / "generic.txt"));
+  EXPECT_NE(check.out.find("on armar3: 378 frames"), std::string::npos) << check.out << check.err;
+  const test::CliResult with_mjcf = test::runCli("convert --from kit --to " + def + " --robot-mjcf x.xml " + in + " " + (dir / "x.txt"));
+  EXPECT_NE(with_mjcf.err.find("--robot-mjcf does not apply"), std::string::npos) << with_mjcf.err;
 }
 
 }  // namespace
