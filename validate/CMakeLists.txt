@@ -19,6 +19,11 @@ add_library(mmmsim_validate
   src/ground_penetration_check.cpp
   src/floating_check.cpp
   src/foot_skating_check.cpp
+  src/nnls.cpp
+  src/support_polygon.cpp
+  src/dynamics_track.cpp
+  src/torque_limit_check.cpp
+  src/balance_check.cpp
   src/run_checks.cpp
   src/report_common.cpp
   src/report_json.cpp

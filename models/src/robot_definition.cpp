@@ -89,6 +89,20 @@ void parseGround(const json& obj, RobotDefinition& d) {
   }
 }
 
+void parseDynamics(const json& obj, RobotDefinition& d) {
+  DynamicsThresholds& t = d.dynamics;
+  const std::map<std::string, double*> fields = {{"cop_margin_mm", &t.cop_margin_mm}, {"flight_force_fraction", &t.flight_force_fraction}};
+  if (!obj.is_object()) fail(d.source, "dynamics must be an object");
+  for (auto it = obj.begin(); it != obj.end(); ++it) {
+    if (it.key() == "comment") continue;
+    const auto f = fields.find(it.key());
+    if (f == fields.end()) fail(d.source, "dynamics: unknown key '" + it.key() + "'");
+    if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0)
+      fail(d.source, "dynamics." + it.key() + " must be a finite non-negative number");
+    *f->second = it->get<double>();
+  }
+}
+
 void parseSegments(const json& obj, RobotDefinition& d) {
   if (!obj.is_object()) fail(d.source, "segments must be an object");
   for (auto it = obj.begin(); it != obj.end(); ++it) {
@@ -137,8 +151,8 @@ RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::
   } catch (const json::parse_error& e) {
     fail(source_name, std::string("not valid JSON: ") + e.what());
   }
-  onlyKeys(j, {"robot", "comment", "mjcf", "world_frame", "floating_base", "collision_pairs", "floor", "feet", "ground_checks", "segments",
-                "retarget_reference"},
+  onlyKeys(j, {"robot", "comment", "mjcf", "world_frame", "floating_base", "collision_pairs", "floor", "feet", "ground_checks", "dynamics",
+                "segments", "retarget_reference"},
            "the definition", source_name);
   d.robot = text(j, "robot", "the definition", source_name, true);
   if (!j.contains("mjcf")) fail(source_name, "missing key 'mjcf'");
@@ -163,6 +177,7 @@ RobotDefinition RobotDefinition::parse(const std::string& json_text, const std::
   if (j.contains("feet")) parseFeet(j["feet"], d);
   if (d.feet.empty() != d.floor_geom.empty()) fail(source_name, "feet and floor go together (the ground checks need both)");
   if (j.contains("ground_checks")) parseGround(j["ground_checks"], d);
+  if (j.contains("dynamics")) parseDynamics(j["dynamics"], d);
   if (j.contains("segments")) parseSegments(j["segments"], d);
   if (j.contains("retarget_reference")) parseReference(j["retarget_reference"], d);
   return d;

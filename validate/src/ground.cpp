@@ -19,6 +19,7 @@ GroundSetup groundSetupFor(const mjModel& m, const models::RobotDefinition& def)
   const std::string& src = def.source;
   GroundSetup g;
   g.thresholds = def.ground;
+  g.dynamics = def.dynamics;
   if (mj_name2id(&m, mjOBJ_GEOM, def.floor_geom.c_str()) < 0 && !def.mjcf_hint.empty())
     throw InputError(src + ": floor.geom '" + def.floor_geom + "' is not in the model (--robot-mjcf: the " + def.mjcf_hint + ")");
   g.floor_geom = requireId(m, mjOBJ_GEOM, def.floor_geom, "floor.geom", src);

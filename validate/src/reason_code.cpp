@@ -5,7 +5,7 @@ namespace {
 constexpr std::array<std::string_view, kReasonCodeCount> kNames{
     "JOINT_LIMIT", "VELOCITY_LIMIT", "ACCELERATION_LIMIT", "JUMP",         "SELF_COLLISION",
     "NONFINITE",   "TIMESTAMP",      "START_STATE",        "TORQUE_LIMIT", "GROUND_PENETRATION",
-    "FLOATING",    "FOOT_SKATING",   "CHECK_ERROR"};
+    "FLOATING",    "FOOT_SKATING",   "BALANCE",            "CHECK_ERROR"};
 }
 
 std::string_view codeName(ReasonCode code) { return kNames.at(static_cast<size_t>(code)); }

@@ -28,6 +28,7 @@ const char* colourOf(ReasonCode c) {
     case ReasonCode::GroundPenetration: return "#2ca02c";
     case ReasonCode::Floating: return "#1f77b4";
     case ReasonCode::FootSkating: return "#aec7e8";
+    case ReasonCode::Balance: return "#ff9896";
     case ReasonCode::CheckError: return "#000000";
   }
   return "#000";

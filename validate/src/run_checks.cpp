@@ -6,6 +6,8 @@
 #include <optional>
 
 #include "mmmsim/validate/acceleration_check.hpp"
+#include "mmmsim/validate/balance_check.hpp"
+#include "mmmsim/validate/dynamics_track.hpp"
 #include "mmmsim/validate/floating_check.hpp"
 #include "mmmsim/validate/foot_skating_check.hpp"
 #include "mmmsim/validate/ground_penetration_check.hpp"
@@ -16,6 +18,7 @@
 #include "mmmsim/validate/self_collision_check.hpp"
 #include "mmmsim/validate/start_state_check.hpp"
 #include "mmmsim/validate/timestamp_check.hpp"
+#include "mmmsim/validate/torque_limit_check.hpp"
 #include "mmmsim/validate/velocity_check.hpp"
 
 namespace mmmsim::validate {
@@ -38,6 +41,13 @@ std::vector<std::unique_ptr<Check>> groundChecks() {
   checks.push_back(std::make_unique<GroundPenetrationCheck>());
   checks.push_back(std::make_unique<FloatingCheck>());
   checks.push_back(std::make_unique<FootSkatingCheck>());
+  return checks;
+}
+
+std::vector<std::unique_ptr<Check>> dynamicsChecks(bool legged) {
+  std::vector<std::unique_ptr<Check>> checks;
+  checks.push_back(std::make_unique<TorqueLimitCheck>());
+  if (legged) checks.push_back(std::make_unique<BalanceCheck>());
   return checks;
 }
 
@@ -90,6 +100,16 @@ CheckResult check(const CheckInput& input, std::span<const std::unique_ptr<Check
       } catch (const std::exception&) {
       }
     }
+    // The same for the dynamics checks' inverse-dynamics pass, only when they are asked for.
+    std::shared_ptr<DynamicsTrack> dynamics;
+    if (shared.options->dynamics && !shared.dynamics_track) {
+      try {
+        dynamics = std::make_shared<DynamicsTrack>(trackDynamics(*shared.model, *shared.trajectory, *shared.limits, shared.ground));
+        shared.dynamics_track = dynamics.get();
+      } catch (const std::exception&) {
+      }
+    }
+    result.dynamics = dynamics;
     for (const std::unique_ptr<Check>& c : checks) {
       try {
         c->run(shared, log);
@@ -111,6 +131,8 @@ CheckResult check(const CheckInput& input) {
   auto checks = defaultChecks();
   if (input.ground)
     for (std::unique_ptr<Check>& c : groundChecks()) checks.push_back(std::move(c));
+  if (input.options && input.options->dynamics)
+    for (std::unique_ptr<Check>& c : dynamicsChecks(input.ground != nullptr)) checks.push_back(std::move(c));
   return check(input, checks);
 }
 

@@ -34,6 +34,13 @@ struct GroundThresholds {
   double slip_mm = 20.0;                     ///< FOOT_SKATING when one slide moves the foot farther than this
 };
 
+/// Thresholds of the dynamics checks of a legged robot (BALANCE; `check --dynamics`), in file
+/// units. Defaults and their reasons: models/README.md and validate/README.md.
+struct DynamicsThresholds {
+  double cop_margin_mm = 10.0;           ///< BALANCE: the centre of pressure at least this far inside the support polygon
+  double flight_force_fraction = 0.05;  ///< a needed contact wrench below this fraction of the robot's weight counts as none (flight)
+};
+
 /// The segment of the MMM a robot body corresponds to (e.g. "upper_arm_left": MMM body LS →
 /// G1 left_shoulder_yaw_link), with an optional landmark site on the robot body.
 struct SegmentCorrespondence {
@@ -58,6 +65,7 @@ struct RobotDefinition {
   std::string floor_geom;              ///< empty: no floor, no ground checks
   std::vector<FootDefinition> feet;    ///< empty: no ground checks
   GroundThresholds ground;
+  DynamicsThresholds dynamics;  ///< "dynamics" block; used only with `check --dynamics`
   std::map<std::string, SegmentCorrespondence> segments;  ///< keyed by segment name ("pelvis", "hand_left", …)
   /// The robot pose the MMM zero pose corresponds to in retargeting (joint → rad, or mm for a
   /// slide); joints not named are 0. Empty: the robot's zero pose.

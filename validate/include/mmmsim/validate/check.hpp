@@ -13,7 +13,8 @@
 
 namespace mmmsim::validate {
 
-struct GroundTrack;  // ground_track.hpp
+struct GroundTrack;    // ground_track.hpp
+struct DynamicsTrack;  // dynamics_track.hpp
 
 /// Everything a check may read. All pointers but `ground` are non-null and outlive the run;
 /// `limits` and `trajectory` have one entry per joint column. `ground` is set for legged robots
@@ -27,6 +28,9 @@ struct CheckInput {
   /// The ground checks' shared pass over the trajectory (ground_track.hpp), filled by check() so
   /// that the trajectory is posed once for all of them; null = each computes it itself.
   const GroundTrack* ground_track = nullptr;
+  /// The dynamics checks' shared inverse-dynamics pass (dynamics_track.hpp), filled by check()
+  /// when CheckOptions::dynamics is on; null = each computes it itself.
+  const DynamicsTrack* dynamics_track = nullptr;
 };
 
 class Check {

@@ -4,6 +4,8 @@
 #include <Eigen/Core>
 #include <optional>
 
+#include "mmmsim/models/robot_definition.hpp"
+
 namespace mmmsim::validate {
 
 struct CheckOptions {
@@ -16,6 +18,12 @@ struct CheckOptions {
   double start_tolerance_rad = 0.01;   ///< START_STATE: largest allowed |q₀ − q_current| per joint
   double timestamp_tolerance = 0.01;   ///< TIMESTAMP: a step may differ from the median step by this fraction
   bool check_between_frames = true;    ///< SELF_COLLISION also in sub-sampled states between frames
+  /// The dynamics checks (`check --dynamics`): TORQUE_LIMIT from inverse dynamics and, for legged
+  /// robots, BALANCE (dynamics_track.hpp). Off by default: without it nothing of them runs.
+  bool dynamics = false;
+  /// BALANCE thresholds instead of the robot definition's `dynamics` block (GroundSetup::dynamics;
+  /// defaults in models::DynamicsThresholds).
+  std::optional<models::DynamicsThresholds> dynamics_thresholds;
   /// The robot's current state (one value per trajectory column, MuJoCo units); START_STATE is
   /// checked only when it is given.
   std::optional<Eigen::VectorXd> start_state;

@@ -24,6 +24,7 @@ struct GroundSetup {
   std::vector<GroundFoot> feet;   ///< at least one
   std::vector<int> robot_geoms;   ///< every geom of a moving body that can collide (contype/conaffinity or a <pair>)
   models::GroundThresholds thresholds;
+  models::DynamicsThresholds dynamics;  ///< BALANCE's (check --dynamics), from the definition
 };
 
 /// Resolves the definition's floor, feet and thresholds against `model`. Throws InputError

@@ -21,17 +21,18 @@ enum class ReasonCode : int {
   GroundPenetration,  ///< GROUND_PENETRATION: a robot geom's lowest point below the floor by more than the tolerance
   Floating,           ///< FLOATING: no foot near the floor for longer than the limit
   FootSkating,        ///< FOOT_SKATING: a stance foot slides horizontally farther than the limit
+  Balance,            ///< BALANCE: the contact wrench the motion needs is not realisable by the stance feet (--dynamics)
   CheckError,         ///< CHECK_ERROR: a check could not run (fail-closed: never a pass)
 };
 
-inline constexpr int kReasonCodeCount = 13;
+inline constexpr int kReasonCodeCount = 14;
 
 /// All codes in their fixed order (the order of `summary` in reports).
 inline constexpr std::array<ReasonCode, kReasonCodeCount> kAllReasonCodes{
     ReasonCode::JointLimit, ReasonCode::VelocityLimit, ReasonCode::AccelerationLimit, ReasonCode::Jump,
     ReasonCode::SelfCollision, ReasonCode::NonFinite, ReasonCode::Timestamp, ReasonCode::StartState,
     ReasonCode::TorqueLimit, ReasonCode::GroundPenetration, ReasonCode::Floating, ReasonCode::FootSkating,
-    ReasonCode::CheckError};
+    ReasonCode::Balance, ReasonCode::CheckError};
 
 /// "JOINT_LIMIT", "VELOCITY_LIMIT", ….
 std::string_view codeName(ReasonCode code);

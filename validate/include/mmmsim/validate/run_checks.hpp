@@ -18,6 +18,9 @@ struct CheckResult {
   long long checked_states = 0;          ///< kinematic states evaluated for collisions (frames + sub-states)
   std::vector<Violation> violations;     ///< merged, sorted by frame_first
   std::array<int, kReasonCodeCount> count_per_code{};  ///< indexed by ReasonCode
+  /// The inverse-dynamics pass when the dynamics checks ran (CheckOptions::dynamics), for the
+  /// reports (peak torque ratios, centre of pressure, support polygons); null otherwise.
+  std::shared_ptr<const DynamicsTrack> dynamics;
 
   int count(ReasonCode code) const { return count_per_code[static_cast<size_t>(code)]; }
 };
@@ -29,9 +32,14 @@ std::vector<std::unique_ptr<Check>> defaultChecks();
 /// need CheckInput::ground).
 std::vector<std::unique_ptr<Check>> groundChecks();
 
+/// The dynamics checks (CheckOptions::dynamics): TORQUE_LIMIT, then BALANCE for a legged robot
+/// (`legged`: the input has a ground setup).
+std::vector<std::unique_ptr<Check>> dynamicsChecks(bool legged);
+
 /// Runs `checks` in order over the input and composes the result.
 CheckResult check(const CheckInput& input, std::span<const std::unique_ptr<Check>> checks);
-/// Runs defaultChecks(), then groundChecks() when the input has a ground setup.
+/// Runs defaultChecks(), then groundChecks() when the input has a ground setup, then
+/// dynamicsChecks() when CheckOptions::dynamics is on.
 CheckResult check(const CheckInput& input);
 
 /// The `count` worst violations (largest excess relative to the limit first, CHECK_ERROR and
