@@ -6,12 +6,15 @@
 
 #include <cstdio>
 #include <random>
+#include <set>
 
 #include "g1_fixtures.hpp"
 #include "mmmsim/validate/check_on_robot.hpp"
 #include "mmmsim/validate/dynamics_track.hpp"
+#include "mmmsim/validate/ground_track.hpp"
 #include "mmmsim/validate/nnls.hpp"
 #include "mmmsim/validate/support_polygon.hpp"
+#include "mmmsim/validate/trajectory_generator.hpp"
 
 namespace mmmsim {
 namespace {
@@ -65,8 +68,6 @@ TEST(CheckDynamics, StandingStillTheFeetCarryTheWeightUnderTheCentreOfMass) {
   std::printf("home: CoM/CoP (%.1f, %.1f) mm, %.1f mm inside the support polygon (%zu corners), peak torque ratio %.3f (%s)\n",
               d.p_floor_cop_m(0, 0) * 1e3, d.p_floor_cop_m(0, 1) * 1e3, d.cop_inside_m[0] * 1e3, d.support_polygon_m[0].size(),
               d.peak_torque_ratio[0], c.trajectory.joints[d.peak_torque_joint[0]].name.c_str());
-  for (const auto& p : d.support_polygon_m[0]) std::printf("  (%.1f, %.1f)\n", p.x() * 1e3, p.y() * 1e3);
-  for (int j = 0; j < c.trajectory.jointCount(); ++j) std::printf("  %s %.3f\n", c.trajectory.joints[j].name.c_str(), d.tau(0, j));
 }
 
 struct Case {
@@ -83,6 +84,333 @@ TEST(CheckDynamics, CleanStandingMotionsPassWithDynamics) {
     double peak = 0, inside = INFINITY;
     for (int k = 0; k < r.trajectory.frameCount(); ++k) peak = std::max(peak, d.peak_torque_ratio[k]), inside = std::min(inside, d.cop_inside_m[k]);
     std::printf("seed %u %g Hz: peak torque ratio %.3f, CoP at least %.1f mm inside\n", c.seed, c.rate_hz, peak, inside * 1e3);
+  }
+}
+
+/// `row` with the pelvis moved by `delta_world_m` and both feet kept where they were (leg IK).
+Eigen::VectorXd pelvisMoved(const Eigen::VectorXd& row, const Eigen::Vector3d& delta_world_m) {
+  Eigen::VectorXd out = row;
+  out[g1Column("base_x")] += delta_world_m.x() * 1e3;
+  out[g1Column("base_y")] += delta_world_m.y() * 1e3;
+  out[g1Column("base_z")] += delta_world_m.z() * 1e3;
+  for (const char* side : {"left", "right"}) out = test::g1MoveFoot(out, side, -delta_world_m);
+  return out;
+}
+
+/// A smooth step 0 → 1 over [0, 1] (cosine), 0 before, 1 after.
+double smoothStep(double s) { return s <= 0 ? 0 : s >= 1 ? 1 : 0.5 - 0.5 * std::cos(M_PI * s); }
+
+/// Frames covered by the violations with `code`.
+std::set<int> framesOf(const validate::RobotCheck& r, ReasonCode code) {
+  std::set<int> frames;
+  for (const Violation& v : r.result.violations)
+    if (v.code == code)
+      for (int k = v.frame_first; k <= v.frame_last; ++k) frames.insert(k);
+  return frames;
+}
+
+TEST(CheckDynamics, FastWristTwistIsTorqueLimitAtItsFrames) {
+  // A wrist-yaw flick of 0.4 rad out and back in 60 ms: ~2200 rad/s² on the wrist's rotor and hand
+  // (armature 0.00425 kg·m²) needs ~10 N·m against the actuator's 5; the yaw axis keeps the hand's
+  // centre of mass nearly still, so the feet feel nothing (no BALANCE).
+  for (const Case& c : kCases) {
+    Motion m = test::g1CleanMotion(c.seed, c.rate_hz);
+    std::mt19937 rng(c.seed + 300);
+    const int n = c.rate_hz > 60 ? 6 : 3;  // 60 ms
+    const int first = 20 + static_cast<int>(rng() % (m.frameCount() - n - 40));
+    const int col = g1Column("left_wrist_yaw_joint");  // (the right hand's twist touches the hip in some seeds)
+    for (int k = first; k < first + n; ++k) m.frames(k, col) += 0.2 * (1 - std::cos(2 * M_PI * (k - first + 0.5) / n));
+    const validate::RobotCheck r = checkG1(m);
+    EXPECT_FALSE(r.result.pass);
+    ASSERT_FALSE(r.result.violations.empty()) << "seed " << c.seed;
+    double worst = 0;
+    for (const Violation& v : r.result.violations) {
+      EXPECT_EQ(v.code, ReasonCode::TorqueLimit) << "seed " << c.seed << ": " << describe(r);
+      EXPECT_EQ(v.joint, col) << describe(r);
+      EXPECT_GE(v.frame_first, first - 1) << describe(r);  // the three-frame stencil reaches one frame out
+      EXPECT_LE(v.frame_last, first + n) << describe(r);
+      EXPECT_EQ(v.limit, 5.0);
+      worst = std::max(worst, v.value);
+    }
+    EXPECT_GT(worst, 8.0) << describe(r);
+    // Without --dynamics the same motion passes: nothing else is wrong with it.
+    EXPECT_TRUE(checkG1(m, false).result.pass);
+  }
+}
+
+TEST(CheckDynamics, LeaningBeyondTheToesOrHeelsIsBalanceAtThoseFrames) {
+  // The pelvis moves forward 150 mm (or back 140 mm) over 1 s with the feet kept flat, holds for
+  // 0.5 s and comes back: the centre of mass ends up beyond the front (rear) edge of the feet's
+  // contact points; BALANCE on the frames around the hold, nothing before or after the lean.
+  for (const Case& c : kCases) {
+    const bool forward = c.seed % 2;
+    const int frames = static_cast<int>(3 * c.rate_hz), start = static_cast<int>(0.5 * c.rate_hz), ramp = static_cast<int>(c.rate_hz);
+    const int hold = start + ramp, back = hold + static_cast<int>(0.5 * c.rate_hz);
+    Motion m = g1Standing(frames, c.rate_hz);
+    const Eigen::VectorXd home = test::g1HomeRow();
+    const Eigen::Vector3d lean = forward ? Eigen::Vector3d(0.15, 0, -0.04) : Eigen::Vector3d(-0.14, 0, -0.04);
+    for (int k = 0; k < frames; ++k) {
+      const double s = smoothStep((k - start) / double(ramp)) - smoothStep((k - back) / double(ramp));
+      m.frames.row(k) = pelvisMoved(home, s * lean).transpose();
+    }
+    const validate::RobotCheck r = checkG1(m);
+    EXPECT_FALSE(r.result.pass);
+    const std::set<int> balance = framesOf(r, ReasonCode::Balance);
+    for (const Violation& v : r.result.violations) {
+      EXPECT_EQ(v.code, ReasonCode::Balance) << "seed " << c.seed << ": " << describe(r);
+      EXPECT_STREQ(v.detail, "cop");
+      EXPECT_EQ(v.limit, -10.0);
+    }
+    for (int k = hold; k <= back; ++k) EXPECT_TRUE(balance.count(k)) << "seed " << c.seed << " frame " << k << ": " << describe(r);
+    ASSERT_FALSE(balance.empty());
+    EXPECT_GT(*balance.begin(), start) << describe(r);
+    EXPECT_LT(*balance.rbegin(), back + ramp) << describe(r);
+    // Held still, the centre of pressure is the centre of mass: beyond the support polygon by the
+    // CoM's distance from its edge.
+    const validate::DynamicsTrack& d = *r.result.dynamics;
+    const int k = (hold + back) / 2;
+    EXPECT_NEAR(d.p_floor_cop_m(k, 0), d.p_floor_com_m(k, 0), 1e-3);
+    EXPECT_LT(d.cop_inside_m[k], -0.02) << "seed " << c.seed;
+  }
+}
+
+TEST(CheckDynamics, FastPelvisSwayIsBalance) {
+  // The pelvis 20 mm forward and back in 0.4 s (feet kept): 2.5 m/s² moves the centre of pressure
+  // ~0.17 m (h/g · a), off the feet; at 4× slower the same sway passes.
+  for (const Case& c : kCases) {
+    for (double duration_s : {0.4, 1.6}) {
+      const int frames = static_cast<int>(3 * c.rate_hz), first = static_cast<int>(0.8 * c.rate_hz);
+      Motion m = g1Standing(frames, c.rate_hz);
+      const Eigen::VectorXd home = test::g1HomeRow();
+      const double angle = (c.seed % 3) * M_PI / 2;  // forward, sideways, back
+      const Eigen::Vector3d dir(std::cos(angle), std::sin(angle), 0);
+      for (int k = 0; k < frames; ++k) {
+        const double t_s = (k - first) / c.rate_hz;
+        const double x = t_s > 0 && t_s < duration_s ? 0.01 * (1 - std::cos(2 * M_PI * t_s / duration_s)) : 0.0;
+        m.frames.row(k) = pelvisMoved(home, x * dir).transpose();
+      }
+      const validate::RobotCheck r = checkG1(m);
+      if (duration_s > 1) {
+        EXPECT_TRUE(r.result.pass) << "seed " << c.seed << ": " << describe(r);
+        continue;
+      }
+      EXPECT_FALSE(r.result.pass);
+      ASSERT_FALSE(r.result.violations.empty()) << "seed " << c.seed;
+      for (const Violation& v : r.result.violations) {
+        EXPECT_EQ(v.code, ReasonCode::Balance) << "seed " << c.seed << ": " << describe(r);
+        EXPECT_GE(v.frame_first, first - 1);
+        EXPECT_LE(v.frame_last, first + static_cast<int>(duration_s * c.rate_hz) + 1);
+      }
+    }
+  }
+}
+
+TEST(CheckDynamics, FreeFallPassesHoveringIsBalanceNoSupport) {
+  // 0.3 s in the air, 0.5 m up (FLOATING needs 0.5 s): falling freely needs no wrench (the
+  // quadratic stencil gets −g exactly), hovering needs the whole weight from nowhere.
+  for (const Case& c : kCases) {
+    for (bool hover : {false, true}) {
+      const int frames = static_cast<int>(0.3 * c.rate_hz);
+      Motion m = g1Standing(frames, c.rate_hz);
+      for (int k = 0; k < frames; ++k) {
+        const double t_s = k / c.rate_hz;
+        m.frames(k, g1Column("base_z")) += 500.0 - (hover ? 0 : 0.5 * 9.81 * t_s * t_s * 1e3);
+      }
+      const validate::RobotCheck r = checkG1(m);
+      if (!hover) {
+        EXPECT_TRUE(r.result.pass) << describe(r);
+        continue;
+      }
+      ASSERT_EQ(r.result.violations.size(), 1u) << describe(r);
+      const Violation& v = r.result.violations[0];
+      EXPECT_EQ(v.code, ReasonCode::Balance);
+      EXPECT_STREQ(v.detail, "no_support");
+      EXPECT_EQ(v.frame_first, 0);
+      EXPECT_EQ(v.frame_last, frames - 1);
+      EXPECT_NEAR(v.value, 33.34 * 9.81, 0.5);
+    }
+  }
+}
+
+TEST(CheckDynamics, SlowSquatAndSlowArmMotionPass) {
+  for (const Case& c : kCases) {
+    const int frames = static_cast<int>(4 * c.rate_hz), ramp = static_cast<int>(1.8 * c.rate_hz);
+    Motion m = test::g1CleanMotion(c.seed, c.rate_hz, 4.0);  // the arms keep swinging
+    for (int k = 0; k < frames; ++k) {
+      const double s = smoothStep((k - 0.2 * c.rate_hz) / ramp) - smoothStep((k - 2.2 * c.rate_hz) / ramp);
+      m.frames.row(k) = pelvisMoved(m.frames.row(k).transpose(), {0, 0, -0.10 * s}).transpose();
+    }
+    const validate::RobotCheck r = checkG1(m);
+    EXPECT_TRUE(r.result.pass) << "seed " << c.seed << ": " << describe(r);
+    double peak = 0;
+    for (int k = 0; k < frames; ++k) peak = std::max(peak, r.result.dynamics->peak_torque_ratio[k]);
+    EXPECT_GT(peak, 0.15);  // the knees work: more than standing's 0.11
+    EXPECT_LT(peak, 0.5);
+  }
+}
+
+TEST(CheckDynamics, NnlsMeetsItsOptimalityConditions) {
+  // Random over- and under-determined problems: x ≥ 0; the gradient of the objective is 0 where
+  // x > 0 and ≥ 0 where x = 0 (KKT), so no feasible point does better.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g(0, 1);
+  for (int trial = 0; trial < 200; ++trial) {
+    const int rows = 2 + trial % 7, cols = 1 + (trial * 7) % 12;
+    Eigen::MatrixXd A(rows, cols);
+    Eigen::VectorXd b(rows);
+    for (int i = 0; i < rows; ++i) {
+      b[i] = g(rng);
+      for (int j = 0; j < cols; ++j) A(i, j) = g(rng);
+    }
+    const double ridge = trial % 2 ? 1e-6 : (cols <= rows ? 0.0 : 1e-6);
+    const validate::NnlsResult r = validate::nonNegativeLeastSquares(A, b, ridge);
+    ASSERT_TRUE(r.converged) << trial;
+    ASSERT_TRUE((r.x.array() >= 0).all()) << trial;
+    const Eigen::VectorXd grad = A.transpose() * (A * r.x - b) + ridge * r.x;
+    for (int j = 0; j < cols; ++j) {
+      if (r.x[j] > 0) EXPECT_NEAR(grad[j], 0, 1e-8) << trial << " " << j;
+      else EXPECT_GT(grad[j], -1e-8) << trial << " " << j;
+    }
+  }
+  // A feasible non-negative solution is found exactly, and the ridge spreads it evenly.
+  Eigen::MatrixXd A(1, 4);
+  A << 1, 1, 1, 1;
+  const validate::NnlsResult even = validate::nonNegativeLeastSquares(A, Eigen::VectorXd::Constant(1, 8.0), 1e-9);
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(even.x[j], 2.0, 1e-6);
+}
+
+TEST(CheckDynamics, SupportPolygonHullAndSignedDistance) {
+  using Eigen::Vector2d;
+  const std::vector<Vector2d> p = {{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 0}, {0.5, 1.5}};
+  const std::vector<int> hull = validate::convexHull(p);
+  ASSERT_EQ(hull.size(), 4u);  // the square's corners; the midpoint (1, 0) and inner points dropped
+  std::vector<Vector2d> ccw;
+  for (int i : hull) ccw.push_back(p[static_cast<size_t>(i)]);
+  double area2 = 0;
+  for (size_t i = 0; i < ccw.size(); ++i) area2 += ccw[i].x() * ccw[(i + 1) % 4].y() - ccw[(i + 1) % 4].x() * ccw[i].y();
+  EXPECT_NEAR(area2, 8.0, 1e-12);  // counter-clockwise: positive area
+  EXPECT_NEAR(validate::signedDistanceInside(ccw, {1, 1}), 1.0, 1e-12);
+  EXPECT_NEAR(validate::signedDistanceInside(ccw, {1.5, 1}), 0.5, 1e-12);
+  EXPECT_NEAR(validate::signedDistanceInside(ccw, {3, 1}), -1.0, 1e-12);
+  EXPECT_NEAR(validate::signedDistanceInside(ccw, {3, 3}), -std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(validate::signedDistanceInside({{0, 0}, {2, 0}}, {1, 0}), 0.0, 1e-12);  // a segment has no inside
+  EXPECT_NEAR(validate::signedDistanceInside({{0, 0}}, {3, 4}), -5.0, 1e-12);
+}
+
+TEST(CheckDynamics, FootprintIsTheSoleCapsulesEndPoints) {
+  // At home the feet are flat: 2 end points per sole capsule (3 per foot) within 1 mm of the floor.
+  const validate::Robot& r = *g1Robot();
+  sim::Data data(r.model);
+  const Eigen::VectorXd home = test::g1HomeRow();
+  for (int i = 0; i < r.layout->dof(); ++i)
+    data->qpos[r.model->jnt_qposadr[r.model.jointId(r.layout->componentName(i))]] = i < 3 ? home[i] / 1000 : home[i];
+  data.kinematics();
+  for (const validate::GroundFoot& foot : r.ground->feet) {
+    std::vector<Eigen::Vector3d> points;
+    for (int g : foot.geoms) validate::footprintCandidates_world_m(*r.model.get(), *data.get(), g, r.ground->floor_geom, points);
+    ASSERT_EQ(points.size(), 6u);
+    for (const Eigen::Vector3d& p : points) EXPECT_NEAR(p.z(), 0.0, 1e-3);
+    double lowest = INFINITY;
+    for (int g : foot.geoms) lowest = std::min(lowest, validate::lowestPointAboveFloor_m(*r.model.get(), *data.get(), g, r.ground->floor_geom));
+    double lowest_point = INFINITY;
+    for (const Eigen::Vector3d& p : points) lowest_point = std::min(lowest_point, p.z());
+    EXPECT_NEAR(lowest_point, lowest, 1e-12);  // the ground track's height is one of them
+  }
+}
+
+// ARMAR-III: fixed base, no feet; torques where the profile has limits (none by default).
+
+validate::RobotCheck checkArmar(const Motion& m, bool dynamics, std::optional<models::RobotProfile> profile = std::nullopt) {
+  validate::RobotCheckSettings s;
+  s.options.dynamics = dynamics;
+  s.profile = std::move(profile);
+  return validate::checkOnRobot(validate::armar3Robot(), m, s);
+}
+
+std::string number(double x) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
+}
+
+Motion armarClean(unsigned seed) {
+  const auto robot = validate::armar3Robot();
+  const validate::Trajectory bound = validate::bindTrajectory(robot->model, Motion(robot->layout, 1));
+  std::mt19937_64 rng(seed);
+  validate::TrajectoryGenerator generator(*robot, validate::robotLimits(*robot, bound));
+  return generator.clean(rng);
+}
+
+TEST(CheckDynamics, ArmarCleanTrajectoriesStillPassAndOtherFindingsAreUnchanged) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    Motion m = armarClean(seed);
+    const validate::RobotCheck off = checkArmar(m, false), on = checkArmar(m, true);
+    EXPECT_FALSE(off.result.dynamics);  // nothing of the dynamics pass runs without --dynamics
+    EXPECT_TRUE(off.result.pass);
+    EXPECT_TRUE(on.result.pass);  // the shipped profile has no torque limits
+    ASSERT_TRUE(on.result.dynamics);
+    EXPECT_FALSE(on.result.dynamics->legged);
+    for (int k = 0; k < m.frameCount(); ++k) ASSERT_TRUE(on.result.dynamics->computed[static_cast<size_t>(k)]);
+    EXPECT_TRUE(on.result.dynamics->tau.allFinite());
+    // A motion with findings: the same findings with and without --dynamics.
+    m.frames(m.frameCount() / 2, 5) += 1.0;
+    const validate::RobotCheck off2 = checkArmar(m, false), on2 = checkArmar(m, true);
+    ASSERT_FALSE(off2.result.violations.empty());
+    ASSERT_EQ(off2.result.violations.size(), on2.result.violations.size());
+    for (size_t i = 0; i < off2.result.violations.size(); ++i) {
+      EXPECT_EQ(off2.result.violations[i].code, on2.result.violations[i].code);
+      EXPECT_EQ(off2.result.violations[i].frame_first, on2.result.violations[i].frame_first);
+      EXPECT_EQ(off2.result.violations[i].value, on2.result.violations[i].value);
+    }
+  }
+}
+
+TEST(CheckDynamics, ArmarHeldStillNeedsTheGravityTorquesAndAProfileLimitIsTorqueLimit) {
+  const auto robot = validate::armar3Robot();
+  Motion still = armarClean(4);
+  for (int k = 1; k < still.frameCount(); ++k) still.frames.row(k) = still.frames.row(0);
+  const validate::RobotCheck c = checkArmar(still, true);
+  EXPECT_TRUE(c.result.pass);
+  const validate::DynamicsTrack& d = *c.result.dynamics;
+  // Independently: qfrc_bias of mj_forward at rest is gravity (and no passive forces in ARMAR-III).
+  sim::Data data(robot->model);
+  for (int j = 0; j < c.trajectory.jointCount(); ++j) data->qpos[c.trajectory.joints[j].qpos_adr] = c.trajectory.q(5, j);
+  mj_forward(robot->model.get(), data.get());
+  double largest = 0;
+  for (int j = 0; j < c.trajectory.jointCount(); ++j) {
+    const int dof = robot->model->jnt_dofadr[c.trajectory.joints[j].joint_id];
+    EXPECT_NEAR(d.tau(5, j), data->qfrc_bias[dof] - data->qfrc_passive[dof], 1e-9) << c.trajectory.joints[j].name;
+    largest = std::max(largest, std::abs(d.tau(5, j)));
+  }
+  EXPECT_GT(largest, 1.0);  // something holds weight
+  // A profile with a torque limit at 60 % of a joint's peak in a moving trajectory: TORQUE_LIMIT on
+  // that joint, exactly at the frames where the pass's |τ| exceeds it.
+  const Motion m = armarClean(5);
+  const validate::RobotCheck moving = checkArmar(m, true);
+  const validate::DynamicsTrack& dm = *moving.result.dynamics;
+  int joint = -1;
+  double peak = 0;
+  for (int j = 0; j < c.trajectory.jointCount(); ++j) {
+    if (c.trajectory.joints[j].translation) continue;
+    const double p = dm.tau.col(j).cwiseAbs().maxCoeff();
+    if (p > peak) peak = p, joint = j;
+  }
+  ASSERT_GE(joint, 0);
+  const double limit = 0.6 * peak;
+  const std::string name = robot->alias.count(c.trajectory.joints[joint].name) ? robot->alias.at(c.trajectory.joints[joint].name)
+                                                                               : c.trajectory.joints[joint].name;
+  const models::RobotProfile profile = models::RobotProfile::parse(
+      R"({"robot": "armar3", "joints": {")" + name + R"(": {"torque_limit": )" + number(limit) + "}}}", "test.json");
+  const validate::RobotCheck limited = checkArmar(m, true, profile);
+  std::set<int> expected;
+  for (int k = 0; k < m.frameCount(); ++k)
+    if (std::abs(dm.tau(k, joint)) > limit) expected.insert(k);
+  ASSERT_FALSE(expected.empty());
+  EXPECT_EQ(framesOf(limited, ReasonCode::TorqueLimit), expected);
+  for (const Violation& v : limited.result.violations) {
+    EXPECT_EQ(v.code, ReasonCode::TorqueLimit);
+    EXPECT_EQ(v.joint, joint);
+    EXPECT_NEAR(v.limit, limit, 1e-12);
   }
 }
 
