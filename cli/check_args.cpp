@@ -22,6 +22,9 @@ void addCheckOptions(CLI::App* sub, CheckArgs& a) {
   sub->add_option("--start-tolerance", c.start_tolerance_rad, "START_STATE tolerance [rad]")->capture_default_str();
   sub->add_option("--timestamp-tolerance", c.timestamp_tolerance, "TIMESTAMP: allowed deviation from the median step (fraction)")
       ->capture_default_str();
+  sub->add_flag("--dynamics", c.dynamics,
+                "also TORQUE_LIMIT (inverse dynamics against the torque limits) and, for legged robots, BALANCE (centre of pressure "
+                "inside the support polygon, no pulling, friction); validate/README.md");
   sub->add_flag("--no-between-frames", a.no_between, "check collisions only at the frames (lets fast motions tunnel; not recommended)");
 }
 

@@ -17,7 +17,7 @@ struct CheckArgs {
 };
 
 /// --profile, --start, --margin, --margin-m, --jump, --jump-m, --clearance, --collision-step,
-/// --start-tolerance, --timestamp-tolerance, --no-between-frames.
+/// --start-tolerance, --timestamp-tolerance, --dynamics, --no-between-frames.
 void addCheckOptions(CLI::App* sub, CheckArgs& args);
 
 /// The settings for validate::checkOnRobot (profile and start state read here; InputError for

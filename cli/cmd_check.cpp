@@ -1,5 +1,5 @@
 // mmmsim check MOTION [--robot armar3 | --robot g1 --robot-mjcf scene.xml | --model FILE.xml] [--from LAYOUT] [--profile FILE]
-//               [--start FILE] [--report out.json] [--html out.html] [thresholds …]
+//               [--start FILE] [--dynamics] [--report out.json] [--html out.html] [thresholds …]
 // The pre-flight check (SPEC §6): replays the trajectory on the robot in MuJoCo (an MMM motion —
 // seed text with --from mmm, KIT XML, BVH or a scenario .json — is converted with f2 first) and
 // runs every check. Exit 0 pass, 1 fail, 2 usage/input error; on an input error nothing is

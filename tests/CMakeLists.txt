@@ -59,7 +59,7 @@ mmmsim_test(test_check_timestamp LIBS mmmsim_validate)
 mmmsim_test(test_check_start_state LIBS mmmsim_validate)
 mmmsim_test(test_check_compose LIBS mmmsim_validate)
 mmmsim_test(test_check_ground LIBS mmmsim_validate)  # G1 from ../shared/data/robots
-mmmsim_test(test_check_dynamics LIBS mmmsim_validate)  # G1 from ../shared/data/robots
+mmmsim_test(test_check_dynamics LIBS mmmsim_validate nlohmann_json::nlohmann_json)  # G1 from ../shared/data/robots
 mmmsim_test(test_robot_definition LIBS mmmsim_validate)
 mmmsim_test(test_robot_retarget LIBS mmmsim_robot_retarget mmmsim_validate mmmsim_motion_io mmmsim_scenarios)
 mmmsim_test(test_cli_check_g1 LIBS mmmsim_validate nlohmann_json::nlohmann_json)

@@ -5,10 +5,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 #include <set>
 
+#include "cli_runner.hpp"
 #include "g1_fixtures.hpp"
+#include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/validate/check_on_robot.hpp"
 #include "mmmsim/validate/dynamics_track.hpp"
 #include "mmmsim/validate/ground_track.hpp"
@@ -412,6 +416,69 @@ TEST(CheckDynamics, ArmarHeldStillNeedsTheGravityTorquesAndAProfileLimitIsTorque
     EXPECT_EQ(v.joint, joint);
     EXPECT_NEAR(v.limit, limit, 1e-12);
   }
+}
+
+// The command line: `mmmsim check --dynamics`, its JSON, text and HTML reports.
+
+Motion g1Lean(double rate_hz = 100) {
+  const int frames = static_cast<int>(3 * rate_hz);
+  Motion m = g1Standing(frames, rate_hz);
+  const Eigen::VectorXd home = test::g1HomeRow();
+  for (int k = 0; k < frames; ++k) {
+    const double s = smoothStep((k - 0.5 * rate_hz) / rate_hz) - smoothStep((k - 2 * rate_hz) / rate_hz);
+    m.frames.row(k) = pelvisMoved(home, {0.15 * s, 0, -0.04 * s}).transpose();
+  }
+  return m;
+}
+
+TEST(CliCheckDynamics, G1LeanFailsBalanceOnlyWithDynamicsAndTheReportsShowIt) {
+  test::TempDir dir;
+  writeMotionText(dir / "lean.txt", g1Lean());
+  const std::string g1 = "check --robot g1 --robot-mjcf " + test::g1SceneXml() + " " + dir / "lean.txt";
+  auto r = test::runCli(g1 + " --report " + dir / "plain.json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("dynamics"), std::string::npos) << r.out;
+  const nlohmann::json plain = nlohmann::json::parse(std::ifstream(dir / "plain.json"));
+  EXPECT_FALSE(plain.contains("dynamics"));
+  EXPECT_EQ(plain["summary"]["BALANCE"], 0);
+
+  r = test::runCli(g1 + " --dynamics --report " + dir / "dyn.json --html " + dir / "dyn.html --no-picture");
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("BALANCE"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("dynamics: peak torque"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "dyn.json"));
+  EXPECT_EQ(j["summary"]["BALANCE"], 1);
+  EXPECT_EQ(j["summary"]["TORQUE_LIMIT"], 0);
+  ASSERT_EQ(j["violations"].size(), 1u) << j["violations"].dump();
+  EXPECT_EQ(j["violations"][0]["code"], "BALANCE");
+  EXPECT_EQ(j["violations"][0]["detail"], "cop");
+  EXPECT_EQ(j["violations"][0]["unit"], "mm");
+  EXPECT_GT(j["violations"][0]["value"].get<double>(), 20.0);
+  const nlohmann::json& d = j["dynamics"];
+  EXPECT_EQ(d["frames_computed"], 300);
+  EXPECT_EQ(d["peak_torque_ratio_per_frame"].size(), 300u);
+  EXPECT_EQ(d["cop_margin_mm_per_frame"].size(), 300u);
+  EXPECT_NEAR(d["mass_kg"].get<double>(), 33.34, 0.01);
+  EXPECT_EQ(d["thresholds"]["cop_margin_mm"], 10.0);
+  EXPECT_LT(d["min_cop_margin_mm"].get<double>(), -20.0);
+  EXPECT_LT(d["peak_torque_ratio"].get<double>(), 1.0);
+  EXPECT_EQ(d["peak_torque_ratio_per_joint"].size(), 29u);  // the 29 actuated hinges
+  std::ifstream html_in(dir / "dyn.html");
+  const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(html.find("worst BALANCE (cop)"), std::string::npos);
+  EXPECT_NE(html.find("<polygon"), std::string::npos);
+  EXPECT_NE(html.find("centre of pressure ("), std::string::npos);
+}
+
+TEST(CliCheckDynamics, ArmarPassesWithDynamicsAndSaysItHasNoTorqueLimits) {
+  test::TempDir dir;
+  writeMotionText(dir / "armar.txt", armarClean(7));
+  auto r = test::runCli("check --robot armar3 --dynamics " + dir / "armar.txt" + " --report " + dir / "a.json");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("dynamics: no joint has a torque limit"), std::string::npos) << r.out;
+  const nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "a.json"));
+  EXPECT_TRUE(j["dynamics"]["peak_torque_ratio"].is_null());
+  EXPECT_FALSE(j["dynamics"].contains("cop_margin_mm_per_frame"));
 }
 
 }  // namespace

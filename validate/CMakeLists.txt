@@ -29,6 +29,7 @@ add_library(mmmsim_validate
   src/report_json.cpp
   src/report_text.cpp
   src/report_html.cpp
+  src/report_dynamics.cpp
   src/svg.cpp
   src/robot.cpp
   src/check_on_robot.cpp

@@ -221,6 +221,27 @@ DynamicsTrack trackDynamics(const mjModel& model, const Trajectory& t, const Lim
   return tr;
 }
 
+DynamicsPeaks dynamicsPeaks(const DynamicsTrack& tr, const Limits& limits) {
+  DynamicsPeaks p;
+  const int frames = static_cast<int>(tr.computed.size()), joints = static_cast<int>(tr.tau.cols());
+  p.peak_torque_ratio_per_joint.assign(static_cast<size_t>(joints), NAN);
+  for (int k = 0; k < frames; ++k) {
+    if (!tr.computed[static_cast<size_t>(k)]) continue;
+    ++p.frames_computed;
+    for (int j = 0; j < joints; ++j) {
+      const double limit = limits.joint[static_cast<size_t>(j)].torque;
+      if (!std::isfinite(limit) || !(limit > 0)) continue;
+      const double ratio = std::abs(tr.tau(k, j)) / limit;
+      double& peak = p.peak_torque_ratio_per_joint[static_cast<size_t>(j)];
+      if (!(ratio <= peak)) peak = ratio;
+      if (!(ratio <= p.peak_torque_ratio)) p.peak_torque_ratio = ratio, p.peak_torque_joint = j, p.peak_torque_frame = k;
+    }
+    if (tr.legged && std::isfinite(tr.cop_inside_m[k]) && !(tr.cop_inside_m[k] >= p.min_cop_inside_m))
+      p.min_cop_inside_m = tr.cop_inside_m[k], p.min_cop_inside_frame = k;
+  }
+  return p;
+}
+
 const DynamicsTrack& dynamicsTrackOf(const CheckInput& in, std::optional<DynamicsTrack>& own) {
   if (in.dynamics_track) return *in.dynamics_track;
   return own.emplace(trackDynamics(*in.model, *in.trajectory, *in.limits, in.ground));

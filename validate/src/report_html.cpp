@@ -7,6 +7,7 @@
 
 #include "mmmsim/validate/report.hpp"
 #include "mmmsim/validate/svg.hpp"
+#include "report_dynamics.hpp"
 
 namespace mmmsim::validate {
 namespace {
@@ -316,6 +317,7 @@ details{margin:1em 0} summary{cursor:pointer;font-weight:bold}
   }
   s += collisionTimeline(result, in, time);
   s += velocityPlot(in, time);
+  s += dynamicsSectionHtml(result, in, time.t_s, time.end(), time.label());
   s += jointPlots(result, in, time);
   s += violationTable(result, in, 2000);
   s += "</body></html>\n";

@@ -1,5 +1,6 @@
 #include <cmath>
 
+#include "mmmsim/validate/dynamics_track.hpp"
 #include "mmmsim/validate/report.hpp"
 
 namespace mmmsim::validate {
@@ -18,6 +19,36 @@ std::string bodyOfGeom(const mjModel& m, int geom) {
 Json timeAt(const Trajectory& t, int frame) {
   if (frame < 0 || frame >= static_cast<int>(t.timestamps_ms.size())) return nullptr;
   return number(t.timestamps_ms[frame]);
+}
+
+/// The `dynamics` object: what the inverse-dynamics pass found (check --dynamics).
+Json dynamicsJson(const CheckResult& result, const CheckInput& in) {
+  const DynamicsTrack& d = *result.dynamics;
+  const Trajectory& t = *in.trajectory;
+  const DynamicsPeaks p = dynamicsPeaks(d, *in.limits);
+  Json j;
+  j["frames_computed"] = p.frames_computed;
+  j["peak_torque_ratio"] = number(p.peak_torque_ratio);
+  j["peak_torque_joint"] = p.peak_torque_joint >= 0 ? Json(t.joints[static_cast<size_t>(p.peak_torque_joint)].name) : Json(nullptr);
+  j["peak_torque_frame"] = p.peak_torque_frame >= 0 ? Json(p.peak_torque_frame) : Json(nullptr);
+  Json per_joint = Json::object();
+  for (int c = 0; c < t.jointCount(); ++c)
+    if (std::isfinite(in.limits->joint[static_cast<size_t>(c)].torque)) per_joint[t.joints[static_cast<size_t>(c)].name] = number(p.peak_torque_ratio_per_joint[static_cast<size_t>(c)]);
+  j["peak_torque_ratio_per_joint"] = std::move(per_joint);
+  Json ratio = Json::array();
+  for (int k = 0; k < t.frameCount(); ++k) ratio.push_back(number(d.peak_torque_ratio[k]));
+  j["peak_torque_ratio_per_frame"] = std::move(ratio);
+  if (d.legged) {
+    const models::DynamicsThresholds& th = in.options->dynamics_thresholds ? *in.options->dynamics_thresholds : in.ground->dynamics;
+    j["thresholds"] = {{"cop_margin_mm", th.cop_margin_mm}, {"flight_force_fraction", th.flight_force_fraction}};
+    j["mass_kg"] = d.mass_kg;
+    j["min_cop_margin_mm"] = number(p.min_cop_inside_m * 1e3);
+    j["min_cop_margin_frame"] = p.min_cop_inside_frame >= 0 ? Json(p.min_cop_inside_frame) : Json(nullptr);
+    Json margin = Json::array();
+    for (int k = 0; k < t.frameCount(); ++k) margin.push_back(number(d.cop_inside_m[k] * 1e3));
+    j["cop_margin_mm_per_frame"] = std::move(margin);
+  }
+  return j;
 }
 
 }  // namespace
@@ -60,6 +91,7 @@ nlohmann::ordered_json reportJson(const CheckResult& result, const CheckInput& i
                               {"slip_speed_mm_s", g.slip_speed_mm_s},
                               {"slip_mm", g.slip_mm}};
   }
+  if (result.dynamics && t && in.limits && in.options) j["dynamics"] = dynamicsJson(result, in);
   Json violations = Json::array();
   for (const Violation& v : result.violations) {
     Json e;

@@ -1,5 +1,8 @@
 #include <fmt/format.h>
 
+#include <cmath>
+
+#include "mmmsim/validate/dynamics_track.hpp"
 #include "mmmsim/validate/report.hpp"
 
 namespace mmmsim::validate {
@@ -8,6 +11,20 @@ std::string formatSummary(const CheckResult& result, const CheckInput& in, const
   std::string out = fmt::format("{}: {} on {}: {} frames, {} checked states\n", result.pass ? "PASS" : "FAIL",
                                 info.motion.empty() ? "trajectory" : info.motion, info.robot.empty() ? "model" : info.robot,
                                 result.frames, result.checked_states);
+  if (result.dynamics && in.trajectory && in.limits) {
+    const DynamicsPeaks p = dynamicsPeaks(*result.dynamics, *in.limits);
+    out += "  dynamics: ";
+    out += std::isfinite(p.peak_torque_ratio)
+               ? fmt::format("peak torque {:.2f} of the limit ({}, frame {})", p.peak_torque_ratio,
+                             in.trajectory->joints[static_cast<size_t>(p.peak_torque_joint)].name, p.peak_torque_frame)
+               : std::string("no joint has a torque limit");
+    if (result.dynamics->legged)
+      out += std::isfinite(p.min_cop_inside_m)
+                 ? fmt::format("; centre of pressure at least {:.1f} mm inside the support polygon (frame {})", p.min_cop_inside_m * 1e3,
+                               p.min_cop_inside_frame)
+                 : "; no centre of pressure on a support polygon";
+    out += "\n";
+  }
   if (result.violations.empty()) return out;
   out += "  violations:";
   for (ReasonCode c : kAllReasonCodes)

@@ -18,7 +18,9 @@ const Violation* violationToPicture(const CheckResult& result) {
   // Else the worst finding with a pose: about a joint, or (legged robots) a geom, a foot or the
   // whole robot off the floor.
   for (const Violation* v : worstViolations(result, result.violations.size()))
-    if ((v->joint >= 0 || v->geom_a >= 0 || v->site >= 0 || v->code == ReasonCode::Floating) && v->code != ReasonCode::NonFinite) return v;
+    if ((v->joint >= 0 || v->geom_a >= 0 || v->site >= 0 || v->code == ReasonCode::Floating || v->code == ReasonCode::Balance) &&
+        v->code != ReasonCode::NonFinite)
+      return v;
   return nullptr;
 }
 
@@ -57,7 +59,7 @@ std::optional<WorstFrameScene> worstFrameScene(const CheckResult& result, const 
   } else if (v->site >= 0) {
     for (int g : geomsBelow(model, model.site_bodyid[v->site])) hot.insert(g);
     what = fmt::format("{} {}: {:.4g} {} (limit {:.4g})", codeName(v->code), siteName(model, v->site), v->value, unitOf(*v, t), v->limit);
-  } else if (v->joint < 0) {  // FLOATING: the feet
+  } else if (v->joint < 0) {  // FLOATING, BALANCE: the feet
     if (in.ground)
       for (const GroundFoot& f : in.ground->feet) hot.insert(f.geoms.begin(), f.geoms.end());
     what = fmt::format("{}: {:.4g} {} (limit {:.4g})", codeName(v->code), v->value, unitOf(*v, t), v->limit);

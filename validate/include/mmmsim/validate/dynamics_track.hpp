@@ -17,6 +17,7 @@
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -55,6 +56,17 @@ struct DynamicsTrack {
   Eigen::VectorXd residual_force_N;  ///< |net force the distributed contact forces miss| (≈ 0 when realisable)
   Eigen::VectorXi stance_feet;     ///< bit f set: foot f has a contact point
 };
+
+/// What the reports say about a pass: the largest torque ratios and the smallest CoP margin.
+struct DynamicsPeaks {
+  int frames_computed = 0;
+  double peak_torque_ratio = NAN;  ///< over frames and joints with a torque limit; NaN when none has one
+  int peak_torque_joint = -1, peak_torque_frame = -1;
+  std::vector<double> peak_torque_ratio_per_joint;  ///< per trajectory column; NaN without a torque limit
+  double min_cop_inside_m = NAN;  ///< legged robots: the smallest signed CoP distance inside the polygon (NaN: never defined)
+  int min_cop_inside_frame = -1;
+};
+DynamicsPeaks dynamicsPeaks(const DynamicsTrack& track, const Limits& limits);
 
 /// Runs the pass over `trajectory`. `ground` (legged robots) needs the six floating-base joints
 /// (models::floatingBaseColumns()); without them (or without `ground`) the robot is treated as

@@ -25,7 +25,7 @@ struct WorstFrameScene {
 
 /// The violation the picture shows: the deepest SELF_COLLISION, else the worst finding about a
 /// joint or (legged robots) a ground finding (GROUND_PENETRATION: the geom and the floor;
-/// FOOT_SKATING: the foot; FLOATING: both feet); nullptr when there is none (a pass, or only
+/// FOOT_SKATING: the foot; FLOATING, BALANCE: both feet); nullptr when there is none (a pass, or only
 /// timestamp / non-finite findings).
 const Violation* violationToPicture(const CheckResult& result);
 
