@@ -465,7 +465,7 @@ TEST(CliCheckDynamics, G1LeanFailsBalanceOnlyWithDynamicsAndTheReportsShowIt) {
   EXPECT_EQ(d["peak_torque_ratio_per_joint"].size(), 29u);  // the 29 actuated hinges
   std::ifstream html_in(dir / "dyn.html");
   const std::string html((std::istreambuf_iterator<char>(html_in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(html.find("worst BALANCE (cop)"), std::string::npos);
+  EXPECT_NE(html.find("worst BALANCE (cop), frame"), std::string::npos);
   EXPECT_NE(html.find("<polygon"), std::string::npos);
   EXPECT_NE(html.find("centre of pressure ("), std::string::npos);
 }

@@ -13,8 +13,8 @@ class Violation:
     """One finding of the check (one entry of the report's "violations", docs/report_schema.md).
 
     code: JOINT_LIMIT, VELOCITY_LIMIT, ACCELERATION_LIMIT, TORQUE_LIMIT, JUMP, SELF_COLLISION,
-    START_STATE, TIMESTAMP, NONFINITE, GROUND_PENETRATION, FLOATING, FOOT_SKATING (legged robots
-    given by a robot definition; not reachable from Python yet), CHECK_ERROR; frames frame_first…frame_last (times in ms); joint or the two
+    START_STATE, TIMESTAMP, NONFINITE, GROUND_PENETRATION, FLOATING, FOOT_SKATING, BALANCE (legged
+    robots given by a robot definition; TORQUE_LIMIT and BALANCE with dynamics=True), CHECK_ERROR; frames frame_first…frame_last (times in ms); joint or the two
     geoms/bodies (GROUND_PENETRATION: geom and floor), or the foot's site (FOOT_SKATING); value and limit in ``unit`` (rad, mm, rad/s, mm/s, rad/s^2, mm/s^2, ms, …) at
     frame_worst.
     """
@@ -122,14 +122,13 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", robot_mjcf: st
           layout: str = "", t_ms: Any = None, name: Optional[str] = None, margin_rad: Optional[float] = None,
           margin_m: Optional[float] = None, jump_rad: float = 0.5, jump_m: float = 0.5, clearance_mm: float = 0.0,
           collision_step_rad: float = 0.02, start_tolerance_rad: float = 0.01, timestamp_tolerance: float = 0.01,
-          between_frames: bool = True) -> CheckResult:
+          between_frames: bool = True, dynamics: bool = False) -> CheckResult:
     """Pre-flight check of a trajectory on a robot in MuJoCo (``mmmsim check``, SPEC §6).
 
     The trajectory is replayed on the robot's compiled model and every check runs:
     JOINT_LIMIT (each joint inside its range shrunk by the margin: ``margin_rad`` for hinges,
     ``margin_m`` for slides; default the profile's, else 0.005), VELOCITY_LIMIT and
-    ACCELERATION_LIMIT (finite differences against the profile's limits; TORQUE_LIMIT is a
-    reserved code, no torque check runs yet), JUMP (|Δq| between frames above
+    ACCELERATION_LIMIT (finite differences against the profile's limits), JUMP (|Δq| between frames above
     ``jump_rad`` / ``jump_m``), SELF_COLLISION (any two geoms not on the allowed-collision list
     closer than ``clearance_mm``, at the frames and — unless between_frames=False — in states
     between them no more than ``collision_step_rad`` apart), START_STATE (first frame within
@@ -138,7 +137,11 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", robot_mjcf: st
     (NaN or infinite values); for a legged robot with feet and a floor (robot="g1" with
     ``robot_mjcf`` its scene.xml) also GROUND_PENETRATION (a geom below the floor),
     FLOATING (no foot near the floor for too long) and FOOT_SKATING (a stance foot sliding),
-    thresholds in its robot definition; any check that throws reports CHECK_ERROR (fail-closed).
+    thresholds in its robot definition; with ``dynamics=True`` (``check --dynamics``) also
+    TORQUE_LIMIT (inverse dynamics against the torque limits: G1's actuator force ranges, the
+    profile's torque_limit) and, for a legged robot, BALANCE (the centre of pressure inside the
+    support polygon with a margin, no pulling on the floor, friction), and the report's
+    "dynamics" object; any check that throws reports CHECK_ERROR (fail-closed).
 
     motion: a Motion in the robot's layout ("armar3", mm / rad / ms), an MMM Motion (brought
     onto ARMAR-III with f2 first, as ``check --from mmm``), or a frames × DoF array in the
@@ -155,7 +158,7 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", robot_mjcf: st
         motion, robot, model=_path(model), robot_mjcf=_path(robot_mjcf), profile=_path(profile), start=_path(start), layout=layout, t_ms=t_ms,
         name=name, margin_rad=margin_rad, margin_m=margin_m, jump_rad=jump_rad, jump_m=jump_m,
         clearance_mm=clearance_mm, collision_step_rad=collision_step_rad, start_tolerance_rad=start_tolerance_rad,
-        timestamp_tolerance=timestamp_tolerance, between_frames=between_frames))
+        timestamp_tolerance=timestamp_tolerance, between_frames=between_frames, dynamics=dynamics))
 
 
 def adapt(motion: Any, robot: str = "armar3", *, t_ms: Any = None, timing: str = "stretch", filter_hz: float = 6.0,

@@ -159,18 +159,18 @@ void bindCheck(py::module_& m) {
                    const std::string& profile, const py::object& start, const std::string& layout, const py::object& t_ms,
                    const std::optional<std::string>& name, std::optional<double> margin_rad, std::optional<double> margin_m, double jump_rad,
                    double jump_m, double clearance_mm, double collision_step_rad, double start_tolerance_rad, double timestamp_tolerance,
-                   bool between_frames) {
-        return check(motion, robot, model, robot_mjcf, layout, t_ms,
-                     thresholds(margin_rad, margin_m, jump_rad, jump_m, clearance_mm, collision_step_rad, start_tolerance_rad,
-                                timestamp_tolerance, between_frames, profile, start),
-                     name);
+                   bool between_frames, bool dynamics) {
+        Thresholds t = thresholds(margin_rad, margin_m, jump_rad, jump_m, clearance_mm, collision_step_rad, start_tolerance_rad,
+                                  timestamp_tolerance, between_frames, profile, start);
+        t.options.dynamics = dynamics;  // check --dynamics
+        return check(motion, robot, model, robot_mjcf, layout, t_ms, t, name);
       },
       py::arg("motion"), py::arg("robot") = "armar3", py::kw_only(), py::arg("model") = "", py::arg("robot_mjcf") = "",
       py::arg("profile") = "", py::arg("start") = py::none(), py::arg("layout") = "", py::arg("t_ms") = py::none(), py::arg("name") = py::none(),
       py::arg("margin_rad") = py::none(), py::arg("margin_m") = py::none(), py::arg("jump_rad") = d.jump_rad, py::arg("jump_m") = d.jump_m,
       py::arg("clearance_mm") = d.clearance_mm, py::arg("collision_step_rad") = d.collision_step_rad,
       py::arg("start_tolerance_rad") = d.start_tolerance_rad, py::arg("timestamp_tolerance") = d.timestamp_tolerance,
-      py::arg("between_frames") = d.check_between_frames);
+      py::arg("between_frames") = d.check_between_frames, py::arg("dynamics") = d.dynamics);
 
   m.def(
       "adapt",

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import mmmsim
+from conftest import SHARED_DIR
 from test_motion_io import cli_message
 
 
@@ -74,3 +75,34 @@ def test_help_says_what_check_checks(demo_motion):
     for code in codes:
         assert code in doc, code
     assert "mm" in doc and "rad" in doc
+
+
+G1_SCENE = SHARED_DIR / "data" / "robots" / "unitree_g1" / "scene.xml"
+# scene.xml's keyframe "home" in the G1 layout: base x, y, z (mm), yaw, pitch, roll, the 29 hinges.
+G1_HOME = [0, 0, 783.675, 0, 0, 0, -0.1, 0, 0, 0.3, -0.2, 0, -0.1, 0, 0, 0.3, -0.2, 0, 0, 0, 0,
+           0.2, 0.2, 0, 1.28, 0, 0, 0, 0.2, -0.2, 0, 1.28, 0, 0, 0]
+
+
+def test_dynamics_keyword_equals_cli_dynamics(cli, tmp_path):
+    """dynamics=True is `check --dynamics`: standing at home passes with the report's dynamics
+    object; hovering 0.5 m up for 0.2 s (too short for FLOATING) is BALANCE "no_support"."""
+    t_ms = np.arange(20) * 10.0
+    standing = np.tile(G1_HOME, (20, 1))
+    hovering = standing.copy()
+    hovering[:, 2] += 500.0
+    for q, verdict in ((standing, "pass"), (hovering, "fail")):
+        path = tmp_path / f"g1_{verdict}.txt"
+        result = mmmsim.check(q, "g1", robot_mjcf=G1_SCENE, t_ms=t_ms, name=str(path), dynamics=True)
+        mmmsim.write_motion(path, result.motion)
+        report = tmp_path / "report.json"
+        r = cli("check", "--robot", "g1", "--robot-mjcf", G1_SCENE, "--dynamics", path, "--report", report)
+        assert r.returncode == (0 if verdict == "pass" else 1), r.stdout + r.stderr
+        assert result.to_dict() == json.loads(report.read_text())
+        assert result.summary() == r.stdout
+        assert result.verdict == verdict
+        assert result.to_dict()["dynamics"]["frames_computed"] == 20
+    assert [(v.code, v.detail, v.unit) for v in result.violations] == [("BALANCE", "no_support", "N")]
+    assert result.violations[0].value == pytest.approx(33.34 * 9.81, abs=0.5)
+    plain = mmmsim.check(standing, "g1", robot_mjcf=G1_SCENE, t_ms=t_ms)
+    assert "dynamics" not in plain.to_dict() and plain.passed
+    assert mmmsim.check(hovering, "g1", robot_mjcf=G1_SCENE, t_ms=t_ms).passed  # without dynamics=True

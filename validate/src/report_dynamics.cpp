@@ -96,8 +96,9 @@ std::string dynamicsSectionHtml(const CheckResult& r, const CheckInput& in, cons
        p.hline(0.0, "#d62728", false) + p.hline(th.cop_margin_mm, "#d62728", true) + p.line(t_s, margin, "#2ca02c", 1.2) + svg::Plot::end();
   if (const Violation* v = worstBalance(r)) {
     const int k = std::clamp(v->frame_worst, 0, static_cast<int>(t_s.size()) - 1);
-    s += supportPolygonSvg(d, k, fmt::format("worst BALANCE ({}) at frame {}: top view, green = support polygon, red = centre of pressure, "
-                                             "blue = centre of mass", v->detail, k));
+    s += supportPolygonSvg(d, k, fmt::format("worst BALANCE ({}), frame {}: top view", v->detail, k));
+    s += "<p class=\"note\">Green: the support polygon (hull of the stance feet's contact points); red: the centre of pressure; "
+         "blue: the centre of mass; floor frame, x to the right, y up, mm.</p>\n";
   }
   return s;
 }

@@ -20,8 +20,8 @@ std::string formatSummary(const CheckResult& result, const CheckInput& in, const
                : std::string("no joint has a torque limit");
     if (result.dynamics->legged)
       out += std::isfinite(p.min_cop_inside_m)
-                 ? fmt::format("; centre of pressure at least {:.1f} mm inside the support polygon (frame {})", p.min_cop_inside_m * 1e3,
-                               p.min_cop_inside_frame)
+                 ? fmt::format("; centre of pressure {} {:.1f} mm {} the support polygon (frame {})", p.min_cop_inside_m >= 0 ? "at least" : "up to",
+                               std::abs(p.min_cop_inside_m) * 1e3, p.min_cop_inside_m >= 0 ? "inside" : "outside", p.min_cop_inside_frame)
                  : "; no centre of pressure on a support polygon";
     out += "\n";
   }
