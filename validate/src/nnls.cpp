@@ -29,11 +29,24 @@ Eigen::VectorXd solveOnSet(const Eigen::MatrixXd& Q, const Eigen::VectorXd& c, c
 
 NnlsResult nonNegativeLeastSquares(const Eigen::MatrixXd& A, const Eigen::VectorXd& b, double ridge) {
   const int n = static_cast<int>(A.cols());
+  NnlsResult r;
+  // The unconstrained minimiser; with a ridge and fewer rows than unknowns (the contact problem: 6
+  // rows, dozens of unknowns) through the small system: (AᵀA + rI)⁻¹Aᵀ = Aᵀ(AAᵀ + rI)⁻¹.
+  Eigen::VectorXd z_all;
+  if (ridge > 0 && A.rows() < n) {
+    Eigen::MatrixXd AAt = A * A.transpose();
+    AAt.diagonal().array() += ridge;
+    z_all = A.transpose() * AAt.ldlt().solve(b);
+    if (z_all.minCoeff() > 0) {  // already feasible: the gradient vanishes everywhere
+      r.x = z_all;
+      r.converged = true;
+      return r;
+    }
+  }
   Eigen::MatrixXd Q = A.transpose() * A;
   Q.diagonal().array() += ridge;
   const Eigen::VectorXd c = A.transpose() * b;
   const double tol = 1e-10 * (c.cwiseAbs().maxCoeff() + 1e-300);  // on the gradient, in c's units
-  NnlsResult r;
   r.x = Eigen::VectorXd::Zero(n);
   std::vector<char> passive(static_cast<size_t>(n), 0);
   auto passiveSet = [&] {
@@ -47,7 +60,7 @@ NnlsResult nonNegativeLeastSquares(const Eigen::MatrixXd& A, const Eigen::Vector
   {
     std::vector<int> all(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) all[static_cast<size_t>(i)] = i;
-    const Eigen::VectorXd z = solveOnSet(Q, c, all);
+    const Eigen::VectorXd z = z_all.size() ? z_all : solveOnSet(Q, c, all);
     for (int i = 0; i < n; ++i) {
       passive[static_cast<size_t>(i)] = z[i] > 0;
       r.x[i] = std::max(z[i], 0.0);
