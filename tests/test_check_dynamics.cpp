@@ -12,6 +12,7 @@
 
 #include "cli_runner.hpp"
 #include "g1_fixtures.hpp"
+#include "mmmsim/core/error.hpp"
 #include "mmmsim/core/motion_text.hpp"
 #include "mmmsim/validate/check_on_robot.hpp"
 #include "mmmsim/validate/dynamics_track.hpp"
@@ -320,6 +321,28 @@ TEST(CheckDynamics, FootprintIsTheSoleCapsulesEndPoints) {
     for (const Eigen::Vector3d& p : points) lowest_point = std::min(lowest_point, p.z());
     EXPECT_NEAR(lowest_point, lowest, 1e-12);  // the ground track's height is one of them
   }
+}
+
+TEST(CheckDynamics, ThresholdsComeFromTheDefinitionOrTheOptions) {
+  EXPECT_EQ(g1Robot()->ground->dynamics.cop_margin_mm, 10.0);  // g1.json's dynamics block
+  EXPECT_EQ(g1Robot()->ground->dynamics.flight_force_fraction, 0.05);
+  // Standing at home the CoP is 78.7 mm inside: a 100 mm margin (the options' override) fails it.
+  validate::RobotCheckSettings s;
+  s.options.dynamics = true;
+  s.options.dynamics_thresholds = models::DynamicsThresholds{100.0, 0.05};
+  const validate::RobotCheck r = validate::checkOnRobot(g1Robot(), g1Standing(10), s);
+  ASSERT_EQ(r.result.violations.size(), 1u) << describe(r);
+  EXPECT_STREQ(r.result.violations[0].detail, "cop");
+  EXPECT_EQ(r.result.violations[0].frame_last, 9);
+  EXPECT_NEAR(r.result.violations[0].value, -78.7, 0.1);
+  EXPECT_EQ(r.result.violations[0].limit, -100.0);
+  // A definition's block: parsed, checked like ground_checks.
+  const std::string head = R"({"robot": "x", "mjcf": {"source": "user"}, "world_frame": {"forward": "+x", "left": "+y", "up": "+z"}, )";
+  const models::RobotDefinition d = models::RobotDefinition::parse(head + R"("dynamics": {"cop_margin_mm": 15, "comment": "c"}})", "d.json");
+  EXPECT_EQ(d.dynamics.cop_margin_mm, 15.0);
+  EXPECT_EQ(d.dynamics.flight_force_fraction, 0.05);
+  EXPECT_THROW(models::RobotDefinition::parse(head + R"("dynamics": {"cop_margin": 15}})", "d.json"), InputError);
+  EXPECT_THROW(models::RobotDefinition::parse(head + R"("dynamics": {"cop_margin_mm": -1}})", "d.json"), InputError);
 }
 
 // ARMAR-III: fixed base, no feet; torques where the profile has limits (none by default).
