@@ -108,9 +108,10 @@ DynamicsTrack trackDynamics(const mjModel& model, const Trajectory& t, const Lim
 
   Eigen::VectorXd qvel, qacc, tau(nv);
   JacMat jac(3, nv);
-  std::vector<ContactPoint> points;
+  std::vector<ContactPoint> points, foot;  // reused: no allocation per frame once they have grown
   std::vector<Vector3d> candidates;
   std::vector<Vector2d> flat;
+  Eigen::MatrixXd A, G;
   for (int k = 0; k < frames; ++k) {
     if (!derivatives(t, k, qvel, qacc)) continue;
     tr.computed[static_cast<size_t>(k)] = 1;
@@ -133,7 +134,7 @@ DynamicsTrack trackDynamics(const mjModel& model, const Trajectory& t, const Lim
       // of their hull in the floor plane (points inside it add no new wrench).
       points.clear();
       for (size_t f = 0; f < ground->feet.size(); ++f) {
-        std::vector<ContactPoint> foot;
+        foot.clear();
         for (int g : ground->feet[f].geoms) {
           candidates.clear();
           footprintCandidates_world_m(*m, *d, g, floor, candidates);
@@ -183,7 +184,8 @@ DynamicsTrack trackDynamics(const mjModel& model, const Trajectory& t, const Lim
         // Distribute: f_i = Σ_e λ_ie (n + μ_i t_e), λ ≥ 0; columns = the base rows of J_iᵀ (n + μ_i t_e).
         const Vector3d tx = R_world_floor.col(0), ty = R_world_floor.col(1);
         const int np = static_cast<int>(points.size());
-        Eigen::MatrixXd A(6, 4 * np), G(nv, 4 * np);
+        A.resize(6, 4 * np);
+        G.resize(nv, 4 * np);
         for (int i = 0; i < np; ++i) {
           const ContactPoint& c = points[static_cast<size_t>(i)];
           mj_jac(m, d, jac.data(), nullptr, c.p_world_m.data(), c.body);
