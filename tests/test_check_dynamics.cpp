@@ -237,6 +237,29 @@ TEST(CheckDynamics, FreeFallPassesHoveringIsBalanceNoSupport) {
   }
 }
 
+TEST(CheckDynamics, DroppingFasterThanGravityIsBalancePull) {
+  // Feet on the floor, the pelvis falls with 2 g (legs folding, 98 mm in 0.1 s): the floor would
+  // have to pull the feet down; BALANCE "pull" on the falling frames, nothing before.
+  for (const Case& c : kCases) {
+    const int still = static_cast<int>(0.1 * c.rate_hz), drop = static_cast<int>(0.1 * c.rate_hz);
+    Motion m = g1Standing(still + drop + 1, c.rate_hz);
+    const Eigen::VectorXd home = test::g1HomeRow();
+    for (int k = still; k <= still + drop; ++k) {
+      const double t_s = (k - still) / c.rate_hz;
+      m.frames.row(k) = pelvisMoved(home, {0, 0, -0.5 * 2 * 9.81 * t_s * t_s}).transpose();
+    }
+    const validate::RobotCheck r = checkG1(m);
+    std::set<int> pull;
+    for (const Violation& v : r.result.violations)
+      if (v.code == ReasonCode::Balance && std::string(v.detail) == "pull") {
+        for (int k = v.frame_first; k <= v.frame_last; ++k) pull.insert(k);
+        EXPECT_LT(v.value, -0.5 * 33.34 * 9.81) << describe(r);  // about −m·g
+      }
+    for (int k = still + 1; k <= still + drop; ++k) EXPECT_TRUE(pull.count(k)) << "seed " << c.seed << " frame " << k << ": " << describe(r);
+    for (const Violation& v : r.result.violations) EXPECT_GE(v.frame_first, still) << describe(r);
+  }
+}
+
 TEST(CheckDynamics, SlowSquatAndSlowArmMotionPass) {
   for (const Case& c : kCases) {
     const int frames = static_cast<int>(4 * c.rate_hz), ramp = static_cast<int>(1.8 * c.rate_hz);
