@@ -19,11 +19,17 @@ add_library(mmmsim_validate
   src/ground_penetration_check.cpp
   src/floating_check.cpp
   src/foot_skating_check.cpp
+  src/nnls.cpp
+  src/support_polygon.cpp
+  src/dynamics_track.cpp
+  src/torque_limit_check.cpp
+  src/balance_check.cpp
   src/run_checks.cpp
   src/report_common.cpp
   src/report_json.cpp
   src/report_text.cpp
   src/report_html.cpp
+  src/report_dynamics.cpp
   src/svg.cpp
   src/robot.cpp
   src/check_on_robot.cpp

@@ -7,6 +7,7 @@
 
 #include "mmmsim/validate/report.hpp"
 #include "mmmsim/validate/svg.hpp"
+#include "report_dynamics.hpp"
 
 namespace mmmsim::validate {
 namespace {
@@ -28,6 +29,7 @@ const char* colourOf(ReasonCode c) {
     case ReasonCode::GroundPenetration: return "#2ca02c";
     case ReasonCode::Floating: return "#1f77b4";
     case ReasonCode::FootSkating: return "#aec7e8";
+    case ReasonCode::Balance: return "#ff9896";
     case ReasonCode::CheckError: return "#000000";
   }
   return "#000";
@@ -315,6 +317,7 @@ details{margin:1em 0} summary{cursor:pointer;font-weight:bold}
   }
   s += collisionTimeline(result, in, time);
   s += velocityPlot(in, time);
+  s += dynamicsSectionHtml(result, in, time.t_s, time.end(), time.label());
   s += jointPlots(result, in, time);
   s += violationTable(result, in, 2000);
   s += "</body></html>\n";
