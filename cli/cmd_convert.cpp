@@ -247,6 +247,23 @@ void writeRobotByDefinition(const Motion& mmm, const fs::path& p, ConvertContext
   json stance = json::object();
   for (size_t f = 0; f < rep.feet.size(); ++f) stance[rep.feet[f]] = rep.stance_frames[f];
   r["stance_frames"] = stance;
+  r["passes"] = rep.passes;
+  r["flights"] = {{"count", rep.flights}, {"frames", rep.flight_frames}, {"largest_shift_mm", rep.largest_flight_shift_mm}};
+  r["merged_swings"] = rep.merged_swings;
+  r["lengthened_double_supports"] = rep.lengthened_double_supports;
+  const auto& b = rep.balance;
+  r["balance"] = {{"applied", b.applied},
+                  {"iterations", b.iterations},
+                  {"support_frames", b.support_frames},
+                  {"largest_pelvis_shift_mm", b.largest_pelvis_shift_mm},
+                  {"com_outside_before", b.com_outside_before},
+                  {"com_outside_after", b.com_outside_after},
+                  {"zmp_outside_before", b.zmp_outside_before},
+                  {"zmp_outside_after", b.zmp_outside_after},
+                  {"com_margin_min_before_mm", b.com_margin_min_before_mm},
+                  {"com_margin_min_after_mm", b.com_margin_min_after_mm},
+                  {"zmp_margin_min_before_mm", b.zmp_margin_min_before_mm},
+                  {"zmp_margin_min_after_mm", b.zmp_margin_min_after_mm}};
   json ratios = json::object();
   for (const auto& [name, ratio] : retarget.limbRatios()) ratios[name] = ratio;
   r["limb_ratios"] = ratios;

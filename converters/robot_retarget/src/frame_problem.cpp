@@ -35,6 +35,27 @@ FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& optio
   r_landmark_.resize(setup.landmarks.size());
   r_pin_.resize(setup.feet.size());
   r_sole_.resize(setup.soles.size());
+  for (const SoleSphere& sole : setup.soles) {
+    int foot = -1;
+    for (size_t f = 0; f < setup.feet.size(); ++f)
+      if (setup.feet[f].robot.body == sole.body) foot = static_cast<int>(f);
+    sole_foot_.push_back(foot);
+  }
+  lift_m_.assign(setup.feet.size(), 0.0);
+  root_body_ = setup.pelvis_body >= 0 ? m->body_rootid[setup.pelvis_body] : 0;
+  total_mass_ = 0;
+  for (int b = 0; b < m->nbody; ++b)
+    if (m->body_rootid[b] == root_body_) total_mass_ += m->body_mass[b];
+  if (!(total_mass_ > 0)) total_mass_ = 1;
+  // The balance moves the CoM with the base and the legs only: the arms and the trunk keep following
+  // the human (their share of the CoM's Jacobian is left out; the base makes up for them).
+  for (size_t i = 0; i < setup.dof_adr.size(); ++i) {
+    const int body = m->dof_bodyid[setup.dof_adr[i]];
+    bool carries = false;
+    for (const Foot& f : setup.feet)
+      for (int b = f.robot.body; b > 0 && !carries; b = m->body_parentid[b]) carries = b == body;
+    carries_.push_back(carries);
+  }
   jacp_.resize(3, m->nv), jacr_.resize(3, m->nv), jacp_root_.resize(3, m->nv);
   J_.resize(3, static_cast<Eigen::Index>(setup.qpos_adr.size()));
 }
@@ -46,8 +67,10 @@ void FrameProblem::pose(const Eigen::VectorXd& x) {
 }
 
 solve::LmResult FrameProblem::solve(const FrameTargets& targets, const std::vector<std::optional<Vector3d>>& pins,
-                                    const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations) {
+                                    const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations,
+                                    const std::vector<double>& lift_m) {
   targets_ = &targets;
+  for (size_t f = 0; f < lift_m_.size(); ++f) lift_m_[f] = f < lift_m.size() ? lift_m[f] : 0.0;
   pins_ = &pins;
   x_previous_ = x_previous;
   return lm_.solve(*this, x, max_iterations);
@@ -73,14 +96,26 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
                 (Vector3d(Eigen::Map<const Vector3d>(d.xpos + 3 * setup_.pelvis_body)) - targets_->p_rw_pelvis);
     c += r_pelvis_.squaredNorm();
   }
+  if (targets_->has_com) {
+    // The robot's CoM from the body CoMs mj_kinematics placed (subtree_com needs mj_comPos).
+    const mjModel* m = setup_.model->get();
+    Vector3d com = Vector3d::Zero();
+    for (int b = 0; b < m->nbody; ++b)
+      if (m->body_rootid[b] == root_body_) com += m->body_mass[b] * Eigen::Map<const Vector3d>(d.xipos + 3 * b);
+    com /= total_mass_;
+    r_com_.head<2>() = std::sqrt(options_.balance.com_weight) * (com.head<2>() - targets_->com_xy_m);
+    r_com_.z() = 0;
+    c += r_com_.squaredNorm();
+  }
   for (size_t f = 0; f < setup_.feet.size(); ++f) {
     if (!(*pins_)[f]) continue;
     r_pin_[f] = std::sqrt(options_.contact_weight) * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
     c += r_pin_[f].squaredNorm();
   }
-  // One-sided: only a sphere below the floor has a residual (its lowest point lifted to the floor).
+  // One-sided: only a sphere below the floor (plus a swing foot's clearance) has a residual.
   for (size_t k = 0; k < setup_.soles.size(); ++k) {
-    const double gap_m = soleCentre(d, setup_.soles[k]).z() - setup_.soles[k].radius_m - setup_.floor_z_m;
+    const double lift_m = sole_foot_[k] >= 0 ? lift_m_[static_cast<size_t>(sole_foot_[k])] : 0.0;
+    const double gap_m = soleCentre(d, setup_.soles[k]).z() - setup_.soles[k].radius_m - setup_.floor_z_m - lift_m;
     r_sole_[k] = gap_m < 0 ? std::sqrt(options_.floor_weight) * gap_m : 0.0;
     c += r_sole_[k] * r_sole_[k];
   }
@@ -133,6 +168,15 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     columns(jacp_, J_);
     J_ *= std::sqrt(options_.pelvis_weight) / setup_.leg_length_m;
     accumulate(J_, r_pelvis_, H, g);
+  }
+  if (targets_->has_com) {
+    mj_jacSubtreeCom(m, d, jacp_.data(), root_body_);
+    columns(jacp_, J_);
+    for (Eigen::Index i = 0; i < J_.cols(); ++i)
+      if (!carries_[static_cast<size_t>(i)]) J_.col(i).setZero();
+    J_ *= std::sqrt(options_.balance.com_weight);
+    J_.row(2).setZero();
+    accumulate(J_, r_com_, H, g);
   }
   for (size_t f = 0; f < setup_.feet.size(); ++f) {
     if (!(*pins_)[f]) continue;

@@ -15,6 +15,8 @@ struct FrameTargets {
   std::vector<Eigen::Matrix3d> R_rw_segment;   ///< per segment
   std::vector<Eigen::Vector3d> v_rw_landmark;  ///< per landmark: root → landmark
   Eigen::Vector3d p_rw_pelvis = Eigen::Vector3d::Zero();
+  bool has_com = false;                                ///< the balance correction's CoM goal is set
+  Eigen::Vector2d com_xy_m = Eigen::Vector2d::Zero();  ///< the whole robot's CoM, floor plane
 };
 
 class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
@@ -22,9 +24,11 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   FrameProblem(const Setup& setup, const RobotRetargetOptions& options);
 
   /// Solves for x (in: start, out: solution; MuJoCo units per layout column). `pins`: per foot,
-  /// the pinned site position or nullopt.
+  /// the site's target (stance pin or swing point) or nullopt; `lift_m`: per foot, how far above the
+  /// floor its sole spheres must stay (swing clearance), or empty for 0.
   solve::LmResult solve(const FrameTargets& targets, const std::vector<std::optional<Eigen::Vector3d>>& pins,
-                        const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations);
+                        const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations,
+                        const std::vector<double>& lift_m = {});
 
   double cost(const Eigen::VectorXd& x) override;
   void normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H, Eigen::VectorXd& g) override;
@@ -48,7 +52,14 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   Eigen::VectorXd x_previous_;
   std::vector<Eigen::Vector3d> r_segment_, r_landmark_, r_pin_;
   std::vector<double> r_sole_;  ///< per sole sphere; 0 when above the floor
+  std::vector<int> sole_foot_;  ///< per sole sphere: its foot in setup.feet, −1 when none
+  std::vector<double> lift_m_;  ///< per foot, this solve's clearance
   Eigen::Vector3d r_pelvis_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d r_com_ = Eigen::Vector3d::Zero();  ///< z unused
+  int root_body_ = 0;
+  double total_mass_ = 1;
+  std::vector<char> carries_;   ///< per layout column: moves a foot (the base, the legs): the CoM's Jacobian columns
+
   Jac jacp_, jacr_, jacp_root_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
 };

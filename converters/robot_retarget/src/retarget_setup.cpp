@@ -217,6 +217,7 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
     foot.mmm_ankle = mmm.point(mmm_body, "");
     foot.mmm_sole = mmm.point(mmm_body, mmmLandmarkSite(mmm_body));
     foot.site_height_m = robotPoint(d, foot.robot).z() - s.floor_z_m;
+    for (const std::string& gname : f.geoms) foot.geoms.push_back(robot.geomId(gname));  // resolved above
     foot.mmm_standing_ankle_m = mmm.p_world_m(foot.mmm_ankle).z();
     for (size_t k = 0; k < s.landmarks.size(); ++k)
       if (s.landmarks[k].robot.site == foot.robot.site) foot.landmark = static_cast<int>(k);

@@ -38,6 +38,7 @@ struct Foot {
   double site_height_m = 0;      ///< the site above the floor in the robot's standing zero pose
   double mmm_standing_ankle_m = 0;
   int landmark = -1;             ///< the foot's landmark (its unpinned target), −1 when none
+  std::vector<int> geoms;        ///< the definition's sole geoms: the footprint of the support polygon
 };
 
 /// A sphere of a foot geom that touches the floor (a sphere, one end of a capsule, a box corner

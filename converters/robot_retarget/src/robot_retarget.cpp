@@ -3,10 +3,15 @@
 #include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 
 #include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
+#include "balance_track.hpp"
+#include "com_path.hpp"
+#include "foot_plan.hpp"
 #include "frame_problem.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/rotation.hpp"
@@ -34,6 +39,36 @@ Eigen::VectorXd referenceRow(const LayoutPtr& layout, const models::RobotDefinit
   return row;
 }
 
+/// One solve over the whole motion.
+struct Pass {
+  std::vector<Eigen::VectorXd> x;                                 ///< per frame, MuJoCo units
+  std::vector<std::vector<std::optional<Vector3d>>> pins;         ///< per foot, per frame: its target
+  long long iterations = 0;
+  int not_converged = 0;
+};
+
+/// The report's margins of a track (mm; over the frames with support).
+void summarise(const BalanceTrack& t, const BalanceOptions& o, bool before, BalanceReport& b) {
+  int support = 0, com_out = 0, zmp_out = 0;
+  double com_min = std::numeric_limits<double>::infinity(), zmp_min = com_min;
+  for (size_t k = 0; k < t.com_margin_m.size(); ++k) {
+    if (std::isnan(t.com_margin_m[k])) continue;
+    ++support;
+    com_min = std::min(com_min, t.com_margin_m[k] * 1e3), zmp_min = std::min(zmp_min, t.zmp_margin_m[k] * 1e3);
+    com_out += t.com_margin_m[k] * 1e3 < o.com_margin_mm;
+    zmp_out += t.zmp_margin_m[k] * 1e3 < o.zmp_margin_mm;
+  }
+  if (!support) com_min = zmp_min = 0;
+  b.support_frames = support;
+  (before ? b.com_outside_before : b.com_outside_after) = com_out;
+  (before ? b.zmp_outside_before : b.zmp_outside_after) = zmp_out;
+  (before ? b.com_margin_min_before_mm : b.com_margin_min_after_mm) = com_min;
+  (before ? b.zmp_margin_min_before_mm : b.zmp_margin_min_after_mm) = zmp_min;
+  if (before) return;
+  b.com_margin_mm.clear(), b.zmp_margin_mm.clear();
+  for (size_t k = 0; k < t.com_margin_m.size(); ++k) b.com_margin_mm.push_back(t.com_margin_m[k] * 1e3), b.zmp_margin_mm.push_back(t.zmp_margin_m[k] * 1e3);
+}
+
 struct RobotRetarget::Impl {
   Impl(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& def, double height_m, const RobotRetargetOptions& o)
       : model(robot), mmm(height_m), setup(buildSetup(model, layout, def, mmm, referenceRow(layout, def, o), o.limit_margin)), options(o) {}
@@ -41,6 +76,80 @@ struct RobotRetarget::Impl {
   MmmPoser mmm;
   Setup setup;
   RobotRetargetOptions options;
+
+  /// One pass. `stance` (the first pass): a foot that touches down is pinned where the unpinned
+  /// solution of that frame puts it, sole on the floor. `plan` (later passes): its targets and
+  /// lifts; `pelvis_shift`: per frame, added to the pelvis target; `warm`: per frame start values.
+  Pass pass(FrameProblem& problem, const std::vector<FrameTargets>& targets, const std::vector<std::vector<char>>* stance,
+            const FootPlan* plan, const std::vector<Vector3d>* pelvis_shift, const std::vector<Eigen::VectorXd>* warm,
+            const std::vector<Eigen::Vector2d>* com_goal = nullptr) const {
+    const Setup& s = setup;
+    const int frames = static_cast<int>(targets.size());
+    Pass out;
+    out.pins.assign(s.feet.size(), std::vector<std::optional<Vector3d>>(static_cast<size_t>(frames)));
+    Eigen::VectorXd x = s.zero_row_qpos, x_previous;
+    std::vector<std::optional<Vector3d>> pins(s.feet.size());
+    std::vector<double> lift(s.feet.size(), 0.0);
+    FrameTargets shifted;
+    for (int k = 0; k < frames; ++k) {
+      const size_t ks = static_cast<size_t>(k);
+      const FrameTargets* t = &targets[ks];
+      if (pelvis_shift) {
+        shifted = targets[ks];
+        shifted.p_rw_pelvis += (*pelvis_shift)[ks];
+        if (com_goal) shifted.has_com = true, shifted.com_xy_m = (*com_goal)[ks];
+        t = &shifted;
+      }
+      int iterations = options.max_iterations;
+      if (warm) {
+        x_previous = k ? x : (*warm)[0];
+        x = (*warm)[ks];
+      } else {
+        if (k == 0) {
+          // Start at the target's place and heading; the rest from the zero pose.
+          iterations *= kFirstFrameIterationFactor;
+          if (s.base_x >= 0) x[s.base_x] = t->p_rw_pelvis.x();
+          if (s.base_y >= 0) x[s.base_y] = t->p_rw_pelvis.y();
+          if (s.base_z >= 0) x[s.base_z] = t->p_rw_pelvis.z();
+          const int yaw = s.layout->componentIndex("base_yaw");
+          if (yaw >= 0) {
+            problem.pose(x);
+            const Matrix3d R_now = Eigen::Map<const RowMat3>(problem.data().xmat + 9 * s.pelvis_body);
+            const Matrix3d turn = t->R_rw_segment[static_cast<size_t>(s.pelvis_segment)] * R_now.transpose();
+            x[yaw] += std::atan2(turn(1, 0), turn(0, 0));
+          }
+        }
+        x_previous = x;
+      }
+      if (plan) {
+        for (size_t f = 0; f < s.feet.size(); ++f) pins[f] = plan->target[f][ks], lift[f] = plan->lift_m[f][ks];
+      } else {
+        bool touchdown = false;
+        for (size_t f = 0; f < s.feet.size(); ++f) {
+          const bool now = (*stance)[f][ks] != 0;
+          if (!now) pins[f].reset();
+          if (now && !pins[f]) touchdown = true;
+        }
+        if (touchdown) {
+          const solve::LmResult r = problem.solve(*t, pins, x_previous, x, iterations);
+          out.iterations += r.iterations;
+          problem.pose(x);
+          for (size_t f = 0; f < s.feet.size(); ++f)
+            if ((*stance)[f][ks] && !pins[f]) {
+              Vector3d p = robotPoint(problem.data(), s.feet[f].robot);
+              p.z() = s.floor_z_m + s.feet[f].site_height_m;
+              pins[f] = p;
+            }
+        }
+      }
+      const solve::LmResult r = problem.solve(*t, pins, x_previous, x, iterations, lift);
+      out.iterations += r.iterations;
+      if (!r.converged) ++out.not_converged;
+      for (size_t f = 0; f < s.feet.size(); ++f) out.pins[f][ks] = pins[f];
+      out.x.push_back(x);
+    }
+    return out;
+  }
 
   /// The MMM motion's floor: its lowest sole point over all frames. Captures stand on z = 0 within
   /// a few cm; keyframed scenarios leave the root at the origin (soles 0.93 m below it).
@@ -96,6 +205,7 @@ std::vector<std::pair<std::string, double>> RobotRetarget::limbRatios() const {
 
 Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) const {
   const Setup& s = impl_->setup;
+  const RobotRetargetOptions& o = impl_->options;
   if (!mmm.layout || mmm.layout->name() != mmmLayout()->name() || mmm.dof() != mmmLayout()->dof())
     throw InputError("retargeting to " + s.layout->name() + ": the input is not an MMM motion (layout " +
                      (mmm.layout ? mmm.layout->name() : std::string("none")) + ")");
@@ -110,64 +220,93 @@ Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) c
     impl_->targets(poser, floor_z_m, targets[static_cast<size_t>(k)]);
     for (size_t f = 0; f < s.feet.size(); ++f) ankles[f][static_cast<size_t>(k)] = poser.p_world_m(s.feet[f].mmm_ankle);
   }
+  const bool legged = o.foot_contact && s.base_z >= 0 && !s.feet.empty();
   std::vector<std::vector<char>> stance;
   for (size_t f = 0; f < s.feet.size(); ++f)
-    stance.push_back(impl_->options.foot_contact && s.base_z >= 0
-                         ? stancePhases(ankles[f], floor_z_m + s.feet[f].mmm_standing_ankle_m, mmm.timestamps_ms, impl_->options.stance)
-                         : std::vector<char>(static_cast<size_t>(frames), 0));
+    stance.push_back(legged ? stancePhases(ankles[f], floor_z_m + s.feet[f].mmm_standing_ankle_m, mmm.timestamps_ms, o.stance)
+                            : std::vector<char>(static_cast<size_t>(frames), 0));
+  std::vector<double> t_s;
+  for (double t : mmm.timestamps_ms) t_s.push_back(t * 1e-3);
 
-  FrameProblem problem(s, impl_->options);
-  Motion out(s.layout, frames);
-  out.timestamps_ms = mmm.timestamps_ms;
-  Eigen::VectorXd x = s.zero_row_qpos, x_previous;
-  std::vector<std::optional<Vector3d>> pins(s.feet.size());
+  FrameProblem problem(s, o);
   RobotRetargetReport rep;
   rep.frames = frames;
-  rep.stance_frames.assign(s.feet.size(), 0);
   for (const Foot& f : s.feet) rep.feet.push_back(f.name);
-  for (int k = 0; k < frames; ++k) {
-    const FrameTargets& t = targets[static_cast<size_t>(k)];
-    int iterations = impl_->options.max_iterations;
-    if (k == 0) {
-      // Start at the target's place and heading; the rest from the zero pose.
-      iterations *= kFirstFrameIterationFactor;
-      if (s.base_x >= 0) x[s.base_x] = t.p_rw_pelvis.x();
-      if (s.base_y >= 0) x[s.base_y] = t.p_rw_pelvis.y();
-      if (s.base_z >= 0) x[s.base_z] = t.p_rw_pelvis.z();
-      const int yaw = s.layout->componentIndex("base_yaw");
-      if (yaw >= 0) {
-        problem.pose(x);
-        const Matrix3d R_now = Eigen::Map<const RowMat3>(problem.data().xmat + 9 * s.pelvis_body);
-        const Matrix3d turn = t.R_rw_segment[static_cast<size_t>(s.pelvis_segment)] * R_now.transpose();
-        x[yaw] += std::atan2(turn(1, 0), turn(0, 0));
+  auto account = [&](const Pass& p) {
+    rep.iterations += p.iterations;
+    rep.frames_not_converged = p.not_converged;  // of the last pass: the output's
+    ++rep.passes;
+  };
+  Pass result = impl_->pass(problem, targets, &stance, nullptr, nullptr, nullptr);
+  account(result);
+  std::vector<std::vector<char>> pinned = stance;
+  if (legged && o.swing.enabled) {
+    FootPlanInput in;
+    in.t_s = t_s;
+    in.pins = result.pins;
+    in.mmm_ankle_m = ankles;
+    for (const Foot& f : s.feet) in.mmm_standing_ankle_z_m.push_back(floor_z_m + f.mmm_standing_ankle_m);
+    in.leg_ratio = s.leg_ratio;
+    FootPlanSettings fs;
+    fs.clearance_m = o.swing.clearance_mm * 1e-3;
+    fs.ramp_s = o.swing.ramp_ms * 1e-3;
+    fs.flight_to_support = o.swing.flight_to_support;
+    fs.min_double_support_s = o.swing.min_double_support_ms * 1e-3;
+    const FootPlan plan = planFeet(in, fs);
+    rep.flights = plan.flights;
+    rep.flight_frames = plan.flight_frames;
+    rep.largest_flight_shift_mm = plan.largest_flight_shift_m * 1e3;
+    rep.merged_swings = plan.merged_swings;
+    rep.lengthened_double_supports = plan.lengthened_double_supports;
+    pinned = plan.stance;
+    result = impl_->pass(problem, targets, nullptr, &plan, &plan.shift_m, &result.x);
+    account(result);
+    BalanceTrack track = trackBalance(s, result.x, plan.stance, t_s);
+    BalanceReport& b = rep.balance;
+    summarise(track, o.balance, /*before=*/true, b);
+    if (o.balance.enabled) {
+      b.applied = true;
+      ComPathInput ci{t_s, track.com_xy_m, track.com_height_m, track.support};
+      ComPathSettings cs;
+      cs.static_margin_m = (o.balance.com_margin_mm + o.balance.plan_slack_mm) * 1e-3;
+      cs.zmp_margin_m = (o.balance.zmp_margin_mm + o.balance.plan_slack_mm) * 1e-3;
+      const std::vector<Eigen::Vector2d> delta = planComShift(ci, cs);
+      std::vector<Eigen::Vector2d> goal(static_cast<size_t>(frames));
+      std::vector<Vector3d> shift = plan.shift_m;
+      for (size_t k = 0; k < goal.size(); ++k) {
+        goal[k] = track.com_xy_m[k] + delta[k];
+        shift[k].head<2>() += delta[k];
       }
+      for (int it = 0; it < o.balance.max_iterations; ++it) {
+        result = impl_->pass(problem, targets, nullptr, &plan, &shift, &result.x, &goal);
+        account(result);
+        ++b.iterations;
+        track = trackBalance(s, result.x, plan.stance, t_s);
+        double worst_m = 0;
+        for (size_t k = 0; k < goal.size(); ++k) worst_m = std::max(worst_m, (goal[k] - track.com_xy_m[k]).norm());
+        if (worst_m < o.balance.tolerance_mm * 1e-3) break;
+        for (size_t k = 0; k < goal.size(); ++k) shift[k].head<2>() += goal[k] - track.com_xy_m[k];
+      }
+      if (std::getenv("RR_DEBUG")) {
+        FILE* fp = std::fopen(std::getenv("RR_DEBUG"), "w");
+        for (size_t k = 0; k < goal.size(); ++k)
+          std::fprintf(fp, "%zu %d %d %.4f %.4f %.4f %.4f %.4f %.4f %.4f %.4f %.1f\n", k, plan.stance[0][k], plan.stance[1][k], ci.com_xy_m[k].x(),
+                       ci.com_xy_m[k].y(), goal[k].x(), goal[k].y(), track.com_xy_m[k].x(), track.com_xy_m[k].y(), ci.support[k].insideDistance(ci.com_xy_m[k]),
+                       ci.support[k].insideDistance(goal[k]), track.com_margin_m[k]*1e3);
+        std::fclose(fp);
+      }
+      for (size_t k = 0; k < goal.size(); ++k)
+        b.largest_pelvis_shift_mm = std::max(b.largest_pelvis_shift_mm, 1e3 * (shift[k] - plan.shift_m[k]).head<2>().norm());
     }
-    x_previous = x;
-    // A foot that touches down is pinned where the unpinned solution puts it, sole on the floor.
-    bool touchdown = false;
-    for (size_t f = 0; f < s.feet.size(); ++f) {
-      const bool now = stance[f][static_cast<size_t>(k)] != 0;
-      if (!now) pins[f].reset();
-      if (now && !pins[f]) touchdown = true;
-    }
-    if (touchdown) {
-      const solve::LmResult r = problem.solve(t, pins, x_previous, x, iterations);
-      rep.iterations += r.iterations;
-      problem.pose(x);
-      for (size_t f = 0; f < s.feet.size(); ++f)
-        if (stance[f][static_cast<size_t>(k)] && !pins[f]) {
-          Vector3d p = robotPoint(problem.data(), s.feet[f].robot);
-          p.z() = s.floor_z_m + s.feet[f].site_height_m;
-          pins[f] = p;
-        }
-    }
-    const solve::LmResult r = problem.solve(t, pins, x_previous, x, iterations);
-    rep.iterations += r.iterations;
-    if (!r.converged) ++rep.frames_not_converged;
-    for (size_t f = 0; f < s.feet.size(); ++f) rep.stance_frames[f] += pins[f] ? 1 : 0;
-    for (int i = 0; i < n; ++i) out.frames(k, i) = x[i] / s.scale[static_cast<size_t>(i)];
+    summarise(track, o.balance, /*before=*/false, b);
   }
-  rep.stance = std::move(stance);
+  Motion out(s.layout, frames);
+  out.timestamps_ms = mmm.timestamps_ms;
+  for (int k = 0; k < frames; ++k)
+    for (int i = 0; i < n; ++i) out.frames(k, i) = result.x[static_cast<size_t>(k)][i] / s.scale[static_cast<size_t>(i)];
+  rep.stance_frames.assign(s.feet.size(), 0);
+  for (size_t f = 0; f < s.feet.size(); ++f) rep.stance_frames[f] = static_cast<int>(std::count(pinned[f].begin(), pinned[f].end(), 1));
+  rep.stance = std::move(pinned);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report) *report = std::move(rep);
   return out;

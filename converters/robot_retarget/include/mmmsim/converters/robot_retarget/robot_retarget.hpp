@@ -7,12 +7,16 @@
 //   √w_l · (p_rw_L(q) − p_rw_root(q) − t_L) / ℓ_L               per landmark L (fraction of ℓ_L)
 //   √w_p · (p_rw_pelvis(q) − t_pelvis) / ℓ_leg                  the base position
 //   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m)
-//   √w_f · min(0, z_lowest(q) − z_floor)                         per sole sphere (capsule ends; m)
+//   √w_f · min(0, z_lowest(q) − z_floor − lift)                  per sole sphere (capsule ends; m)
 //   √w_prev · (q − q_previous)                                  continuity and regularisation
 // bounds: the MJCF joint ranges shrunk by the checker's margin (the base is unbounded).
 // Alignment (README.md): the MMM zero pose maps exactly to the robot's reference pose (the
 // definition's retarget_reference, else q = 0), standing on the floor: R_target_b = A · R_mw_s · C_b
 // with A = R_robot_mmm and C_b = Aᵀ · R_rw_b(reference) (every MMM body is world-aligned at zero).
+// Passes (robots with feet and a floating base): a first pass pins each stance foot where it
+// touches down; the foot plan (swing paths with a clearance, flights turned into support) is
+// solved in a second; the balance correction then shifts the pelvis target until the robot's
+// centre of mass follows a path whose projection stays inside the support polygon (README.md).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -31,6 +35,28 @@ struct StanceOptions {
   int min_frames = 3;            ///< shorter runs are not stance (a foot brushing past)
 };
 
+/// The feet between their stance pins (a swing foot never grazes the floor while it moves).
+struct SwingOptions {
+  bool enabled = true;             ///< plan the swing feet (else they follow their landmarks, as in the first pass)
+  double clearance_mm = 40.0;      ///< lowest sole point between the ramps: twice FOOT_SKATING's 20 mm stance height
+  double ramp_ms = 100.0;          ///< rise after lift-off and descent before touch-down (at most a third of the swing)
+  double min_double_support_ms = 200.0;  ///< a hand-over from foot to foot keeps both down this long (the CoM
+                                   ///< moves across then): the lift-off later, the touch-down earlier
+  bool flight_to_support = true;   ///< a flight phase (no foot in stance) becomes support on the take-off pins; the
+                                   ///< rest of the motion is shifted back by the flight's displacement
+};
+
+/// The balance correction of the pelvis' horizontal path (robots with feet and a floating base).
+struct BalanceOptions {
+  bool enabled = true;
+  double com_margin_mm = 20.0;     ///< the CoM's projection at least this inside the support polygon (every stance frame)
+  double zmp_margin_mm = 10.0;     ///< the cart-table ZMP's margin (soft: 10⁻⁴ of the static weight)
+  double plan_slack_mm = 3.0;      ///< planned this much further inside than the margins (the IK follows within mm)
+  double com_weight = 1e4;         ///< per m² between the robot's CoM and its planned path (as w_c: 1 cm costs 1)
+  int max_iterations = 2;          ///< re-solves following the planned CoM path
+  double tolerance_mm = 2.0;       ///< stop when the CoM is this close to its planned path on every frame
+};
+
 struct RobotRetargetOptions {
   double orientation_weight = 1.0;   ///< w_o per rad²
   double landmark_weight = 0.5;      ///< w_l per (fraction of the limb length)²
@@ -42,6 +68,8 @@ struct RobotRetargetOptions {
   int max_iterations = 30;           ///< LM linear solves per frame (10× on the first frame)
   bool foot_contact = true;          ///< pin stance feet (needs the definition's feet and floor)
   StanceOptions stance;
+  SwingOptions swing;
+  BalanceOptions balance;
   /// The robot layout row (file units: mm, rad) the MMM zero pose maps to; empty: the
   /// definition's retarget_reference, or every joint 0 (the robot's zero pose) when it has none.
   /// The base columns are ignored (the base stands on the floor).
@@ -59,13 +87,35 @@ struct AlignedSegment {
   Eigen::Matrix3d C = Eigen::Matrix3d::Identity();
 };
 
+/// What the balance correction did; margins are signed distances inside the support polygon (mm,
+/// negative outside), over the frames with at least one stance foot. "before": the motion with the
+/// foot plan but without the correction; "after": the output.
+struct BalanceReport {
+  bool applied = false;
+  int iterations = 0;                      ///< re-solves
+  int support_frames = 0;                  ///< frames with a stance foot
+  double largest_pelvis_shift_mm = 0;      ///< horizontal
+  int com_outside_before = 0, com_outside_after = 0;  ///< support frames with the CoM closer than com_margin_mm
+  int zmp_outside_before = 0, zmp_outside_after = 0;  ///< … the cart-table ZMP closer than zmp_margin_mm
+  double com_margin_min_before_mm = 0, com_margin_min_after_mm = 0;
+  double zmp_margin_min_before_mm = 0, zmp_margin_min_after_mm = 0;
+  std::vector<double> com_margin_mm;       ///< per frame, the output's (NaN without support)
+  std::vector<double> zmp_margin_mm;       ///< per frame, the output's at its own timing (NaN without support)
+};
+
 struct RobotRetargetReport {
   int frames = 0;
   long long iterations = 0;                ///< LM linear solves over all frames
   int frames_not_converged = 0;
   std::vector<std::string> feet;           ///< names of the feet with stance detection
   std::vector<int> stance_frames;          ///< per foot: frames pinned
-  std::vector<std::vector<char>> stance;   ///< per foot, per frame
+  std::vector<std::vector<char>> stance;   ///< per foot, per frame: pinned in the output (after the foot plan)
+  int passes = 0;                          ///< solves over the whole motion
+  int flights = 0, flight_frames = 0;      ///< flight phases of the MMM motion turned into support
+  double largest_flight_shift_mm = 0;      ///< the largest displacement a flight removed
+  int merged_swings = 0;                   ///< short swings back to the same place kept on the floor
+  int lengthened_double_supports = 0;      ///< hand-overs given min_double_support_ms
+  BalanceReport balance;
   double seconds = 0;                      ///< wall time of the solve loop
 };
 
