@@ -151,6 +151,20 @@ FootPlan planFeet(const FootPlanInput& in, const FootPlanSettings& s) {
     for (const Phase& ph : phases)
       for (int k = ph.first; k <= ph.last; ++k) plan.stance[f][static_cast<size_t>(k)] = 1;
     const auto& ankle = in.mmm_ankle_m[f];
+    // Before the first and after the last stance: the first pass's foot, kept above the clearance
+    // beyond the ramp from (to) its stance.
+    if (!phases.empty()) {
+      const double t_first = in.t_s[static_cast<size_t>(phases.front().first)], t_last = in.t_s[static_cast<size_t>(phases.back().last)];
+      const double floor_site_z = p[static_cast<size_t>(phases.front().first)]->z();
+      auto free = [&](int k, double envelope) {
+        Vector3d q = in.site_m[f][static_cast<size_t>(k)];
+        q.z() = std::max(q.z(), floor_site_z + s.clearance_m * envelope);
+        plan.target[f][static_cast<size_t>(k)] = q;
+        plan.lift_m[f][static_cast<size_t>(k)] = s.clearance_m * envelope;
+      };
+      for (int k = 0; k < phases.front().first; ++k) free(k, std::min(1.0, (t_first - in.t_s[static_cast<size_t>(k)]) / s.ramp_s));
+      for (int k = phases.back().last + 1; k < n; ++k) free(k, std::min(1.0, (in.t_s[static_cast<size_t>(k)] - t_last) / s.ramp_s));
+    }
     for (size_t i = 1; i < phases.size(); ++i) {
       const int lo = phases[i - 1].last, hi = phases[i].first;  // the last stance frame, the touch-down frame
       const Vector3d &p0 = *p[static_cast<size_t>(lo)], &p1 = *p[static_cast<size_t>(hi)];

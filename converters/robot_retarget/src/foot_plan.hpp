@@ -16,6 +16,7 @@ struct FootPlanInput {
   std::vector<double> t_s;                                        ///< per frame
   std::vector<std::vector<std::optional<Eigen::Vector3d>>> pins;  ///< per foot, per frame: the first pass's pin (robot world, m)
   std::vector<std::vector<Eigen::Vector3d>> mmm_ankle_m;          ///< per foot, per frame: the human ankle (MMM world)
+  std::vector<std::vector<Eigen::Vector3d>> site_m;               ///< per foot, per frame: the first pass's site (robot world)
   std::vector<double> mmm_standing_ankle_z_m;                     ///< per foot: the ankle's height standing on the MMM floor
   double leg_ratio = 1;                                           ///< robot / human, for the human's foot lift
 };

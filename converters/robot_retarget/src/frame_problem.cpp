@@ -47,15 +47,11 @@ FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& optio
   for (int b = 0; b < m->nbody; ++b)
     if (m->body_rootid[b] == root_body_) total_mass_ += m->body_mass[b];
   if (!(total_mass_ > 0)) total_mass_ = 1;
-  // The balance moves the CoM with the base and the legs only: the arms and the trunk keep following
-  // the human (their share of the CoM's Jacobian is left out; the base makes up for them).
-  for (size_t i = 0; i < setup.dof_adr.size(); ++i) {
-    const int body = m->dof_bodyid[setup.dof_adr[i]];
-    bool carries = false;
-    for (const Foot& f : setup.feet)
-      for (int b = f.robot.body; b > 0 && !carries; b = m->body_parentid[b]) carries = b == body;
-    carries_.push_back(carries);
-  }
+  // The balance moves the CoM by translating the base only (its share of the CoM's Jacobian): the
+  // joints keep following the human — with the legs' and the base yaw's columns the solver twisted
+  // the hips and the pelvis (JUMP) and swung the arms into the hips to move the CoM.
+  for (size_t i = 0; i < setup.dof_adr.size(); ++i)
+    carries_.push_back(static_cast<int>(i) == setup.base_x || static_cast<int>(i) == setup.base_y);
   jacp_.resize(3, m->nv), jacr_.resize(3, m->nv), jacp_root_.resize(3, m->nv);
   J_.resize(3, static_cast<Eigen::Index>(setup.qpos_adr.size()));
 }
@@ -68,9 +64,13 @@ void FrameProblem::pose(const Eigen::VectorXd& x) {
 
 solve::LmResult FrameProblem::solve(const FrameTargets& targets, const std::vector<std::optional<Vector3d>>& pins,
                                     const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations,
-                                    const std::vector<double>& lift_m) {
+                                    const std::vector<double>& lift_m, const std::vector<double>& pin_weight) {
   targets_ = &targets;
-  for (size_t f = 0; f < lift_m_.size(); ++f) lift_m_[f] = f < lift_m.size() ? lift_m[f] : 0.0;
+  pin_sqrt_w_.resize(lift_m_.size());
+  for (size_t f = 0; f < lift_m_.size(); ++f) {
+    lift_m_[f] = f < lift_m.size() ? lift_m[f] : 0.0;
+    pin_sqrt_w_[f] = std::sqrt(f < pin_weight.size() ? pin_weight[f] : options_.contact_weight);
+  }
   pins_ = &pins;
   x_previous_ = x_previous;
   return lm_.solve(*this, x, max_iterations);
@@ -109,7 +109,7 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
   }
   for (size_t f = 0; f < setup_.feet.size(); ++f) {
     if (!(*pins_)[f]) continue;
-    r_pin_[f] = std::sqrt(options_.contact_weight) * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
+    r_pin_[f] = pin_sqrt_w_[f] * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
     c += r_pin_[f].squaredNorm();
   }
   // One-sided: only a sphere below the floor (plus a swing foot's clearance) has a residual.
@@ -182,7 +182,7 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     if (!(*pins_)[f]) continue;
     pointJac(setup_.feet[f].robot, jacp_);
     columns(jacp_, J_);
-    J_ *= std::sqrt(options_.contact_weight);
+    J_ *= pin_sqrt_w_[f];
     accumulate(J_, r_pin_[f], H, g);
   }
   for (size_t k = 0; k < setup_.soles.size(); ++k) {

@@ -25,10 +25,11 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
 
   /// Solves for x (in: start, out: solution; MuJoCo units per layout column). `pins`: per foot,
   /// the site's target (stance pin or swing point) or nullopt; `lift_m`: per foot, how far above the
-  /// floor its sole spheres must stay (swing clearance), or empty for 0.
+  /// floor its sole spheres must stay (swing clearance), or empty for 0; `pin_weight`: per foot,
+  /// the target's weight per m² (empty: w_c).
   solve::LmResult solve(const FrameTargets& targets, const std::vector<std::optional<Eigen::Vector3d>>& pins,
                         const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations,
-                        const std::vector<double>& lift_m = {});
+                        const std::vector<double>& lift_m = {}, const std::vector<double>& pin_weight = {});
 
   double cost(const Eigen::VectorXd& x) override;
   void normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H, Eigen::VectorXd& g) override;
@@ -54,11 +55,12 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   std::vector<double> r_sole_;  ///< per sole sphere; 0 when above the floor
   std::vector<int> sole_foot_;  ///< per sole sphere: its foot in setup.feet, −1 when none
   std::vector<double> lift_m_;  ///< per foot, this solve's clearance
+  std::vector<double> pin_sqrt_w_;  ///< per foot, √ of this solve's target weight
   Eigen::Vector3d r_pelvis_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d r_com_ = Eigen::Vector3d::Zero();  ///< z unused
   int root_body_ = 0;
   double total_mass_ = 1;
-  std::vector<char> carries_;   ///< per layout column: moves a foot (the base, the legs): the CoM's Jacobian columns
+  std::vector<char> carries_;   ///< per layout column: in the CoM residual.s Jacobian (base_x, base_y)
 
   Jac jacp_, jacr_, jacp_root_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;

@@ -3,8 +3,6 @@
 #include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 
 #include <chrono>
-#include <cstdio>
-#include <cstdlib>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -43,6 +41,7 @@ Eigen::VectorXd referenceRow(const LayoutPtr& layout, const models::RobotDefinit
 struct Pass {
   std::vector<Eigen::VectorXd> x;                                 ///< per frame, MuJoCo units
   std::vector<std::vector<std::optional<Vector3d>>> pins;         ///< per foot, per frame: its target
+  std::vector<std::vector<Vector3d>> sites;                       ///< per foot, per frame: the solved site
   long long iterations = 0;
   int not_converged = 0;
 };
@@ -87,6 +86,8 @@ struct RobotRetarget::Impl {
     const int frames = static_cast<int>(targets.size());
     Pass out;
     out.pins.assign(s.feet.size(), std::vector<std::optional<Vector3d>>(static_cast<size_t>(frames)));
+    out.sites.assign(s.feet.size(), std::vector<Vector3d>(static_cast<size_t>(frames)));
+    std::vector<double> weight(s.feet.size(), options.contact_weight);
     Eigen::VectorXd x = s.zero_row_qpos, x_previous;
     std::vector<std::optional<Vector3d>> pins(s.feet.size());
     std::vector<double> lift(s.feet.size(), 0.0);
@@ -122,7 +123,10 @@ struct RobotRetarget::Impl {
         x_previous = x;
       }
       if (plan) {
-        for (size_t f = 0; f < s.feet.size(); ++f) pins[f] = plan->target[f][ks], lift[f] = plan->lift_m[f][ks];
+        for (size_t f = 0; f < s.feet.size(); ++f) {
+          pins[f] = plan->target[f][ks], lift[f] = plan->lift_m[f][ks];
+          weight[f] = plan->stance[f][ks] ? options.contact_weight : options.swing.weight;
+        }
       } else {
         bool touchdown = false;
         for (size_t f = 0; f < s.feet.size(); ++f) {
@@ -142,10 +146,11 @@ struct RobotRetarget::Impl {
             }
         }
       }
-      const solve::LmResult r = problem.solve(*t, pins, x_previous, x, iterations, lift);
+      const solve::LmResult r = problem.solve(*t, pins, x_previous, x, iterations, lift, weight);
       out.iterations += r.iterations;
       if (!r.converged) ++out.not_converged;
-      for (size_t f = 0; f < s.feet.size(); ++f) out.pins[f][ks] = pins[f];
+      problem.pose(x);
+      for (size_t f = 0; f < s.feet.size(); ++f) out.pins[f][ks] = pins[f], out.sites[f][ks] = robotPoint(problem.data(), s.feet[f].robot);
       out.x.push_back(x);
     }
     return out;
@@ -245,6 +250,7 @@ Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) c
     in.t_s = t_s;
     in.pins = result.pins;
     in.mmm_ankle_m = ankles;
+    in.site_m = result.sites;
     for (const Foot& f : s.feet) in.mmm_standing_ankle_z_m.push_back(floor_z_m + f.mmm_standing_ankle_m);
     in.leg_ratio = s.leg_ratio;
     FootPlanSettings fs;
@@ -286,14 +292,6 @@ Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) c
         for (size_t k = 0; k < goal.size(); ++k) worst_m = std::max(worst_m, (goal[k] - track.com_xy_m[k]).norm());
         if (worst_m < o.balance.tolerance_mm * 1e-3) break;
         for (size_t k = 0; k < goal.size(); ++k) shift[k].head<2>() += goal[k] - track.com_xy_m[k];
-      }
-      if (std::getenv("RR_DEBUG")) {
-        FILE* fp = std::fopen(std::getenv("RR_DEBUG"), "w");
-        for (size_t k = 0; k < goal.size(); ++k)
-          std::fprintf(fp, "%zu %d %d %.4f %.4f %.4f %.4f %.4f %.4f %.4f %.4f %.1f\n", k, plan.stance[0][k], plan.stance[1][k], ci.com_xy_m[k].x(),
-                       ci.com_xy_m[k].y(), goal[k].x(), goal[k].y(), track.com_xy_m[k].x(), track.com_xy_m[k].y(), ci.support[k].insideDistance(ci.com_xy_m[k]),
-                       ci.support[k].insideDistance(goal[k]), track.com_margin_m[k]*1e3);
-        std::fclose(fp);
       }
       for (size_t k = 0; k < goal.size(); ++k)
         b.largest_pelvis_shift_mm = std::max(b.largest_pelvis_shift_mm, 1e3 * (shift[k] - plan.shift_m[k]).head<2>().norm());

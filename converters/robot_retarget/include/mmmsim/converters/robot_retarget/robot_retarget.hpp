@@ -39,6 +39,8 @@ struct StanceOptions {
 struct SwingOptions {
   bool enabled = true;             ///< plan the swing feet (else they follow their landmarks, as in the first pass)
   double clearance_mm = 40.0;      ///< lowest sole point between the ramps: twice FOOT_SKATING's 20 mm stance height
+  double weight = 1e2;             ///< per m² towards the swing path (w_c is for stance): a leg that cannot reach
+                                   ///< it compromises instead of twisting; the clearance (w_f) holds anyway
   double ramp_ms = 100.0;          ///< rise after lift-off and descent before touch-down (at most a third of the swing)
   double min_double_support_ms = 200.0;  ///< a hand-over from foot to foot keeps both down this long (the CoM
                                    ///< moves across then): the lift-off later, the touch-down earlier
@@ -48,7 +50,10 @@ struct SwingOptions {
 
 /// The balance correction of the pelvis' horizontal path (robots with feet and a floating base).
 struct BalanceOptions {
-  bool enabled = true;
+  /// Off by default: on kitml_00001 it brings the CoM inside (158 → 55 frames closer than 20 mm,
+  /// the worst −143 → −11 mm) but the pulled base twists the hips at the hand-overs (JUMP 9, one
+  /// FOOT_SKATING); README.md.
+  bool enabled = false;
   double com_margin_mm = 20.0;     ///< the CoM's projection at least this inside the support polygon (every stance frame)
   double zmp_margin_mm = 10.0;     ///< the cart-table ZMP's margin (soft: 10⁻⁴ of the static weight)
   double plan_slack_mm = 3.0;      ///< planned this much further inside than the margins (the IK follows within mm)
