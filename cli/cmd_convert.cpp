@@ -235,7 +235,9 @@ bool isRobotDefinitionTarget(const std::string& to) {
 void writeRobotByDefinition(const Motion& mmm, const fs::path& p, ConvertContext& ctx) {
   const auto robot = validate::robotByNameAndMjcf(ctx.opt.to, ctx.opt.robot_mjcf);
   if (!robot->definition) throw UsageError("--to " + ctx.opt.to + ": not a robot given by a definition");
-  const RobotRetarget retarget(robot->model, robot->layout, *robot->definition, ctx.heightM());
+  converters::RobotRetargetOptions options;
+  options.balance.enabled = ctx.opt.balance;
+  const RobotRetarget retarget(robot->model, robot->layout, *robot->definition, ctx.heightM(), options);
   RobotRetargetReport rep;
   const Motion out = retarget.retarget(mmm, &rep);
   ctx.stages.push_back(fmt::format("mmm → {} (generic retargeting, {:.0f} frames/s)", robot->name, rep.seconds > 0 ? rep.frames / rep.seconds : 0.0));
@@ -325,6 +327,7 @@ void addConvertOptions(CLI::App* sub, ConvertOptions& o) {
   sub->add_option("--bvh-mapping", opt->bvh_mapping, "bvh: skeleton mapping: " + converters::builtinBvhMappingList() + " or a .json file (default: detect from the joint names)");
   sub->add_option("--bvh-unit", opt->bvh_unit, "bvh: length unit: auto, mm, cm, m, inch, cmu (default: the mapping's; written: cm)");
   sub->add_option("--robot-mjcf", opt->robot_mjcf, "--to a robot definition (g1, ROBOT.json): its MJCF (G1: scene.xml of ../shared/data/robots/unitree_g1)");
+  sub->add_flag("--balance", opt->balance, "--to a robot definition: correct the pelvis path so that the CoM stays over the feet (robot_retarget README)");
   sub->add_option("--height", opt->height_m, fmt::format("MMM body height [m] (default: the input's, else {})", kDefaultBodyHeight_m))->check(CLI::Range(0.5, 2.5));
   sub->add_option("--mass", opt->mass_kg, "MMM body mass [kg] (default: the input's, else 70)")->check(CLI::Range(5.0, 300.0));
 }
@@ -336,6 +339,7 @@ ConvertOutcome convertMotionFile(const ConvertOptions& o) {
   static const Format robot_format{"", "", nullptr, writeRobotByDefinition};
   const Format& to = to_robot ? robot_format : formatByName(opt->to, false);
   const std::string to_name = to_robot ? opt->to : to.name;
+  if (opt->balance && !to_robot) throw UsageError("--balance applies to --to a robot definition (g1 or a .json) only");
   if (!opt->robot_mjcf.empty() && !to_robot) throw UsageError("--robot-mjcf applies to --to a robot definition (g1 or a .json) only");
   std::vector<fs::path> inputs{opt->input};
   if (!opt->robot_mjcf.empty()) inputs.push_back(opt->robot_mjcf);

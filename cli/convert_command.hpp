@@ -20,6 +20,7 @@ struct ConvertOptions {
   std::string bvh_mapping;    // bvh: skeleton mapping (built-in name or JSON); empty = detect
   std::string bvh_unit;       // bvh: length unit of the file
   std::string robot_mjcf;     // --to a robot definition (g1, my_robot.json): its MJCF (G1: scene.xml)
+  bool balance = false;       // --to a robot definition: the balance correction of the pelvis path
   std::optional<double> height_m, mass_kg;  // MMM body; default: the input's (KIT, BVH) or 1.75 m / 70 kg
 };
 

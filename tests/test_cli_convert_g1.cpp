@@ -39,8 +39,11 @@ TEST(CliConvertG1, KitmlToG1ThenCheck) {
   EXPECT_EQ(report["summary"]["JOINT_LIMIT"], 0);
   EXPECT_EQ(report["summary"]["GROUND_PENETRATION"], 0);
   EXPECT_EQ(report["summary"]["FLOATING"], 0);
+  EXPECT_EQ(report["summary"]["FOOT_SKATING"], 0);  // the foot plan: pins, swing paths with 40 mm clearance
   EXPECT_EQ(report["summary"]["NONFINITE"], 0);
-  EXPECT_EQ(report["summary"]["SELF_COLLISION"], 0);  // the reference pose's 0.2 rad shoulder abduction (g1.json)
+  EXPECT_EQ(report["summary"]["SELF_COLLISION"], 0);  // the reference pose's 0.25 rad shoulder abduction (g1.json)
+  EXPECT_EQ(report["summary"]["JUMP"], 0);
+  EXPECT_EQ(report["verdict"], "pass");
 }
 
 TEST(CliConvertG1, UsageErrors) {

@@ -38,8 +38,8 @@ TEST(RobotDefinition, ShippedG1) {
   EXPECT_EQ(def->segments.at("thigh_right").mmm_body, "RH");
   EXPECT_EQ(def->retarget_reference, (std::map<std::string, double>{{"left_elbow_joint", M_PI / 2},
                                                                      {"right_elbow_joint", M_PI / 2},
-                                                                     {"left_shoulder_roll_joint", 0.2},
-                                                                     {"right_shoulder_roll_joint", -0.2}}));
+                                                                     {"left_shoulder_roll_joint", 0.25},
+                                                                     {"right_shoulder_roll_joint", -0.25}}));
   // G1: x forward, y left, z up → MMM x right, y forward, z up.
   const auto R = def->R_mmm_robot();
   const std::array<std::array<double, 3>, 3> expected{{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "g1_fixtures.hpp"
@@ -15,6 +16,8 @@
 #include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 #include "mmmsim/scenarios/scenario.hpp"
 #include "mmmsim/sim/qpos_map.hpp"
+#include "mmmsim/validate/check_on_robot.hpp"
+#include "mmmsim/validate/ground_track.hpp"
 
 namespace mmmsim {
 namespace {
@@ -197,6 +200,7 @@ TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
       data.setQpos(qpos.data());
       const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(data->site_xpos + 3 * site);
       if (k == 0 || !rep.stance[f][static_cast<size_t>(k - 1)]) pin = p;
+      if (getenv("DBG") && 1e3 * (p - pin).head<2>().norm() > 5) std::printf("DBG %zu %d %.1f %.1f\n", f, k, 1e3 * (p - pin).head<2>().norm(), 1e3*(p.z()-pin.z()));
       worst_slip_mm = std::max(worst_slip_mm, 1e3 * (p - pin).head<2>().norm());
       worst_height_mm = std::max(worst_height_mm, 1e3 * std::abs(p.z() - pin.z()));
     }
@@ -208,6 +212,172 @@ TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
     EXPECT_LT(worst_slip_mm, 3.0);
     EXPECT_LT(worst_height_mm, 9.5);
   }
+}
+
+/// One row of the README's table: the check's findings, the feet and the balance of a retargeted motion.
+struct Row {
+  validate::CheckResult check;
+  double slip_max_mm = 0, foot_low_mm = 1e9, foot_high_mm = -1e9;
+  converters::RobotRetargetReport rep;
+};
+
+Row measureRow(const std::string& name, const Motion& mmm, double height_m, const converters::RobotRetargetOptions& o) {
+  const auto robot = test::g1Robot();
+  RobotRetarget rt(robot->model, robot->layout, *robot->definition, height_m, o);
+  Row row;
+  const Motion out = rt.retarget(mmm, &row.rep);
+  const validate::RobotCheck rc = validate::checkOnRobot(robot, out);
+  row.check = rc.result;
+  const validate::GroundTrack track = validate::trackGround(*robot->model.get(), rc.trajectory, *robot->ground);
+  // Slip: a pinned foot's site from where its stance began (the report's stance phases).
+  for (size_t f = 0; f < row.rep.feet.size(); ++f) {
+    Eigen::Vector2d start = Eigen::Vector2d::Zero();
+    for (int k = 0; k < out.frameCount(); ++k) {
+      row.foot_low_mm = std::min(row.foot_low_mm, 1e3 * track.foot_height_m(k, static_cast<Eigen::Index>(f)));
+      row.foot_high_mm = std::max(row.foot_high_mm, 1e3 * track.foot_height_m(k, static_cast<Eigen::Index>(f)));
+      if (!row.rep.stance[f][static_cast<size_t>(k)]) continue;
+      const Eigen::Vector2d p = track.p_floor_site_m[f].row(k).head<2>().transpose();
+      if (k == 0 || !row.rep.stance[f][static_cast<size_t>(k - 1)]) start = p;
+      row.slip_max_mm = std::max(row.slip_max_mm, 1e3 * (p - start).norm());
+    }
+  }
+  std::string findings;
+  for (int c = 0; c < validate::kReasonCodeCount; ++c)
+    if (row.check.count_per_code[static_cast<size_t>(c)])
+      findings += " " + std::string(validate::codeName(static_cast<validate::ReasonCode>(c))) + " " +
+                  std::to_string(row.check.count_per_code[static_cast<size_t>(c)]);
+  const auto& b = row.rep.balance;
+  std::printf("%s%s: %d frames, %.0f frames/s, %d passes | check:%s | slip ≤ %.1f mm, feet %.1f … %.1f mm | CoM margin min %.1f mm (%d of %d "
+              "frames < %.0f mm), pelvis shift ≤ %.0f mm | flights %d (%d frames, %.0f mm), double supports lengthened %d\n",
+              name.c_str(), b.applied ? " (balance)" : "", row.rep.frames, row.rep.frames / row.rep.seconds, row.rep.passes,
+              findings.empty() ? " none" : findings.c_str(), row.slip_max_mm, row.foot_low_mm, row.foot_high_mm, b.com_margin_min_after_mm,
+              b.com_outside_after, b.support_frames, o.balance.com_margin_mm, b.largest_pelvis_shift_mm, row.rep.flights,
+              row.rep.flight_frames, row.rep.largest_flight_shift_mm, row.rep.lengthened_double_supports);
+  return row;
+}
+
+TEST(RobotRetarget, KitmlPassesTheG1Check) {
+  // The foot plan's purpose: no ground finding (before: FOOT_SKATING 5, 29–150 mm), and nothing else.
+  const Measured m = kitmlMotion();
+  const Row row = measureRow(m.name, m.mmm, m.height_m, {});
+  EXPECT_EQ(row.check.count(validate::ReasonCode::FootSkating), 0);
+  EXPECT_EQ(row.check.count(validate::ReasonCode::GroundPenetration), 0);
+  EXPECT_EQ(row.check.count(validate::ReasonCode::Floating), 0);
+  EXPECT_TRUE(row.check.pass);
+  EXPECT_GT(row.foot_high_mm, 40.0);  // the swing clearance
+  EXPECT_LT(row.slip_max_mm, 6.0);
+}
+
+TEST(RobotRetarget, MeasuredTable) {
+  // The README's table (printed; asserts only that every motion was retargeted). Extra motions
+  // (cmu_131_01.bvh, a fitted cmu_01_01): MMMSIM_RETARGET_TABLE=path[:path…] (KIT XML, BVH, text).
+  std::vector<std::pair<std::string, std::pair<Motion, double>>> motions;
+  const Measured k = kitmlMotion();
+  motions.push_back({k.name, {k.mmm, k.height_m}});
+  for (const char* s : {"wave", "reach_forward", "bow", "clap"}) {
+    const Measured m = scenarioMmm(s);
+    motions.push_back({m.name, {m.mmm, m.height_m}});
+  }
+  if (const char* extra = std::getenv("MMMSIM_RETARGET_TABLE")) {
+    std::string list = extra;
+    for (size_t a = 0; a < list.size();) {
+      const size_t b = std::min(list.find(':', a), list.size());
+      const converters::MotionRead r = converters::readMotionAnyDetailed(list.substr(a, b - a), converters::MotionFormat::Auto);
+      motions.push_back({list.substr(a, b - a), {r.motion, r.height_m.value_or(1.75)}});
+      a = b + 1;
+    }
+  }
+  for (const auto& [name, mh] : motions) {
+    for (bool balance : {false, true}) {
+      converters::RobotRetargetOptions o;
+      o.balance.enabled = balance;
+      const Row row = measureRow(name, mh.first, mh.second, o);
+      EXPECT_EQ(row.rep.frames, mh.first.frameCount());
+      if (!balance) {
+        const auto robot = test::g1Robot();
+        RobotRetarget rt(robot->model, robot->layout, *robot->definition, mh.second, o);
+        const Motion out = rt.retarget(mh.first);
+        std::printf("  segment errors median / p95:");
+        for (const auto& [group, e] : groupErrors(rt, mh.first, out)) std::printf(" %s %.1f / %.1f", group.c_str(), quantile(e, 0.5), quantile(e, 0.95));
+        std::printf("\n");
+      }
+    }
+  }
+}
+
+/// A standing MMM that jumps: from 1.0 s for 0.3 s its root rises (up to 200 mm) and moves 300 mm
+/// forward (MMM +y), then it stands on at the landing place.
+Motion mmmJump(double height_m) {
+  Motion m = mmmStanding(250, height_m);
+  const int ty = mmmLayout()->componentIndex("RTty_joint"), tz = mmmLayout()->componentIndex("RTtz_joint");
+  for (int k = 100; k < 250; ++k) {
+    const double tau = std::min(1.0, (k - 100) / 30.0);
+    m.frames(k, ty) += 300.0 * tau;
+    m.frames(k, tz) += 200.0 * std::sin(M_PI * tau);
+  }
+  return m;
+}
+
+TEST(RobotRetarget, FlightBecomesSupportOnTheTakeOffPins) {
+  RobotRetarget& rt = g1Retarget(1.75);
+  converters::RobotRetargetReport rep;
+  const Motion out = rt.retarget(mmmJump(1.75), &rep);
+  EXPECT_EQ(rep.flights, 1);
+  EXPECT_GE(rep.flight_frames, 20);
+  EXPECT_LE(rep.flight_frames, 40);
+  // The removed displacement: the 300 mm jump × G1's leg ratio (0.84 … 0.86 robot / human pelvis height).
+  EXPECT_NEAR(rep.largest_flight_shift_mm, 300.0 * rt.limbRatios()[0].second, 15.0);
+  // The robot does not travel: its base ends where it started, and both feet stay pinned throughout.
+  const int bx = test::g1Column("base_x"), by = test::g1Column("base_y");
+  EXPECT_NEAR(out.frames(out.frameCount() - 1, bx), out.frames(0, bx), 10.0);
+  EXPECT_NEAR(out.frames(out.frameCount() - 1, by), out.frames(0, by), 10.0);
+  for (size_t f = 0; f < rep.feet.size(); ++f)
+    EXPECT_EQ(rep.stance_frames[f], out.frameCount()) << rep.feet[f];
+}
+
+TEST(RobotRetarget, FlightKeptWhenAsked) {
+  const auto robot = test::g1Robot();
+  converters::RobotRetargetOptions o;
+  o.swing.flight_to_support = false;
+  RobotRetarget rt(robot->model, robot->layout, *robot->definition, 1.75, o);
+  converters::RobotRetargetReport rep;
+  const Motion out = rt.retarget(mmmJump(1.75), &rep);
+  EXPECT_EQ(rep.flights, 0);
+  // It travels with the human (the 300 mm forward is the robot's +x).
+  EXPECT_GT(out.frames(out.frameCount() - 1, test::g1Column("base_x")) - out.frames(0, test::g1Column("base_x")), 200.0);
+}
+
+TEST(RobotRetarget, BalanceBringsTheCentreOfMassOverTheFeet) {
+  // kitml_00001 (standing, then three steps): without the correction the CoM's projection is
+  // closer than 20 mm to the edge of the support polygon (or outside it) on 158 of 378 frames,
+  // 143 mm outside at worst (single support: the human's CoM between its feet); with it 55 frames,
+  // 11 mm outside at worst (measured). Not yet every frame: README.md.
+  const Measured m = kitmlMotion();
+  const auto robot = test::g1Robot();
+  converters::RobotRetargetOptions o;
+  o.balance.enabled = true;
+  RobotRetarget rt(robot->model, robot->layout, *robot->definition, m.height_m, o);
+  converters::RobotRetargetReport rep;
+  rt.retarget(m.mmm, &rep);
+  const auto& b = rep.balance;
+  std::printf("balance: CoM closer than %.0f mm on %d → %d of %d frames, worst %.1f → %.1f mm; ZMP %d → %d, worst %.0f → %.0f mm; "
+              "largest pelvis shift %.0f mm, %d iterations, %.0f frames/s\n",
+              o.balance.com_margin_mm, b.com_outside_before, b.com_outside_after, b.support_frames, b.com_margin_min_before_mm,
+              b.com_margin_min_after_mm, b.zmp_outside_before, b.zmp_outside_after, b.zmp_margin_min_before_mm, b.zmp_margin_min_after_mm,
+              b.largest_pelvis_shift_mm, b.iterations, rep.frames / rep.seconds);
+  EXPECT_TRUE(b.applied);
+  EXPECT_EQ(b.support_frames, 378);
+  EXPECT_GT(b.com_outside_before, 140);                   // the correction is needed …
+  EXPECT_LT(b.com_margin_min_before_mm, -100.0);
+  EXPECT_LT(b.com_outside_after, b.com_outside_before / 2);  // … and brings the CoM over the feet
+  EXPECT_GT(b.com_margin_min_after_mm, -25.0);
+  ASSERT_EQ(b.com_margin_mm.size(), 378u);
+  // Off by default: the report still measures the output.
+  converters::RobotRetargetReport off;
+  g1Retarget(m.height_m).retarget(m.mmm, &off);
+  EXPECT_FALSE(off.balance.applied);
+  EXPECT_EQ(off.balance.com_outside_after, off.balance.com_outside_before);
+  EXPECT_GT(off.balance.com_outside_after, 140);
 }
 
 }  // namespace

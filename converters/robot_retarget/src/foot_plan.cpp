@@ -83,6 +83,7 @@ void flightsToSupport(std::vector<Pins>& pins, FootPlan& plan) {
 /// at least min_double_support_s: a's lift-off later and b's touch-down earlier by half the
 /// shortfall each, as far as their swings keep min_swing_s. The CoM moves from foot to foot there.
 void lengthenDoubleSupports(std::vector<Pins>& pins, const std::vector<double>& t, const FootPlanSettings& s, FootPlan& plan) {
+  if (!(s.min_double_support_s > 0)) return;
   const int n = static_cast<int>(t.size());
   auto frameAt = [&](double time) { return static_cast<int>(std::lower_bound(t.begin(), t.end(), time) - t.begin()); };
   for (size_t b = 0; b < pins.size(); ++b) {

@@ -2,6 +2,7 @@
 // forward kinematics, stance phases, then frame by frame the LM warm-started from the previous frame.
 #include "mmmsim/converters/robot_retarget/robot_retarget.hpp"
 
+#include <Eigen/Geometry>
 #include <chrono>
 #include <algorithm>
 #include <cmath>
@@ -88,6 +89,8 @@ struct RobotRetarget::Impl {
     out.pins.assign(s.feet.size(), std::vector<std::optional<Vector3d>>(static_cast<size_t>(frames)));
     out.sites.assign(s.feet.size(), std::vector<Vector3d>(static_cast<size_t>(frames)));
     std::vector<double> weight(s.feet.size(), options.contact_weight);
+    std::vector<int> foot_segment;
+    for (const Foot& f : s.feet) foot_segment.push_back(f.landmark >= 0 ? s.landmarks[static_cast<size_t>(f.landmark)].segment : -1);
     Eigen::VectorXd x = s.zero_row_qpos, x_previous;
     std::vector<std::optional<Vector3d>> pins(s.feet.size());
     std::vector<double> lift(s.feet.size(), 0.0);
@@ -98,13 +101,21 @@ struct RobotRetarget::Impl {
       if (pelvis_shift) {
         shifted = targets[ks];
         shifted.p_rw_pelvis += (*pelvis_shift)[ks];
+        // a foot's landmark is measured from the pelvis: its world target stays where it was
+        for (size_t l = 0; l < s.landmarks.size(); ++l)
+          if (s.landmarks[l].robot_root.body == s.pelvis_body) shifted.v_rw_landmark[l] -= (*pelvis_shift)[ks];
         if (com_goal) shifted.has_com = true, shifted.com_xy_m = (*com_goal)[ks];
         t = &shifted;
       }
       int iterations = options.max_iterations;
-      if (warm) {
-        x_previous = k ? x : (*warm)[0];
-        x = (*warm)[ks];
+      if (warm && k == 0) {
+        // Later passes start where the previous one started; then, as every pass, from the
+        // previous frame (starting each frame at the previous pass's solution of that frame
+        // mixed its basins in: the base jumped 50–70 mm back and forth at the hand-overs).
+        x = (*warm)[0];
+        x_previous = x;
+      } else if (warm) {
+        x_previous = x;
       } else {
         if (k == 0) {
           // Start at the target's place and heading; the rest from the zero pose.
@@ -125,7 +136,9 @@ struct RobotRetarget::Impl {
       if (plan) {
         for (size_t f = 0; f < s.feet.size(); ++f) {
           pins[f] = plan->target[f][ks], lift[f] = plan->lift_m[f][ks];
-          weight[f] = plan->stance[f][ks] ? options.contact_weight : options.swing.weight;
+          // the swing path's weight falls from w_c at the pins to the swing weight between the ramps
+          const double envelope = plan->stance[f][ks] ? 0.0 : std::min(1.0, lift[f] / std::max(1e-9, options.swing.clearance_mm * 1e-3));
+          weight[f] = std::pow(options.contact_weight, 1 - envelope) * std::pow(options.swing.weight, envelope);
         }
       } else {
         bool touchdown = false;
@@ -144,6 +157,27 @@ struct RobotRetarget::Impl {
               p.z() = s.floor_z_m + s.feet[f].site_height_m;
               pins[f] = p;
             }
+        }
+      }
+      // A pinned foot stands flat: its target keeps only the human foot's heading (the human's
+      // tilt and heel-off would fight the pin and the floor residuals); a planned swing foot turns
+      // to the human's orientation within the ramps (no step in the ankle at lift-off).
+      std::vector<double> human_share(s.feet.size(), 1.0);
+      bool flat = false;
+      for (size_t f = 0; f < s.feet.size(); ++f) {
+        if (foot_segment[f] < 0 || !pins[f]) continue;
+        human_share[f] = plan && !plan->stance[f][ks] ? std::min(1.0, lift[f] / std::max(1e-9, options.swing.clearance_mm * 1e-3)) : 0.0;
+        flat |= human_share[f] < 1.0;
+      }
+      if (flat) {
+        if (t != &shifted) shifted = *t, t = &shifted;
+        for (size_t f = 0; f < s.feet.size(); ++f) {
+          if (foot_segment[f] < 0 || !pins[f] || human_share[f] >= 1.0) continue;
+          Matrix3d& R = shifted.R_rw_segment[static_cast<size_t>(foot_segment[f])];
+          const Matrix3d R_ref = s.R_robot_mmm * s.segments[static_cast<size_t>(foot_segment[f])].C;
+          const Matrix3d turn = R * R_ref.transpose();
+          const Eigen::Quaterniond q_flat(Eigen::AngleAxisd(std::atan2(turn(1, 0), turn(0, 0)), Vector3d::UnitZ()).toRotationMatrix() * R_ref);
+          R = q_flat.slerp(human_share[f], Eigen::Quaterniond(R)).toRotationMatrix();
         }
       }
       const solve::LmResult r = problem.solve(*t, pins, x_previous, x, iterations, lift, weight);
@@ -257,7 +291,7 @@ Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) c
     fs.clearance_m = o.swing.clearance_mm * 1e-3;
     fs.ramp_s = o.swing.ramp_ms * 1e-3;
     fs.flight_to_support = o.swing.flight_to_support;
-    fs.min_double_support_s = o.swing.min_double_support_ms * 1e-3;
+    fs.min_double_support_s = o.balance.enabled ? o.balance.min_double_support_ms * 1e-3 : 0.0;
     const FootPlan plan = planFeet(in, fs);
     rep.flights = plan.flights;
     rep.flight_frames = plan.flight_frames;

@@ -39,11 +39,9 @@ struct StanceOptions {
 struct SwingOptions {
   bool enabled = true;             ///< plan the swing feet (else they follow their landmarks, as in the first pass)
   double clearance_mm = 40.0;      ///< lowest sole point between the ramps: twice FOOT_SKATING's 20 mm stance height
-  double weight = 1e2;             ///< per m² towards the swing path (w_c is for stance): a leg that cannot reach
-                                   ///< it compromises instead of twisting; the clearance (w_f) holds anyway
+  double weight = 1e3;             ///< per m² towards the swing path between the ramps (w_c at the pins): a leg that cannot reach
+                                   ///< it compromises; the clearance (w_f) holds anyway (1e2 left a knee JUMP on kitml_00001)
   double ramp_ms = 100.0;          ///< rise after lift-off and descent before touch-down (at most a third of the swing)
-  double min_double_support_ms = 200.0;  ///< a hand-over from foot to foot keeps both down this long (the CoM
-                                   ///< moves across then): the lift-off later, the touch-down earlier
   bool flight_to_support = true;   ///< a flight phase (no foot in stance) becomes support on the take-off pins; the
                                    ///< rest of the motion is shifted back by the flight's displacement
 };
@@ -57,6 +55,8 @@ struct BalanceOptions {
   double com_margin_mm = 20.0;     ///< the CoM's projection at least this inside the support polygon (every stance frame)
   double zmp_margin_mm = 10.0;     ///< the cart-table ZMP's margin (soft: 10⁻⁴ of the static weight)
   double plan_slack_mm = 3.0;      ///< planned this much further inside than the margins (the IK follows within mm)
+  double min_double_support_ms = 200.0;  ///< a hand-over from foot to foot keeps both down this long (the CoM
+                                   ///< moves across then): the lift-off later, the touch-down earlier
   double com_weight = 1e4;         ///< per m² between the robot's CoM and its planned path (as w_c: 1 cm costs 1)
   int max_iterations = 2;          ///< re-solves following the planned CoM path
   double tolerance_mm = 2.0;       ///< stop when the CoM is this close to its planned path on every frame
