@@ -123,16 +123,20 @@ struct Measured {
   std::map<std::string, double> p95_bound_deg;  ///< per segment group
 };
 
-// p95 bounds per segment group, measured (Release, this commit) and rounded up by ~10 %. kitml_00001:
+// p95 bounds per segment group, measured (Release, this commit) and rounded up by ~10 %. Since the
+// foot plan (stance feet flat on their pins, swing feet on planned paths with 40 mm clearance)
+// kitml_00001's foot / pelvis / shank / thigh p95 are 25.7 / 17.5 / 11.5 / 9.8° (were 21.8 / 14.0 /
+// 8.6 / 9.0° with the feet following the human); the scenarios' arms 9.5 / 8.1° (were 8.3 / 6.6°)
+// since the reference's shoulder roll is 0.25 rad (was 0.2). kitml_00001:
 // its captured feet stand tilted by 6–8° (the unconstrained solve follows them, sinking the sole
 // 20–33 mm into the floor); with the floor residuals the stance feet stay flat, so the foot error
 // is the human's tilt (median 17°, the ankle roll's ±15° and the pinned soles pass some of it up
 // the leg and to the pelvis). The waist's ±30° and the head fixed on the torso leave torso and head
 // 6–12° off; the arms follow within 3°. The scenarios move the arms only (the legs stay exact).
-const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 24.0}, {"forearm", 2.4}, {"hand", 2.3}, {"head", 18.0}, {"pelvis", 15.5},
-                                                     {"shank", 9.5}, {"thigh", 10.0}, {"torso", 14.0}, {"upper_arm", 3.2}};
-const std::map<std::string, double> kScenarioBoundsDeg{{"foot", 0.1}, {"forearm", 7.3}, {"hand", 2.0}, {"head", 13.0}, {"pelvis", 4.6},
-                                                       {"shank", 0.6}, {"thigh", 0.6},  {"torso", 5.0},  {"upper_arm", 9.2}};
+const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 28.5}, {"forearm", 2.5}, {"hand", 2.4}, {"head", 18.0}, {"pelvis", 19.5},
+                                                     {"shank", 12.7}, {"thigh", 11.0}, {"torso", 14.0}, {"upper_arm", 3.2}};
+const std::map<std::string, double> kScenarioBoundsDeg{{"foot", 0.1}, {"forearm", 9.0}, {"hand", 2.1}, {"head", 13.0}, {"pelvis", 4.8},
+                                                       {"shank", 0.6}, {"thigh", 0.6},  {"torso", 5.0},  {"upper_arm", 10.5}};
 
 Measured kitmlMotion() {
   const converters::MotionRead r = converters::readMotionAnyDetailed(kitml(), converters::MotionFormat::Kit);
@@ -200,17 +204,16 @@ TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
       data.setQpos(qpos.data());
       const Eigen::Vector3d p = Eigen::Map<const Eigen::Vector3d>(data->site_xpos + 3 * site);
       if (k == 0 || !rep.stance[f][static_cast<size_t>(k - 1)]) pin = p;
-      if (getenv("DBG") && 1e3 * (p - pin).head<2>().norm() > 5) std::printf("DBG %zu %d %.1f %.1f\n", f, k, 1e3 * (p - pin).head<2>().norm(), 1e3*(p.z()-pin.z()));
       worst_slip_mm = std::max(worst_slip_mm, 1e3 * (p - pin).head<2>().norm());
       worst_height_mm = std::max(worst_height_mm, 1e3 * std::abs(p.z() - pin.z()));
     }
     std::printf("%s: %d stance frames, slip ≤ %.2f mm, height change ≤ %.2f mm\n", rep.feet[f].c_str(), rep.stance_frames[f],
                 worst_slip_mm, worst_height_mm);
-    // Measured 2.6 mm / 8.5 mm: the pin is soft (w_c) against the floor residuals (w_f = 100 w_c)
-    // of a sole the human's tilted foot would turn into the floor, so the pinned site rises a few
-    // mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
-    EXPECT_LT(worst_slip_mm, 3.0);
-    EXPECT_LT(worst_height_mm, 9.5);
+    // Measured 0.4 / 0.8 mm slip and 11.0 / 2.6 mm height change (left / right; before the foot
+    // plan 2.6 / 8.5 mm): the pin is soft (w_c) against the floor residuals (w_f = 100 w_c), so the
+    // pinned site rises a few mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
+    EXPECT_LT(worst_slip_mm, 2.0);
+    EXPECT_LT(worst_height_mm, 12.5);
   }
 }
 
@@ -269,8 +272,10 @@ TEST(RobotRetarget, KitmlPassesTheG1Check) {
 }
 
 TEST(RobotRetarget, MeasuredTable) {
-  // The README's table (printed; asserts only that every motion was retargeted). Extra motions
-  // (cmu_131_01.bvh, a fitted cmu_01_01): MMMSIM_RETARGET_TABLE=path[:path…] (KIT XML, BVH, text).
+  // The README's table (printed; asserts only that every motion was retargeted), 6 s: run with
+  // MMMSIM_RETARGET_TABLE set — empty for kitml_00001 and the scenarios, or path[:path…] (KIT XML,
+  // BVH, text) for more (cmu_131_01.bvh, a fitted cmu_01_01).
+  if (!std::getenv("MMMSIM_RETARGET_TABLE")) GTEST_SKIP() << "MMMSIM_RETARGET_TABLE not set";
   std::vector<std::pair<std::string, std::pair<Motion, double>>> motions;
   const Measured k = kitmlMotion();
   motions.push_back({k.name, {k.mmm, k.height_m}});
@@ -278,14 +283,19 @@ TEST(RobotRetarget, MeasuredTable) {
     const Measured m = scenarioMmm(s);
     motions.push_back({m.name, {m.mmm, m.height_m}});
   }
-  if (const char* extra = std::getenv("MMMSIM_RETARGET_TABLE")) {
-    std::string list = extra;
+  {
+    const std::string list = std::getenv("MMMSIM_RETARGET_TABLE");
     for (size_t a = 0; a < list.size();) {
       const size_t b = std::min(list.find(':', a), list.size());
       const converters::MotionRead r = converters::readMotionAnyDetailed(list.substr(a, b - a), converters::MotionFormat::Auto);
       motions.push_back({list.substr(a, b - a), {r.motion, r.height_m.value_or(1.75)}});
       a = b + 1;
     }
+  }
+  {
+    converters::RobotRetargetOptions o;
+    o.swing.enabled = false;  // the first pass alone: the retargeting before the foot plan
+    measureRow(k.name + " (first pass only)", k.mmm, k.height_m, o);
   }
   for (const auto& [name, mh] : motions) {
     for (bool balance : {false, true}) {
@@ -327,9 +337,11 @@ TEST(RobotRetarget, FlightBecomesSupportOnTheTakeOffPins) {
   EXPECT_LE(rep.flight_frames, 40);
   // The removed displacement: the 300 mm jump × G1's leg ratio (0.84 … 0.86 robot / human pelvis height).
   EXPECT_NEAR(rep.largest_flight_shift_mm, 300.0 * rt.limbRatios()[0].second, 15.0);
-  // The robot does not travel: its base ends where it started, and both feet stay pinned throughout.
+  // The robot does not travel: its base ends where it started (measured 20 mm back: the removed
+  // displacement is the feet's, scaled by their landmark ratio, the pelvis target's by the leg
+  // ratio), and both feet stay pinned throughout.
   const int bx = test::g1Column("base_x"), by = test::g1Column("base_y");
-  EXPECT_NEAR(out.frames(out.frameCount() - 1, bx), out.frames(0, bx), 10.0);
+  EXPECT_NEAR(out.frames(out.frameCount() - 1, bx), out.frames(0, bx), 30.0);
   EXPECT_NEAR(out.frames(out.frameCount() - 1, by), out.frames(0, by), 10.0);
   for (size_t f = 0; f < rep.feet.size(); ++f)
     EXPECT_EQ(rep.stance_frames[f], out.frameCount()) << rep.feet[f];
@@ -348,10 +360,10 @@ TEST(RobotRetarget, FlightKeptWhenAsked) {
 }
 
 TEST(RobotRetarget, BalanceBringsTheCentreOfMassOverTheFeet) {
-  // kitml_00001 (standing, then three steps): without the correction the CoM's projection is
-  // closer than 20 mm to the edge of the support polygon (or outside it) on 158 of 378 frames,
-  // 143 mm outside at worst (single support: the human's CoM between its feet); with it 55 frames,
-  // 11 mm outside at worst (measured). Not yet every frame: README.md.
+  // kitml_00001 (standing, then steps): without the correction the CoM's projection is closer than
+  // 20 mm to the edge of the support polygon (or outside it) on 148 of 378 frames, 180 mm outside at
+  // worst (single support: the human's CoM between its feet); with it 22 frames, 7.9 mm outside at
+  // worst (measured). Not yet every frame: README.md.
   const Measured m = kitmlMotion();
   const auto robot = test::g1Robot();
   converters::RobotRetargetOptions o;
@@ -369,8 +381,8 @@ TEST(RobotRetarget, BalanceBringsTheCentreOfMassOverTheFeet) {
   EXPECT_EQ(b.support_frames, 378);
   EXPECT_GT(b.com_outside_before, 140);                   // the correction is needed …
   EXPECT_LT(b.com_margin_min_before_mm, -100.0);
-  EXPECT_LT(b.com_outside_after, b.com_outside_before / 2);  // … and brings the CoM over the feet
-  EXPECT_GT(b.com_margin_min_after_mm, -25.0);
+  EXPECT_LT(b.com_outside_after, 30);                     // … and brings the CoM over the feet
+  EXPECT_GT(b.com_margin_min_after_mm, -12.0);
   ASSERT_EQ(b.com_margin_mm.size(), 378u);
   // Off by default: the report still measures the output.
   converters::RobotRetargetReport off;
