@@ -32,6 +32,9 @@ TEST(CliConvertG1, KitmlToG1ThenCheck) {
   EXPECT_EQ(flags["to"], "g1");
   EXPECT_GT(flags["retarget"]["stance_frames"]["left"].get<int>(), 100);
   EXPECT_GT(flags["retarget"]["limb_ratios"]["hand_left"].get<double>(), 0.3);
+  EXPECT_EQ(flags["retarget"]["passes"], 2);  // pins, then the foot plan
+  EXPECT_EQ(flags["retarget"]["balance"]["applied"], false);
+  EXPECT_GT(flags["retarget"]["balance"]["com_outside_after"].get<int>(), 100);  // what --balance would correct
 
   r = runCli("check --robot g1 --robot-mjcf " + test::g1SceneXml() + " " + dir / "g1.txt" + " --report " + dir / "check.json");
   EXPECT_NE(r.exit_code, 2) << r.out << r.err;
@@ -54,6 +57,9 @@ TEST(CliConvertG1, UsageErrors) {
   r = runCli("convert --from kit --to mmm --robot-mjcf " + test::g1SceneXml() + " " + kitml() + " " + dir / "m.txt");
   EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("--robot-mjcf applies"), std::string::npos) << r.err;
+  r = runCli("convert --from kit --to mmm --balance " + kitml() + " " + dir / "m.txt");
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("--balance applies"), std::string::npos) << r.err;
 }
 
 }  // namespace
