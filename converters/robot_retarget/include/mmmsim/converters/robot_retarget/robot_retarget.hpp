@@ -6,8 +6,10 @@
 //   √w_o · log(R_rw_b(q) · R_target_bᵀ)                        per segment b (rad)
 //   √w_l · (p_rw_L(q) − p_rw_root(q) − t_L) / ℓ_L               per landmark L (fraction of ℓ_L)
 //   √w_p · (p_rw_pelvis(q) − t_pelvis) / ℓ_leg                  the base position
-//   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m)
+//   √w_c · (p_rw_foot(q) − p_pinned)                            per stance foot (m; its target flat)
+//   √w_s · (p_rw_foot(q) − p_swing(t))                          per planned swing foot (m)
 //   √w_f · min(0, z_lowest(q) − z_floor − lift)                  per sole sphere (capsule ends; m)
+//   √w_com · (c_xy(q) − c_planned)                              the CoM, balance passes only (m)
 //   √w_prev · (q − q_previous)                                  continuity and regularisation
 // bounds: the MJCF joint ranges shrunk by the checker's margin (the base is unbounded).
 // Alignment (README.md): the MMM zero pose maps exactly to the robot's reference pose (the
@@ -15,8 +17,9 @@
 // with A = R_robot_mmm and C_b = Aᵀ · R_rw_b(reference) (every MMM body is world-aligned at zero).
 // Passes (robots with feet and a floating base): a first pass pins each stance foot where it
 // touches down; the foot plan (swing paths with a clearance, flights turned into support) is
-// solved in a second; the balance correction then shifts the pelvis target until the robot's
-// centre of mass follows a path whose projection stays inside the support polygon (README.md).
+// solved in a second; the balance correction (off by default) then shifts the pelvis target and
+// pulls the robot's centre of mass onto a path whose projection stays inside the support polygon
+// (README.md).
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -110,10 +113,10 @@ struct BalanceReport {
 
 struct RobotRetargetReport {
   int frames = 0;
-  long long iterations = 0;                ///< LM linear solves over all frames
-  int frames_not_converged = 0;
+  long long iterations = 0;                ///< LM linear solves over all passes and frames
+  int frames_not_converged = 0;            ///< of the last pass (the output's)
   std::vector<std::string> feet;           ///< names of the feet with stance detection
-  std::vector<int> stance_frames;          ///< per foot: frames pinned
+  std::vector<int> stance_frames;          ///< per foot: frames pinned in the output
   std::vector<std::vector<char>> stance;   ///< per foot, per frame: pinned in the output (after the foot plan)
   int passes = 0;                          ///< solves over the whole motion
   int flights = 0, flight_frames = 0;      ///< flight phases of the MMM motion turned into support
