@@ -27,7 +27,8 @@ solve::LmSettings frameSettings() {
 }  // namespace
 
 FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& options)
-    : setup_(setup), options_(options), data_(*setup.model), lm_(setup.lower, setup.upper, frameSettings()) {
+    : setup_(setup), options_(options), data_(*setup.model), lm_(setup.lower, setup.upper, frameSettings()),
+      previous_weight_(options.previous_weight) {
   const mjModel* m = setup.model->get();
   mjData* d = data_.get();
   for (int i = 0; i < m->nq; ++i) d->qpos[i] = m->qpos0[i];
@@ -119,7 +120,7 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
     r_sole_[k] = gap_m < 0 ? std::sqrt(options_.floor_weight) * gap_m : 0.0;
     c += r_sole_[k] * r_sole_[k];
   }
-  c += options_.previous_weight * (x - x_previous_).squaredNorm();
+  c += previous_weight_ * (x - x_previous_).squaredNorm();
   return 0.5 * c;
 }
 
@@ -195,8 +196,8 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     H.noalias() += row.transpose() * row;
     g.noalias() += row.transpose() * r_sole_[k];
   }
-  H.diagonal().array() += options_.previous_weight;
-  g.noalias() += options_.previous_weight * (x - x_previous_);
+  H.diagonal().array() += previous_weight_;
+  g.noalias() += previous_weight_ * (x - x_previous_);
 }
 
 }  // namespace mmmsim::converters::robot_retarget_detail

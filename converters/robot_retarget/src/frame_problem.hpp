@@ -37,6 +37,8 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   /// Kinematics at x (for reading positions after a solve).
   void pose(const Eigen::VectorXd& x);
   const mjData& data() const { return *data_.get(); }
+  /// The continuity weight of the following solves (default: the options' w_prev).
+  void setContinuityWeight(double w) { previous_weight_ = w; }
 
  private:
   using Jac = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
@@ -51,6 +53,7 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   const FrameTargets* targets_ = nullptr;
   const std::vector<std::optional<Eigen::Vector3d>>* pins_ = nullptr;
   Eigen::VectorXd x_previous_;
+  double previous_weight_;
   std::vector<Eigen::Vector3d> r_segment_, r_landmark_, r_pin_;
   std::vector<double> r_sole_;  ///< per sole sphere; 0 when above the floor
   std::vector<int> sole_foot_;  ///< per sole sphere: its foot in setup.feet, −1 when none

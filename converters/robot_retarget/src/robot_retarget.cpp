@@ -24,6 +24,8 @@ using Eigen::Vector3d;
 using RowMat3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
 
 constexpr int kFirstFrameIterationFactor = 10;
+constexpr double kJumpGuard_rad = 0.3;          // a hinge moving more than this in one frame …
+constexpr double kHeldContinuityWeight = 1.0;   // … is solved again with this w_prev (per rad²)
 
 /// The robot row the MMM zero pose maps to: the options' row, else the definition's
 /// retarget_reference (file units: mm for slides, rad for hinges), else empty (the zero pose).
@@ -36,6 +38,11 @@ Eigen::VectorXd referenceRow(const LayoutPtr& layout, const models::RobotDefinit
     row[c] = value;
   }
   return row;
+}
+
+/// The largest change of a hinge column (the base's six are skipped: translations are in m).
+double largestHingeStep(const Eigen::VectorXd& a, const Eigen::VectorXd& b, int skip = 6) {
+  return a.size() > skip ? (a - b).tail(a.size() - skip).cwiseAbs().maxCoeff() : 0.0;
 }
 
 /// One solve over the whole motion.
@@ -180,8 +187,19 @@ struct RobotRetarget::Impl {
           R = q_flat.slerp(human_share[f], Eigen::Quaterniond(R)).toRotationMatrix();
         }
       }
-      const solve::LmResult r = problem.solve(*t, pins, x_previous, x, iterations, lift, weight);
+      const Eigen::VectorXd x_start = x;
+      solve::LmResult r = problem.solve(*t, pins, x_previous, x, iterations, lift, weight);
       out.iterations += r.iterations;
+      // A planned pass must not jump to another configuration between two frames (JUMP: 0.5 rad):
+      // such a frame is solved again from its start, held towards the previous frame.
+      if (plan && k > 0 && largestHingeStep(x, x_previous) > kJumpGuard_rad) {
+        Eigen::VectorXd x_held = x_start;
+        problem.setContinuityWeight(kHeldContinuityWeight);
+        const solve::LmResult held = problem.solve(*t, pins, x_previous, x_held, iterations, lift, weight);
+        problem.setContinuityWeight(options.previous_weight);
+        out.iterations += held.iterations;
+        if (largestHingeStep(x_held, x_previous) < largestHingeStep(x, x_previous)) x = x_held, r = held;
+      }
       if (!r.converged) ++out.not_converged;
       problem.pose(x);
       for (size_t f = 0; f < s.feet.size(); ++f) out.pins[f][ks] = pins[f], out.sites[f][ks] = robotPoint(problem.data(), s.feet[f].robot);
