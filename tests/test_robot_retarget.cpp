@@ -2,11 +2,13 @@
 // pose; joint limits hold; the per-segment orientation error between the MMM and G1 (after the
 // zero-pose alignment) stays within the bounds measured on kitml_00001 and bundled scenarios;
 // stance feet stay put; the result is deterministic.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <map>
 
 #include "g1_fixtures.hpp"
@@ -16,6 +18,7 @@
 #include "mmmsim/scenarios/scenario.hpp"
 #include "mmmsim/sim/qpos_map.hpp"
 #include "mmmsim/validate/check_on_robot.hpp"
+#include "mmmsim/validate/ground_track.hpp"
 
 namespace mmmsim {
 namespace {
@@ -121,21 +124,25 @@ struct Measured {
   std::map<std::string, double> p95_bound_deg;  ///< per segment group
 };
 
-// p95 bounds per segment group, measured (Release, this commit) and rounded up by ~10 %. kitml_00001:
+// p95 bounds per segment group, measured (Release, this commit) and rounded up by ~10 %. Since the
+// foot plan (stance feet flat on their pins, swing feet on planned paths with 40 mm clearance)
+// kitml_00001's foot / pelvis / shank / thigh p95 are 25.7 / 17.5 / 11.5 / 9.8° (were 21.8 / 14.0 /
+// 8.6 / 9.0° with the feet following the human); the scenarios' arms 9.5 / 8.1° (were 8.3 / 6.6°)
+// since the reference's shoulder roll is 0.25 rad (was 0.2). kitml_00001:
 // its captured feet stand tilted by 6–8° (the unconstrained solve follows them, sinking the sole
 // 20–33 mm into the floor); with the floor residuals the stance feet stay flat, so the foot error
 // is the human's tilt (median 17°, the ankle roll's ±15° and the pinned soles pass some of it up
 // the leg and to the pelvis). The waist's ±30° and the head fixed on the torso leave torso and head
 // 6–12° off; the arms follow within 3°. The scenarios move the arms only (the legs stay exact).
-// The self-distance term (hands kept off the hip capsules) costs the legs of kitml_00001 about 2°
-// at p95 (shank 8.6 → 9.7°, thigh 9.0 → 12.2°).
-const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 24.0}, {"forearm", 2.4}, {"hand", 2.3}, {"head", 18.0}, {"pelvis", 15.5},
-                                                     {"shank", 10.7}, {"thigh", 13.5}, {"torso", 14.0}, {"upper_arm", 3.2}};
-const std::map<std::string, double> kScenarioBoundsDeg{{"foot", 0.1}, {"forearm", 7.3}, {"hand", 2.0}, {"head", 13.0}, {"pelvis", 4.6},
-                                                       {"shank", 0.6}, {"thigh", 0.6},  {"torso", 5.0},  {"upper_arm", 9.2}};
+// The self-distance term (hands kept off the hip and thigh capsules) and the foot plan (swing
+// clearance, flat stance feet) together: bounds re-measured after both.
+const std::map<std::string, double> kKitmlBoundsDeg{{"foot", 28.5}, {"forearm", 2.5}, {"hand", 2.4}, {"head", 18.0}, {"pelvis", 19.5},
+                                                     {"shank", 12.7}, {"thigh", 13.5}, {"torso", 14.0}, {"upper_arm", 3.2}};
+const std::map<std::string, double> kScenarioBoundsDeg{{"foot", 0.1}, {"forearm", 9.0}, {"hand", 2.1}, {"head", 13.0}, {"pelvis", 4.8},
+                                                       {"shank", 0.6}, {"thigh", 0.6},  {"torso", 5.0},  {"upper_arm", 10.5}};
 // clap brings the hands together through each other: the self-distance term stops them 2 mm
-// apart, so its arms are off by what that costs (upper arm p95 16.2°, forearm 9.2°, hand 7.6°).
-const std::map<std::string, double> kClapBoundsDeg{{"foot", 0.1}, {"forearm", 10.2}, {"hand", 8.4}, {"head", 13.0}, {"pelvis", 4.6},
+// apart, so its arms are off by what that costs.
+const std::map<std::string, double> kClapBoundsDeg{{"foot", 0.1}, {"forearm", 10.2}, {"hand", 8.4}, {"head", 13.0}, {"pelvis", 4.8},
                                                    {"shank", 0.6}, {"thigh", 0.6},  {"torso", 5.0},  {"upper_arm", 18.0}};
 
 Measured kitmlMotion() {
@@ -236,12 +243,186 @@ TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
     }
     std::printf("%s: %d stance frames, slip ≤ %.2f mm, height change ≤ %.2f mm\n", rep.feet[f].c_str(), rep.stance_frames[f],
                 worst_slip_mm, worst_height_mm);
-    // Measured 2.6 mm / 8.5 mm: the pin is soft (w_c) against the floor residuals (w_f = 100 w_c)
-    // of a sole the human's tilted foot would turn into the floor, so the pinned site rises a few
-    // mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
+    // Measured 0.4 / 2.1 mm slip and 11.0 / 13.2 mm height change (left / right; before the foot
+    // plan 2.6 / 8.5 mm): the pin is soft (w_c) against the floor residuals (w_f = 100 w_c), so the
+    // pinned site rises a few mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
     EXPECT_LT(worst_slip_mm, 3.0);
-    EXPECT_LT(worst_height_mm, 9.5);
+    EXPECT_LT(worst_height_mm, 14.5);
   }
+}
+
+/// One row of the README's table: the check's findings, the feet and the balance of a retargeted motion.
+struct Row {
+  validate::CheckResult check;
+  double slip_max_mm = 0, foot_low_mm = 1e9, foot_high_mm = -1e9;
+  converters::RobotRetargetReport rep;
+};
+
+Row measureRow(const std::string& name, const Motion& mmm, double height_m, const converters::RobotRetargetOptions& o) {
+  const auto robot = test::g1Robot();
+  RobotRetarget rt(robot->model, robot->layout, *robot->definition, height_m, o);
+  Row row;
+  const Motion out = rt.retarget(mmm, &row.rep);
+  const validate::RobotCheck rc = validate::checkOnRobot(robot, out);
+  row.check = rc.result;
+  const validate::GroundTrack track = validate::trackGround(*robot->model.get(), rc.trajectory, *robot->ground);
+  // Slip: a pinned foot's site from where its stance began (the report's stance phases).
+  for (size_t f = 0; f < row.rep.feet.size(); ++f) {
+    Eigen::Vector2d start = Eigen::Vector2d::Zero();
+    for (int k = 0; k < out.frameCount(); ++k) {
+      row.foot_low_mm = std::min(row.foot_low_mm, 1e3 * track.foot_height_m(k, static_cast<Eigen::Index>(f)));
+      row.foot_high_mm = std::max(row.foot_high_mm, 1e3 * track.foot_height_m(k, static_cast<Eigen::Index>(f)));
+      if (!row.rep.stance[f][static_cast<size_t>(k)]) continue;
+      const Eigen::Vector2d p = track.p_floor_site_m[f].row(k).head<2>().transpose();
+      if (k == 0 || !row.rep.stance[f][static_cast<size_t>(k - 1)]) start = p;
+      row.slip_max_mm = std::max(row.slip_max_mm, 1e3 * (p - start).norm());
+    }
+  }
+  std::string findings;
+  for (int c = 0; c < validate::kReasonCodeCount; ++c)
+    if (row.check.count_per_code[static_cast<size_t>(c)])
+      findings += fmt::format(" {} {}", validate::codeName(static_cast<validate::ReasonCode>(c)), row.check.count_per_code[static_cast<size_t>(c)]);
+  const auto& b = row.rep.balance;
+  std::printf("%s%s: %d frames, %.0f frames/s, %d passes | check:%s | slip ≤ %.1f mm, feet %.1f … %.1f mm | CoM margin min %.1f mm (%d of %d "
+              "frames < %.0f mm), pelvis shift ≤ %.0f mm | flights %d (%d frames, %.0f mm), double supports lengthened %d\n",
+              name.c_str(), b.applied ? " (balance)" : "", row.rep.frames, row.rep.frames / row.rep.seconds, row.rep.passes,
+              findings.empty() ? " none" : findings.c_str(), row.slip_max_mm, row.foot_low_mm, row.foot_high_mm, b.com_margin_min_after_mm,
+              b.com_outside_after, b.support_frames, o.balance.com_margin_mm, b.largest_pelvis_shift_mm, row.rep.flights,
+              row.rep.flight_frames, row.rep.largest_flight_shift_mm, row.rep.lengthened_double_supports);
+  return row;
+}
+
+TEST(RobotRetarget, KitmlPassesTheG1Check) {
+  // The foot plan's purpose: no ground finding (before: FOOT_SKATING 5, 29–150 mm), and nothing else.
+  const Measured m = kitmlMotion();
+  const Row row = measureRow(m.name, m.mmm, m.height_m, {});
+  EXPECT_EQ(row.check.count(validate::ReasonCode::FootSkating), 0);
+  EXPECT_EQ(row.check.count(validate::ReasonCode::GroundPenetration), 0);
+  EXPECT_EQ(row.check.count(validate::ReasonCode::Floating), 0);
+  EXPECT_TRUE(row.check.pass);
+  EXPECT_GT(row.foot_high_mm, 40.0);  // the swing clearance
+  EXPECT_LT(row.slip_max_mm, 6.0);
+}
+
+TEST(RobotRetarget, MeasuredTable) {
+  // The README's table (printed; asserts only that every motion was retargeted), 6 s: run with
+  // MMMSIM_RETARGET_TABLE set — empty for kitml_00001 and the scenarios, or path[:path…] (KIT XML,
+  // BVH, text) for more (cmu_131_01.bvh, a fitted cmu_01_01).
+  if (!std::getenv("MMMSIM_RETARGET_TABLE")) GTEST_SKIP() << "MMMSIM_RETARGET_TABLE not set";
+  std::vector<std::pair<std::string, std::pair<Motion, double>>> motions;
+  const Measured k = kitmlMotion();
+  motions.push_back({k.name, {k.mmm, k.height_m}});
+  for (const char* s : {"wave", "reach_forward", "bow", "clap"}) {
+    const Measured m = scenarioMmm(s);
+    motions.push_back({m.name, {m.mmm, m.height_m}});
+  }
+  {
+    const std::string list = std::getenv("MMMSIM_RETARGET_TABLE");
+    for (size_t a = 0; a < list.size();) {
+      const size_t b = std::min(list.find(':', a), list.size());
+      const converters::MotionRead r = converters::readMotionAnyDetailed(list.substr(a, b - a), converters::MotionFormat::Auto);
+      motions.push_back({list.substr(a, b - a), {r.motion, r.height_m.value_or(1.75)}});
+      a = b + 1;
+    }
+  }
+  {
+    converters::RobotRetargetOptions o;
+    o.swing.enabled = false;  // the first pass alone: the retargeting before the foot plan
+    measureRow(k.name + " (first pass only)", k.mmm, k.height_m, o);
+  }
+  for (const auto& [name, mh] : motions) {
+    for (bool balance : {false, true}) {
+      converters::RobotRetargetOptions o;
+      o.balance.enabled = balance;
+      const Row row = measureRow(name, mh.first, mh.second, o);
+      EXPECT_EQ(row.rep.frames, mh.first.frameCount());
+      if (!balance) {
+        const auto robot = test::g1Robot();
+        RobotRetarget rt(robot->model, robot->layout, *robot->definition, mh.second, o);
+        const Motion out = rt.retarget(mh.first);
+        std::printf("  segment errors median / p95:");
+        for (const auto& [group, e] : groupErrors(rt, mh.first, out)) std::printf(" %s %.1f / %.1f", group.c_str(), quantile(e, 0.5), quantile(e, 0.95));
+        std::printf("\n");
+      }
+    }
+  }
+}
+
+/// A standing MMM that jumps: from 1.0 s for 0.3 s its root rises (up to 200 mm) and moves 300 mm
+/// forward (MMM +y), then it stands on at the landing place.
+Motion mmmJump(double height_m) {
+  Motion m = mmmStanding(250, height_m);
+  const int ty = mmmLayout()->componentIndex("RTty_joint"), tz = mmmLayout()->componentIndex("RTtz_joint");
+  for (int k = 100; k < 250; ++k) {
+    const double tau = std::min(1.0, (k - 100) / 30.0);
+    m.frames(k, ty) += 300.0 * tau;
+    m.frames(k, tz) += 200.0 * std::sin(M_PI * tau);
+  }
+  return m;
+}
+
+TEST(RobotRetarget, FlightBecomesSupportOnTheTakeOffPins) {
+  RobotRetarget& rt = g1Retarget(1.75);
+  converters::RobotRetargetReport rep;
+  const Motion out = rt.retarget(mmmJump(1.75), &rep);
+  EXPECT_EQ(rep.flights, 1);
+  EXPECT_GE(rep.flight_frames, 20);
+  EXPECT_LE(rep.flight_frames, 40);
+  // The removed displacement: the 300 mm jump × G1's leg ratio (0.84 … 0.86 robot / human pelvis height).
+  EXPECT_NEAR(rep.largest_flight_shift_mm, 300.0 * rt.limbRatios()[0].second, 15.0);
+  // The robot does not travel: its base ends where it started (measured 20 mm back: the removed
+  // displacement is the feet's, scaled by their landmark ratio, the pelvis target's by the leg
+  // ratio), and both feet stay pinned throughout.
+  const int bx = test::g1Column("base_x"), by = test::g1Column("base_y");
+  EXPECT_NEAR(out.frames(out.frameCount() - 1, bx), out.frames(0, bx), 30.0);
+  EXPECT_NEAR(out.frames(out.frameCount() - 1, by), out.frames(0, by), 10.0);
+  for (size_t f = 0; f < rep.feet.size(); ++f)
+    EXPECT_EQ(rep.stance_frames[f], out.frameCount()) << rep.feet[f];
+}
+
+TEST(RobotRetarget, FlightKeptWhenAsked) {
+  const auto robot = test::g1Robot();
+  converters::RobotRetargetOptions o;
+  o.swing.flight_to_support = false;
+  RobotRetarget rt(robot->model, robot->layout, *robot->definition, 1.75, o);
+  converters::RobotRetargetReport rep;
+  const Motion out = rt.retarget(mmmJump(1.75), &rep);
+  EXPECT_EQ(rep.flights, 0);
+  // It travels with the human (the 300 mm forward is the robot's +x).
+  EXPECT_GT(out.frames(out.frameCount() - 1, test::g1Column("base_x")) - out.frames(0, test::g1Column("base_x")), 200.0);
+}
+
+TEST(RobotRetarget, BalanceBringsTheCentreOfMassOverTheFeet) {
+  // kitml_00001 (standing, then steps): without the correction the CoM's projection is closer than
+  // 20 mm to the edge of the support polygon (or outside it) on 148 of 378 frames, 180 mm outside at
+  // worst (single support: the human's CoM between its feet); with it 26 frames, 11.7 mm outside at
+  // worst (measured). Not yet every frame: README.md.
+  const Measured m = kitmlMotion();
+  const auto robot = test::g1Robot();
+  converters::RobotRetargetOptions o;
+  o.balance.enabled = true;
+  RobotRetarget rt(robot->model, robot->layout, *robot->definition, m.height_m, o);
+  converters::RobotRetargetReport rep;
+  rt.retarget(m.mmm, &rep);
+  const auto& b = rep.balance;
+  std::printf("balance: CoM closer than %.0f mm on %d → %d of %d frames, worst %.1f → %.1f mm; ZMP %d → %d, worst %.0f → %.0f mm; "
+              "largest pelvis shift %.0f mm, %d iterations, %.0f frames/s\n",
+              o.balance.com_margin_mm, b.com_outside_before, b.com_outside_after, b.support_frames, b.com_margin_min_before_mm,
+              b.com_margin_min_after_mm, b.zmp_outside_before, b.zmp_outside_after, b.zmp_margin_min_before_mm, b.zmp_margin_min_after_mm,
+              b.largest_pelvis_shift_mm, b.iterations, rep.frames / rep.seconds);
+  EXPECT_TRUE(b.applied);
+  EXPECT_EQ(b.support_frames, 378);
+  EXPECT_GT(b.com_outside_before, 140);                   // the correction is needed …
+  EXPECT_LT(b.com_margin_min_before_mm, -100.0);
+  EXPECT_LE(b.com_outside_after, 32);                     // … and brings the CoM over the feet (30 with the self-distance term)
+  EXPECT_GT(b.com_margin_min_after_mm, -15.0);
+  ASSERT_EQ(b.com_margin_mm.size(), 378u);
+  // Off by default: the report still measures the output.
+  converters::RobotRetargetReport off;
+  g1Retarget(m.height_m).retarget(m.mmm, &off);
+  EXPECT_FALSE(off.balance.applied);
+  EXPECT_EQ(off.balance.com_outside_after, off.balance.com_outside_before);
+  EXPECT_GT(off.balance.com_outside_after, 140);
 }
 
 }  // namespace

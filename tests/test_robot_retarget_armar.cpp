@@ -135,7 +135,9 @@ TEST(RobotRetargetArmar, SegmentErrorsWithinHalfADegreeOfF2WhereF2IsFeasible) {
       const validate::Summary& cl = s_clamped.segments[k].summary;
       std::printf("  %-11s mean f2 %6.2f° generic %6.2f° (%+.2f) f2 clamped %6.2f°   median f2 %6.2f° generic %6.2f° f2 clamped %6.2f°\n",
                   s_f2.segments[k].segment.c_str(), a.mean, b.mean, b.mean - a.mean, cl.mean, a.median, b.median, cl.median);
-      if (f2_passes) EXPECT_LE(b.mean - a.mean, kAcceptanceDeg) << s_f2.segments[k].segment;
+      if (f2_passes) {
+        EXPECT_LE(b.mean - a.mean, kAcceptanceDeg) << s_f2.segments[k].segment;
+      }
     }
   }
   EXPECT_GT(feasible, 0);  // the acceptance was tested on something

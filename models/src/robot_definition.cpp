@@ -138,6 +138,11 @@ void parseRetargetOptions(const json& obj, RobotDefinition& d) {
   for (auto it = obj.begin(); it != obj.end(); ++it) {
     if (it.key() == "comment") continue;
     if (std::find(keys.begin(), keys.end(), it.key()) == keys.end()) fail(d.source, "retarget_options: unknown key '" + it.key() + "'");
+    if (it.key() == "self_collision") {  // the one switch among the numbers, kept as 0 / 1
+      if (!it->is_boolean()) fail(d.source, "retarget_options.self_collision must be true or false");
+      d.retarget_options[it.key()] = it->get<bool>() ? 1.0 : 0.0;
+      continue;
+    }
     if (!it->is_number() || !std::isfinite(it->get<double>()) || it->get<double>() < 0)
       fail(d.source, "retarget_options." + it.key() + " must be a finite non-negative number");
     if (it.key() == "max_iterations" && (!it->is_number_integer() || it->get<long long>() < 1))
@@ -159,7 +164,7 @@ void parseMjcf(const json& obj, RobotDefinition& d) {
 }  // namespace
 
 const std::vector<std::string>& retargetOptionKeys() {
-  static const std::vector<std::string> keys{"orientation_weight", "landmark_weight", "pelvis_weight", "contact_weight",
+  static const std::vector<std::string> keys{"self_collision", "orientation_weight", "landmark_weight", "pelvis_weight", "contact_weight",
                                              "floor_weight",       "previous_weight", "limit_margin",  "max_iterations"};
   return keys;
 }

@@ -39,6 +39,7 @@ FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& optio
       options_(options),
       copy_(*setup.model, [c = options.self_clearance_m](mjModel& m) { sim::tuneForContactQueries(m, c + kContactHorizon_m); }),
       lm_(setup.lower, setup.upper, frameSettings()),
+      previous_weight_(options.previous_weight),
       distance_gradient_(*copy_.model()) {
   const mjModel* m = copy_.model();
   mjData* d = copy_.data();
@@ -47,6 +48,23 @@ FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& optio
   r_landmark_.resize(setup.landmarks.size());
   r_pin_.resize(setup.feet.size());
   r_sole_.resize(setup.soles.size());
+  for (const SoleSphere& sole : setup.soles) {
+    int foot = -1;
+    for (size_t f = 0; f < setup.feet.size(); ++f)
+      if (setup.feet[f].robot.body == sole.body) foot = static_cast<int>(f);
+    sole_foot_.push_back(foot);
+  }
+  lift_m_.assign(setup.feet.size(), 0.0);
+  root_body_ = setup.pelvis_body >= 0 ? m->body_rootid[setup.pelvis_body] : 0;
+  total_mass_ = 0;
+  for (int b = 0; b < m->nbody; ++b)
+    if (m->body_rootid[b] == root_body_) total_mass_ += m->body_mass[b];
+  if (!(total_mass_ > 0)) total_mass_ = 1;
+  // The balance moves the CoM by translating the base only (its share of the CoM's Jacobian): the
+  // joints keep following the human — with the legs' and the base yaw's columns the solver twisted
+  // the hips and the pelvis (JUMP) and swung the arms into the hips to move the CoM.
+  for (size_t i = 0; i < setup.dof_adr.size(); ++i)
+    carries_.push_back(static_cast<int>(i) == setup.base_x || static_cast<int>(i) == setup.base_y);
   jacp_.resize(3, m->nv), jacr_.resize(3, m->nv), jacp_root_.resize(3, m->nv);
   J_.resize(3, static_cast<Eigen::Index>(setup.qpos_adr.size()));
 }
@@ -60,8 +78,14 @@ double FrameProblem::minSelfDistance(const Eigen::VectorXd& x) {
 }
 
 solve::LmResult FrameProblem::solve(const FrameTargets& targets, const std::vector<std::optional<Vector3d>>& pins,
-                                    const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations) {
+                                    const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations,
+                                    const std::vector<double>& lift_m, const std::vector<double>& pin_weight) {
   targets_ = &targets;
+  pin_sqrt_w_.resize(lift_m_.size());
+  for (size_t f = 0; f < lift_m_.size(); ++f) {
+    lift_m_[f] = f < lift_m.size() ? lift_m[f] : 0.0;
+    pin_sqrt_w_[f] = std::sqrt(f < pin_weight.size() ? pin_weight[f] : options_.contact_weight);
+  }
   pins_ = &pins;
   x_previous_ = x_previous;
   if (!options_.self_collision) {
@@ -74,6 +98,15 @@ solve::LmResult FrameProblem::solve(const FrameTargets& targets, const std::vect
   const double wanted_m = options_.self_clearance_m + options_.self_buffer_m;
   double shift_m = carried_shift_m_;
   solve::LmResult total;
+  if (!solved_once_) {
+    // The very first solve starts from the reference pose, not from a collision-free neighbour:
+    // where that start has pairs inside each other (ARMAR-III's hanging arm clamped into its
+    // shoulder range), the penalty's gradient points anywhere and the whole motion follows the
+    // branch it picks. Solve without the term first; the rounds then start near the optimum.
+    solved_once_ = true;
+    target_distance_m_ = -INFINITY;
+    total = lm_.solve(*this, x, max_iterations);
+  }
   for (int round = 0; round < kPenaltyRounds; ++round) {
     target_distance_m_ = wanted_m + shift_m;
     const solve::LmResult r = lm_.solve(*this, x, max_iterations);
@@ -107,18 +140,30 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
   r_pelvis_ = std::sqrt(options_.pelvis_weight) / setup_.leg_length_m *
               (Vector3d(Eigen::Map<const Vector3d>(d.xpos + 3 * setup_.pelvis_body)) - targets_->p_rw_pelvis).cwiseProduct(setup_.pelvis_axes);
   c += r_pelvis_.squaredNorm();
+  if (targets_->has_com) {
+    // The robot's CoM from the body CoMs mj_kinematics placed (subtree_com needs mj_comPos).
+    const mjModel* m = setup_.model->get();
+    Vector3d com = Vector3d::Zero();
+    for (int b = 0; b < m->nbody; ++b)
+      if (m->body_rootid[b] == root_body_) com += m->body_mass[b] * Eigen::Map<const Vector3d>(d.xipos + 3 * b);
+    com /= total_mass_;
+    r_com_.head<2>() = std::sqrt(options_.balance.com_weight) * (com.head<2>() - targets_->com_xy_m);
+    r_com_.z() = 0;
+    c += r_com_.squaredNorm();
+  }
   for (size_t f = 0; f < setup_.feet.size(); ++f) {
     if (!(*pins_)[f]) continue;
-    r_pin_[f] = std::sqrt(options_.contact_weight) * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
+    r_pin_[f] = pin_sqrt_w_[f] * (robotPoint(d, setup_.feet[f].robot) - *(*pins_)[f]);
     c += r_pin_[f].squaredNorm();
   }
-  // One-sided: only a sphere below the floor has a residual (its lowest point lifted to the floor).
+  // One-sided: only a sphere below the floor (plus a swing foot's clearance) has a residual.
   for (size_t k = 0; k < setup_.soles.size(); ++k) {
-    const double gap_m = soleCentre(d, setup_.soles[k]).z() - setup_.soles[k].radius_m - setup_.floor_z_m;
+    const double lift_m = sole_foot_[k] >= 0 ? lift_m_[static_cast<size_t>(sole_foot_[k])] : 0.0;
+    const double gap_m = soleCentre(d, setup_.soles[k]).z() - setup_.soles[k].radius_m - setup_.floor_z_m - lift_m;
     r_sole_[k] = gap_m < 0 ? std::sqrt(options_.floor_weight) * gap_m : 0.0;
     c += r_sole_[k] * r_sole_[k];
   }
-  c += options_.previous_weight * (x - x_previous_).squaredNorm();
+  c += previous_weight_ * (x - x_previous_).squaredNorm();
   active_.clear();
   if (options_.self_collision) {
     mj_collision(copy_.model(), copy_.data());
@@ -177,11 +222,20 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     J_ = (std::sqrt(options_.pelvis_weight) / setup_.leg_length_m * setup_.pelvis_axes).asDiagonal() * J_;
     accumulate(J_, r_pelvis_, H, g);
   }
+  if (targets_->has_com) {
+    mj_jacSubtreeCom(m, d, jacp_.data(), root_body_);
+    columns(jacp_, J_);
+    for (Eigen::Index i = 0; i < J_.cols(); ++i)
+      if (!carries_[static_cast<size_t>(i)]) J_.col(i).setZero();
+    J_ *= std::sqrt(options_.balance.com_weight);
+    J_.row(2).setZero();
+    accumulate(J_, r_com_, H, g);
+  }
   for (size_t f = 0; f < setup_.feet.size(); ++f) {
     if (!(*pins_)[f]) continue;
     pointJac(setup_.feet[f].robot, jacp_);
     columns(jacp_, J_);
-    J_ *= std::sqrt(options_.contact_weight);
+    J_ *= pin_sqrt_w_[f];
     accumulate(J_, r_pin_[f], H, g);
   }
   for (size_t k = 0; k < setup_.soles.size(); ++k) {
@@ -201,8 +255,8 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     H.noalias() += options_.collision_weight * Jd_ * Jd_.transpose();
     g.noalias() -= options_.collision_weight * (target_distance_m_ - con.dist) * Jd_;
   }
-  H.diagonal().array() += options_.previous_weight;
-  g.noalias() += options_.previous_weight * (x - x_previous_);
+  H.diagonal().array() += previous_weight_;
+  g.noalias() += previous_weight_ * (x - x_previous_);
 }
 
 }  // namespace mmmsim::converters::robot_retarget_detail

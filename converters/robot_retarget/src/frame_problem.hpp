@@ -16,6 +16,8 @@ struct FrameTargets {
   std::vector<Eigen::Matrix3d> R_rw_segment;   ///< per segment
   std::vector<Eigen::Vector3d> v_rw_landmark;  ///< per landmark: root → landmark
   Eigen::Vector3d p_rw_pelvis = Eigen::Vector3d::Zero();
+  bool has_com = false;                                ///< the balance correction's CoM goal is set
+  Eigen::Vector2d com_xy_m = Eigen::Vector2d::Zero();  ///< the whole robot's CoM, floor plane
 };
 
 class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
@@ -23,11 +25,15 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   FrameProblem(const Setup& setup, const RobotRetargetOptions& options);
 
   /// Solves for x (in: start, out: solution; MuJoCo units per layout column). `pins`: per foot,
-  /// the pinned site position or nullopt. With options.self_collision, the self-distance penalty
+  /// the site's target (stance pin or swing point) or nullopt; `lift_m`: per foot, how far above the
+  /// floor its sole spheres must stay (swing clearance), or empty for 0; `pin_weight`: per foot,
+  /// the target's weight per m² (empty: w_c).
+  /// With options.self_collision, the self-distance penalty
   /// is solved in shifted-penalty rounds until every checked pair is clearance + buffer apart (or
   /// the rounds run out; the result's iterations are those of all rounds).
   solve::LmResult solve(const FrameTargets& targets, const std::vector<std::optional<Eigen::Vector3d>>& pins,
-                        const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations);
+                        const Eigen::VectorXd& x_previous, Eigen::VectorXd& x, int max_iterations,
+                        const std::vector<double>& lift_m = {}, const std::vector<double>& pin_weight = {});
 
   double cost(const Eigen::VectorXd& x) override;
   void normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H, Eigen::VectorXd& g) override;
@@ -38,6 +44,8 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
 
   /// The smallest self-distance at x [m] (+∞ when no checked pair is within the horizon).
   double minSelfDistance(const Eigen::VectorXd& x);
+  /// The continuity weight of the following solves (default: the options' w_prev).
+  void setContinuityWeight(double w) { previous_weight_ = w; }
 
  private:
   using Jac = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
@@ -52,14 +60,24 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   const FrameTargets* targets_ = nullptr;
   const std::vector<std::optional<Eigen::Vector3d>>* pins_ = nullptr;
   Eigen::VectorXd x_previous_;
+  double previous_weight_;
   std::vector<Eigen::Vector3d> r_segment_, r_landmark_, r_pin_;
   std::vector<double> r_sole_;  ///< per sole sphere; 0 when above the floor
+  std::vector<int> sole_foot_;  ///< per sole sphere: its foot in setup.feet, −1 when none
+  std::vector<double> lift_m_;  ///< per foot, this solve's clearance
+  std::vector<double> pin_sqrt_w_;  ///< per foot, √ of this solve's target weight
   Eigen::Vector3d r_pelvis_ = Eigen::Vector3d::Zero();
   double target_distance_m_ = 0;   ///< self-distance penalty: pairs closer than this pay
   double carried_shift_m_ = 0;     ///< the last frame's penalty shift (consecutive frames need about the same)
+  bool solved_once_ = false;       ///< the first solve starts without the self-distance term
   std::vector<int> active_;        ///< contacts of the last cost() closer than the target distance
   sim::SelfDistanceGradient distance_gradient_;
   Eigen::VectorXd Jd_;
+  Eigen::Vector3d r_com_ = Eigen::Vector3d::Zero();  ///< z unused
+  int root_body_ = 0;
+  double total_mass_ = 1;
+  std::vector<char> carries_;   ///< per layout column: in the CoM residual.s Jacobian (base_x, base_y)
+
   Jac jacp_, jacr_, jacp_root_;
   Eigen::Matrix<double, 3, Eigen::Dynamic> J_;
 };

@@ -13,6 +13,10 @@ RobotRetargetOptions retargetOptions(const models::RobotDefinition& def) {
                                               {"floor_weight", &o.floor_weight},             {"previous_weight", &o.previous_weight},
                                               {"limit_margin", &o.limit_margin}};
   for (const auto& [key, value] : def.retarget_options) {
+    if (key == "self_collision") {
+      o.self_collision = value != 0.0;
+      continue;
+    }
     if (key == "max_iterations") {
       o.max_iterations = static_cast<int>(value);
       continue;

@@ -93,7 +93,13 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
   if (!robot || !robot->definition) throw UsageError("adapt: the robot has no definition and no MMM converter");
   AdaptResult out;
   out.converter = "generic retargeting";
-  converters::RobotRetargetOptions retarget_options = options.robot_retarget;
+  converters::RobotRetargetOptions retarget_options;
+  if (options.robot_retarget) {
+    retarget_options = *options.robot_retarget;
+  } else {
+    retarget_options = converters::retargetOptions(*robot->definition);
+    retarget_options.balance.enabled = robot->definition->hasGround();  // a legged robot must stand: the checks ask for it
+  }
   retarget_options.self_clearance_m = options.check.options.clearance_mm * 1e-3;  // plan against what the check asks
   retarget_options.self_buffer_m = options.retarget_options.buffer_m;             // --buffer
   const converters::RobotRetarget retarget(robot->model, robot->layout, *robot->definition, options.mmm_height_m, retarget_options);

@@ -10,6 +10,7 @@
 // The result says whether the output passed; the caller writes it only then. Never a silently
 // unsafe trajectory: the verdict is the checker's.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,10 @@ struct AdaptOptions {
   validate::RobotCheckSettings check;  ///< profile and thresholds: the same for planning and the final check
   // Robots given by a definition (G1; adapt_definition.cpp):
   double mmm_height_m = kDefaultBodyHeight_m;       ///< the MMM body height the motion was recorded with
-  converters::RobotRetargetOptions robot_retarget;  ///< the generic retargeting (stage 2)
+  /// The generic retargeting (stage 2); empty: the definition's (converters::retargetOptions)
+  /// with the balance correction on for robots with feet. The self-distance clearance and buffer
+  /// are always the check's clearance and --buffer.
+  std::optional<converters::RobotRetargetOptions> robot_retarget;
   /// Each round whose check finds TORQUE_LIMIT, BALANCE or a rate limit plans the next one with the
   /// accelerations capped at this fraction of the output's peaks (dynamics scale with 1/stretch²).
   double dynamics_slowdown = 0.5;
