@@ -304,7 +304,7 @@ TEST(RobotRetarget, KitmlPassesTheG1Check) {
   EXPECT_LT(row.slip_max_mm, 6.0);
 }
 
-TEST(RobotRetarget, MeasuredTable) {
+TEST(RobotRetarget, DISABLED_MeasuredTable) {  // a table printer, not a test: run with --gtest_also_run_disabled_tests
   // The README's table (printed; asserts only that every motion was retargeted), 6 s: run with
   // MMMSIM_RETARGET_TABLE set — empty for kitml_00001 and the scenarios, or path[:path…] (KIT XML,
   // BVH, text) for more (cmu_131_01.bvh, a fitted cmu_01_01).

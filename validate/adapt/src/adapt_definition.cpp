@@ -20,13 +20,14 @@ namespace mmmsim::adapt {
 namespace {
 
 /// Findings a slower plan can remove: rates, jumps and (with --dynamics) torques and balance,
-/// whose inertial part scales with 1/stretch².
+/// whose inertial part scales with 1/stretch² (a static imbalance stays: the rounds run out).
 bool slowerHelps(validate::ReasonCode code) {
   switch (code) {
     case validate::ReasonCode::VelocityLimit:
     case validate::ReasonCode::AccelerationLimit:
     case validate::ReasonCode::Jump:
-    case validate::ReasonCode::TorqueLimit: return true;
+    case validate::ReasonCode::TorqueLimit:
+    case validate::ReasonCode::Balance: return true;
     default: return false;
   }
 }
@@ -63,6 +64,24 @@ RateLimits cappedRates(const RateLimits& robot, const RateLimits& peak, double f
     r.acceleration[j] = std::min(r.acceleration[j], std::max(kFloor, fraction * peak.acceleration[j]));
   }
   return r;
+}
+
+/// The capture filter once more, on the robot path: the per-frame solves leave millimetre and
+/// milliradian steps where a penalty switches on or a solve stops at its iteration limit, and at
+/// 100 Hz a 2 mm step is an acceleration of 20 m/s² — what the dynamics checks then see. The same
+/// zero-phase low-pass per column (constants stay constant, so pinned feet stay pinned; it
+/// keeps the end values).
+void smoothPath(validate::Trajectory& t, const FilterOptions& filter, const PlanningBounds& bounds) {
+  if (!(filter.cutoff_hz > 0) || t.frameCount() < 3 * (filter.order + 1) + 1) return;
+  const double rate_hz = 1000.0 / medianStepMs(t.timestamps_ms);
+  if (!(filter.cutoff_hz < 0.5 * rate_hz)) return;
+  std::vector<double> column(static_cast<size_t>(t.frameCount()));
+  for (int j = 0; j < t.q.cols(); ++j) {
+    for (int k = 0; k < t.frameCount(); ++k) column[static_cast<size_t>(k)] = t.q(k, j);
+    const std::vector<double> smooth = filtfilt(column, rate_hz, filter.cutoff_hz, filter.order);
+    // a low-pass overshoots a little where the path runs along a bound: back inside it
+    for (int k = 0; k < t.frameCount(); ++k) t.q(k, j) = std::clamp(smooth[static_cast<size_t>(k)], bounds.lower[j], bounds.upper[j]);
+  }
 }
 
 std::vector<FootFigures> footFigures(const validate::RobotCheck& check) {
@@ -141,6 +160,7 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
   validate::Trajectory reference = validate::bindTrajectory(robot->model, out.path);
   const validate::Limits limits = validate::robotLimitsFor(*robot, reference, options.check);
   const PlanningBounds bounds = planningBounds(reference, limits, options.check.options);
+  smoothPath(reference, options.filter, bounds);
   const RateLimits peak = peakRates(reference.q, reference.timestamps_ms);  // of the first path: the caps' scale
   const double limit_fraction = options.timing == TimingMode::Stretch ? options.retime.limit_fraction : options.smooth.limit_fraction;
   double cap = 0;  // 0: the robot's limits alone
@@ -189,6 +209,7 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
       out.path = again.retarget(out.filter.applied ? filtered : mmm, &out.robot_retarget);
       out.seconds_retarget += secondsSince(t0);
       reference = validate::bindTrajectory(robot->model, out.path);
+      smoothPath(reference, options.filter, bounds);
       continue;
     }
     cap = cap > 0 ? cap * options.dynamics_slowdown : options.dynamics_slowdown;
