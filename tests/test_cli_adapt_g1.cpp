@@ -77,6 +77,21 @@ TEST(CliAdaptG1, UnsatisfiableWritesNothingAndSaysWhat) {
   EXPECT_NE(j["unresolved"][0]["subject"].get<std::string>().find("hand"), std::string::npos) << j["unresolved"].dump();
 }
 
+// With --dynamics: the direct conversion of the bow fails BALANCE (the per-frame solves' small
+// steps are large accelerations at 100 Hz); adapt's output passes `check --robot g1 --dynamics`.
+TEST(CliAdaptG1, BowPassesTheDynamicsCheck) {
+  TempDir d("mmmsim_adapt_g1");
+  const auto r = runCli("adapt " + g1Args() + " --dynamics " + kScenarios + "bow.json --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = readJson(d / "r.json");
+  EXPECT_GT(j["input_check"]["counts"].value("BALANCE", 0), 0) << j["input_check"].dump();
+  const auto c = runCli("check " + g1Args() + " --dynamics " + (d / "traj.txt") + " --report " + (d / "check.json"));
+  EXPECT_EQ(c.exit_code, 0) << c.out;
+  const auto cj = readJson(d / "check.json");
+  ASSERT_TRUE(cj.contains("dynamics")) << cj.dump().substr(0, 400);
+  EXPECT_LT(cj["dynamics"]["peak_torque_ratio"].get<double>(), 1.0);
+}
+
 TEST(CliAdaptG1, DefinitionRobotNeedsItsMjcf) {
   TempDir d("mmmsim_adapt_g1");
   const auto r = runCli("adapt --robot g1 " + kScenarios + "wave.json --out " + (d / "traj.txt"));
