@@ -310,19 +310,19 @@ TEST(CheckDynamics, NnlsMeetsItsOptimalityConditions) {
 TEST(CheckDynamics, SupportPolygonHullAndSignedDistance) {
   using Eigen::Vector2d;
   const std::vector<Vector2d> p = {{0, 0}, {2, 0}, {1, 1}, {2, 2}, {0, 2}, {1, 0}, {0.5, 1.5}};
-  const std::vector<int> hull = validate::convexHull(p);
+  const std::vector<int> hull = convexHull(p);
   ASSERT_EQ(hull.size(), 4u);  // the square's corners; the midpoint (1, 0) and inner points dropped
   std::vector<Vector2d> ccw;
   for (int i : hull) ccw.push_back(p[static_cast<size_t>(i)]);
   double area2 = 0;
   for (size_t i = 0; i < ccw.size(); ++i) area2 += ccw[i].x() * ccw[(i + 1) % 4].y() - ccw[(i + 1) % 4].x() * ccw[i].y();
   EXPECT_NEAR(area2, 8.0, 1e-12);  // counter-clockwise: positive area
-  EXPECT_NEAR(validate::signedDistanceInside(ccw, {1, 1}), 1.0, 1e-12);
-  EXPECT_NEAR(validate::signedDistanceInside(ccw, {1.5, 1}), 0.5, 1e-12);
-  EXPECT_NEAR(validate::signedDistanceInside(ccw, {3, 1}), -1.0, 1e-12);
-  EXPECT_NEAR(validate::signedDistanceInside(ccw, {3, 3}), -std::sqrt(2.0), 1e-12);
-  EXPECT_NEAR(validate::signedDistanceInside({{0, 0}, {2, 0}}, {1, 0}), 0.0, 1e-12);  // a segment has no inside
-  EXPECT_NEAR(validate::signedDistanceInside({{0, 0}}, {3, 4}), -5.0, 1e-12);
+  EXPECT_NEAR(signedDistanceInside(ccw, {1, 1}), 1.0, 1e-12);
+  EXPECT_NEAR(signedDistanceInside(ccw, {1.5, 1}), 0.5, 1e-12);
+  EXPECT_NEAR(signedDistanceInside(ccw, {3, 1}), -1.0, 1e-12);
+  EXPECT_NEAR(signedDistanceInside(ccw, {3, 3}), -std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(signedDistanceInside({{0, 0}, {2, 0}}, {1, 0}), 0.0, 1e-12);  // a segment has no inside
+  EXPECT_NEAR(signedDistanceInside({{0, 0}}, {3, 4}), -5.0, 1e-12);
 }
 
 TEST(CheckDynamics, FootprintIsTheSoleCapsulesEndPoints) {

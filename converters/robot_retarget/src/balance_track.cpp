@@ -58,7 +58,7 @@ BalanceTrack trackBalance(const Setup& s, const std::vector<Eigen::VectorXd>& x,
     points.clear();
     for (size_t f = 0; f < s.feet.size(); ++f)
       if (stance[f][k]) footprint(*m, *d, s.feet[f], points);
-    tr.support[k] = convexHull(points);
+    tr.support[k] = supportPolygon(points);
   }
   const std::vector<Eigen::Vector2d> zmp = cartTableZmp(t_s, tr.com_xy_m, tr.com_height_m);
   const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -4,15 +4,9 @@
 #include <algorithm>
 #include <limits>
 
+#include "mmmsim/core/convex_polygon.hpp"
+
 namespace mmmsim::converters::robot_retarget_detail {
-namespace {
-
-double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
-}
-
-}  // namespace
-
 double SupportPolygon::insideDistance(const Eigen::Vector2d& p) const {
   if (empty()) return std::numeric_limits<double>::infinity();
   double d = std::numeric_limits<double>::infinity();
@@ -20,31 +14,16 @@ double SupportPolygon::insideDistance(const Eigen::Vector2d& p) const {
   return normals.empty() ? -(p - vertices[0]).norm() : d;
 }
 
-SupportPolygon convexHull(std::vector<Eigen::Vector2d> points) {
+SupportPolygon supportPolygon(const std::vector<Eigen::Vector2d>& points) {
   SupportPolygon poly;
-  if (points.empty()) return poly;
-  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
-  });
-  std::vector<Eigen::Vector2d> hull(2 * points.size());
-  size_t k = 0;
-  for (size_t i = 0; i < points.size(); ++i) {  // lower hull
-    while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  for (size_t i = points.size() - 1, t = k + 1; i-- > 0;) {  // upper hull
-    while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
-    hull[k++] = points[i];
-  }
-  hull.resize(k > 1 ? k - 1 : k);
-  poly.vertices = hull;
-  if (hull.size() < 2) return poly;
-  for (size_t i = 0; i < hull.size(); ++i) {
-    const Eigen::Vector2d e = hull[(i + 1) % hull.size()] - hull[i];
+  for (int i : convexHull(points)) poly.vertices.push_back(points[static_cast<size_t>(i)]);  // core's hull
+  if (poly.vertices.size() < 2) return poly;
+  for (size_t i = 0; i < poly.vertices.size(); ++i) {
+    const Eigen::Vector2d e = poly.vertices[(i + 1) % poly.vertices.size()] - poly.vertices[i];
     if (e.norm() < 1e-12) continue;
     const Eigen::Vector2d n = Eigen::Vector2d(e.y(), -e.x()).normalized();  // outward for counter-clockwise
     poly.normals.push_back(n);
-    poly.offsets.push_back(n.dot(hull[i]));
+    poly.offsets.push_back(n.dot(poly.vertices[i]));
   }
   return poly;
 }

@@ -18,8 +18,9 @@ struct SupportPolygon {
   double insideDistance(const Eigen::Vector2d& p) const;
 };
 
-/// The convex hull of points (Andrew's monotone chain); fewer than three distinct points give a
-/// polygon with a zero-area hull whose insideDistance is ≤ 0 everywhere.
-SupportPolygon convexHull(std::vector<Eigen::Vector2d> points);
+/// The support polygon of points: core's convex hull (the one BALANCE uses) as half-planes, for the
+/// balance correction's linear constraints; fewer than three distinct points give a polygon with a
+/// zero-area hull whose insideDistance is ≤ 0 everywhere.
+SupportPolygon supportPolygon(const std::vector<Eigen::Vector2d>& points);
 
 }  // namespace mmmsim::converters::robot_retarget_detail

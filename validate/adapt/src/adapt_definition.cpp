@@ -84,6 +84,20 @@ void smoothPath(validate::Trajectory& t, const FilterOptions& filter, const Plan
   }
 }
 
+/// out.score and the frame with the largest error: `path` against the MMM motion, per segment.
+void scorePath(const converters::RobotRetarget& retarget, const Motion& mmm, const Motion& path, const mjModel& model, AdaptResult& out) {
+  const std::vector<std::vector<double>> errors_deg = retarget.segmentErrorsDeg(mmm, path);
+  out.score.clear();
+  out.largest_deviation_deg = 0;
+  out.frame_largest_deviation = -1;
+  for (size_t s = 0; s < retarget.segments().size(); ++s) {
+    const converters::AlignedSegment& a = retarget.segments()[s];
+    out.score.push_back({a.name, mj_id2name(&model, mjOBJ_BODY, a.robot_body), validate::summarize(errors_deg[s])});
+    for (size_t k = 0; k < errors_deg[s].size(); ++k)
+      if (errors_deg[s][k] > out.largest_deviation_deg) out.largest_deviation_deg = errors_deg[s][k], out.frame_largest_deviation = static_cast<int>(k);
+  }
+}
+
 std::vector<FootFigures> footFigures(const validate::RobotCheck& check) {
   std::vector<FootFigures> out;
   const validate::GroundSetup* ground = check.robot->ground ? &*check.robot->ground : nullptr;
@@ -147,20 +161,17 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
   out.seconds_retarget += secondsSince(t0);
   out.path_frame_solved.assign(static_cast<size_t>(out.path.frameCount()), 1);
 
-  const std::vector<std::vector<double>> errors_deg = retarget.segmentErrorsDeg(mmm, out.path);
-  out.largest_deviation_deg = 0;
-  for (size_t s = 0; s < retarget.segments().size(); ++s) {
-    const converters::AlignedSegment& a = retarget.segments()[s];
-    out.score.push_back({a.name, mj_id2name(robot->model.get(), mjOBJ_BODY, a.robot_body), validate::summarize(errors_deg[s])});
-    for (size_t k = 0; k < errors_deg[s].size(); ++k)
-      if (errors_deg[s][k] > out.largest_deviation_deg) out.largest_deviation_deg = errors_deg[s][k], out.frame_largest_deviation = static_cast<int>(k);
-  }
-
   // 3. Timing and 4. re-check, in rounds.
   validate::Trajectory reference = validate::bindTrajectory(robot->model, out.path);
   const validate::Limits limits = validate::robotLimitsFor(*robot, reference, options.check);
   const PlanningBounds bounds = planningBounds(reference, limits, options.check.options);
-  smoothPath(reference, options.filter, bounds);
+  // The path the timing gets: filtered once more; the report's path and score are of it.
+  const auto settlePath = [&] {
+    smoothPath(reference, options.filter, bounds);
+    out.path = toMotion(reference, robot->layout, reference.q, reference.timestamps_ms);
+    scorePath(retarget, mmm, out.path, *robot->model.get(), out);
+  };
+  settlePath();
   const RateLimits peak = peakRates(reference.q, reference.timestamps_ms);  // of the first path: the caps' scale
   const double limit_fraction = options.timing == TimingMode::Stretch ? options.retime.limit_fraction : options.smooth.limit_fraction;
   double cap = 0;  // 0: the robot's limits alone
@@ -209,7 +220,7 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
       out.path = again.retarget(out.filter.applied ? filtered : mmm, &out.robot_retarget);
       out.seconds_retarget += secondsSince(t0);
       reference = validate::bindTrajectory(robot->model, out.path);
-      smoothPath(reference, options.filter, bounds);
+      settlePath();
       continue;
     }
     cap = cap > 0 ? cap * options.dynamics_slowdown : options.dynamics_slowdown;

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mmmsim/core/convex_polygon.hpp"
+
 namespace mmmsim::validate {
 
 /// Appends the points of `geom` (world frame, m, for the poses in `data`) that can be its lowest
@@ -17,13 +19,6 @@ namespace mmmsim::validate {
 /// near the floor. Throws std::invalid_argument for a plane or height field.
 void footprintCandidates_world_m(const mjModel& model, const mjData& data, int geom, int floor_geom, std::vector<Eigen::Vector3d>& out);
 
-/// Indices of the convex hull of `points`, counter-clockwise, collinear points dropped (Andrew's
-/// monotone chain). One index for coincident points, two for collinear ones.
-std::vector<int> convexHull(const std::vector<Eigen::Vector2d>& points);
-
-/// Signed distance [same unit as the points] of `p` to the boundary of the convex polygon `ccw`
-/// (counter-clockwise, as convexHull returns): positive inside, negative outside. A polygon of one
-/// point or of two points (a segment) has no inside: minus the distance to it. NaN for none.
-double signedDistanceInside(const std::vector<Eigen::Vector2d>& ccw, const Eigen::Vector2d& p);
-
+// The hull and the signed distance are core's (convex_polygon.hpp), shared with the balance
+// correction of converters/robot_retarget.
 }  // namespace mmmsim::validate
