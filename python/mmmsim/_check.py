@@ -166,7 +166,7 @@ def adapt(motion: Any, robot: str = "armar3", *, robot_mjcf: str = "", height_m:
           profile: str = "", start: Any = None, name: Optional[str] = None, margin_rad: Optional[float] = None,
           margin_m: Optional[float] = None, jump_rad: float = 0.5, jump_m: float = 0.5, clearance_mm: float = 0.0,
           collision_step_rad: float = 0.02, start_tolerance_rad: float = 0.01, timestamp_tolerance: float = 0.01,
-          between_frames: bool = True) -> AdaptResult:
+          between_frames: bool = True, dynamics: bool = False) -> AdaptResult:
     """Human MMM motion → a robot trajectory that passes :func:`check` (``mmmsim adapt``).
 
     Four stages: a zero-phase Butterworth low-pass (``filter_hz`` [Hz], 0 = off, ``filter_order``),
@@ -176,11 +176,12 @@ def adapt(motion: Any, robot: str = "armar3", *, robot_mjcf: str = "", height_m:
     motion: an MMM Motion or frames × 52 array (mm, rad; t_ms [ms]).
     robot: "armar3" (f2 and the constrained retargeting), "g1" or a robot definition .json with
     ``robot_mjcf`` (the user's MJCF, G1: its scene.xml): the generic retargeting of a subject
-    ``height_m`` tall, as ``mmmsim adapt --robot g1 --robot-mjcf``.
+    ``height_m`` tall, as ``mmmsim adapt --robot g1 --robot-mjcf``. ``dynamics=True``: planned and
+    checked with TORQUE_LIMIT and BALANCE too (``adapt --dynamics``).
     """
     return AdaptResult(_native.adapt(
         motion, robot, robot_mjcf=_path(robot_mjcf), height_m=height_m, t_ms=t_ms, timing=timing, filter_hz=filter_hz, filter_order=filter_order, buffer_mm=buffer_mm,
         max_rounds=max_rounds, retarget=retarget, profile=_path(profile), start=_path(start), name=name,
         margin_rad=margin_rad, margin_m=margin_m, jump_rad=jump_rad, jump_m=jump_m, clearance_mm=clearance_mm,
         collision_step_rad=collision_step_rad, start_tolerance_rad=start_tolerance_rad,
-        timestamp_tolerance=timestamp_tolerance, between_frames=between_frames))
+        timestamp_tolerance=timestamp_tolerance, between_frames=between_frames, dynamics=dynamics))

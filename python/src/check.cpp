@@ -180,11 +180,11 @@ void bindCheck(py::module_& m) {
                    const std::string& timing, double filter_hz, int filter_order, double buffer_mm, int max_rounds, bool retarget,
                    const std::string& profile, const py::object& start, const std::optional<std::string>& name, std::optional<double> margin_rad,
                    std::optional<double> margin_m, double jump_rad, double jump_m, double clearance_mm, double collision_step_rad,
-                   double start_tolerance_rad, double timestamp_tolerance, bool between_frames) {
-        return adaptMotion(motion, robot, robot_mjcf, height_m, t_ms, timing, filter_hz, filter_order, buffer_mm, max_rounds, retarget,
-                           thresholds(margin_rad, margin_m, jump_rad, jump_m, clearance_mm, collision_step_rad, start_tolerance_rad,
-                                      timestamp_tolerance, between_frames, profile, start),
-                           name);
+                   double start_tolerance_rad, double timestamp_tolerance, bool between_frames, bool dynamics) {
+        Thresholds t = thresholds(margin_rad, margin_m, jump_rad, jump_m, clearance_mm, collision_step_rad, start_tolerance_rad,
+                                  timestamp_tolerance, between_frames, profile, start);
+        t.options.dynamics = dynamics;  // adapt --dynamics: planned and checked with the dynamics checks
+        return adaptMotion(motion, robot, robot_mjcf, height_m, t_ms, timing, filter_hz, filter_order, buffer_mm, max_rounds, retarget, t, name);
       },
       py::arg("motion"), py::arg("robot") = "armar3", py::kw_only(), py::arg("robot_mjcf") = "", py::arg("height_m") = kDefaultBodyHeight_m,
       py::arg("t_ms") = py::none(), py::arg("timing") = "stretch",
@@ -193,7 +193,7 @@ void bindCheck(py::module_& m) {
       py::arg("margin_rad") = py::none(), py::arg("margin_m") = py::none(), py::arg("jump_rad") = d.jump_rad, py::arg("jump_m") = d.jump_m,
       py::arg("clearance_mm") = d.clearance_mm, py::arg("collision_step_rad") = d.collision_step_rad,
       py::arg("start_tolerance_rad") = d.start_tolerance_rad, py::arg("timestamp_tolerance") = d.timestamp_tolerance,
-      py::arg("between_frames") = d.check_between_frames);
+      py::arg("between_frames") = d.check_between_frames, py::arg("dynamics") = d.dynamics);
 }
 
 }  // namespace mmmsim::python

@@ -52,20 +52,21 @@ def test_adapt_equals_cli_adapt(cli, demo_motion, tmp_path):
 
 
 def test_adapt_on_g1_equals_cli_adapt(cli, tmp_path):
-    """A robot given by a definition: the same generic-retargeting pipeline as `adapt --robot g1`."""
+    """A robot given by a definition: the same generic-retargeting pipeline as `adapt --robot g1 --dynamics`."""
     from conftest import SHARED_DIR, SOURCE_DIR
     scene = SHARED_DIR / "data" / "robots" / "unitree_g1" / "scene.xml"
     wave = SOURCE_DIR / "scenarios" / "data" / "wave.json"
     motion_txt = tmp_path / "wave.txt"
     cli("scenario", "motion", wave, "--out", motion_txt, check_rc=0)
     out, report = tmp_path / "g1.txt", tmp_path / "adapt.json"
-    cli("adapt", "--robot", "g1", "--robot-mjcf", scene, motion_txt, "--out", out, "--report", report, check_rc=0)
-    result = mmmsim.adapt(mmmsim.read_motion(motion_txt), "g1", robot_mjcf=str(scene))
+    cli("adapt", "--robot", "g1", "--robot-mjcf", scene, "--dynamics", motion_txt, "--out", out, "--report", report, check_rc=0)
+    result = mmmsim.adapt(mmmsim.read_motion(motion_txt), "g1", robot_mjcf=str(scene), dynamics=True)
     assert result.passed
     expected, mine = json.loads(report.read_text()), result.to_dict()
     expected.pop("output", None)
     mine.pop("output", None)
     assert mine["converter"] == "generic retargeting"
+    assert mmmsim.check(result.output, "g1", robot_mjcf=str(scene), dynamics=True).passed
     assert without_times(mine) == without_times(expected)
     written = tmp_path / "py.txt"
     mmmsim.write_motion(written, result.output)
