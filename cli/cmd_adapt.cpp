@@ -55,11 +55,7 @@ validate::WorstFramePicture humanAndRobotPicture(const adapt::AdaptResult& r, co
     models::MmmParams p;
     p.height_m = mmm_height_m;
     p.allowed_collisions = false;
-    const auto R = robot.definition->R_mmm_robot();
-    Eigen::Matrix3d R_mmm_robot;
-    for (int i = 0; i < 3; ++i)
-      for (int j = 0; j < 3; ++j) R_mmm_robot(i, j) = R[static_cast<size_t>(i)][static_cast<size_t>(j)];
-    render::MotionView view(models::buildMmm(p), mmm, render::ViewRobot{robot.model, r.path, R_mmm_robot});
+    render::MotionView view(models::buildMmm(p), mmm, render::ViewRobot{robot.model, r.path, robot.definition->R_mmm_robot()});
     render::ViewerOptions o;
     o.width = 960;
     o.height = 540;

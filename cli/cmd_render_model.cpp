@@ -47,7 +47,7 @@ void registerRenderModel(CLI::App& app) {
       // The same three-quarter view as for the MMM: the azimuth turned by where the robot faces
       // (MuJoCo's free camera azimuth is in the MJCF's world; the MMM faces +y).
       const auto R = robot->definition->R_mmm_robot();  // row 1: the MMM forward axis in robot coordinates
-      const double robot_forward_deg = std::atan2(R[1][1], R[1][0]) * 180.0 / M_PI;
+      const double robot_forward_deg = std::atan2(R(1, 1), R(1, 0)) * 180.0 / M_PI;
       render::PoseView view;
       view.qpos = Eigen::Map<const Eigen::VectorXd>(robot->model->qpos0, robot->model.nq());
       view.azimuth_deg = opt->azimuth + robot_forward_deg - 90.0;

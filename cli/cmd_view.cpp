@@ -67,11 +67,7 @@ void registerView(CLI::App& app) {
       const auto target = validate::robotByNameAndMjcf(opt->robot, opt->robot_mjcf);
       if (!target->definition) throw UsageError("--robot " + opt->robot + ": not a robot given by a definition");
       const converters::RobotRetarget retarget(target->model, target->layout, *target->definition, mmm_params.height_m);
-      const auto R = target->definition->R_mmm_robot();
-      Eigen::Matrix3d R_mmm_robot;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) R_mmm_robot(r, c) = R[static_cast<size_t>(r)][static_cast<size_t>(c)];
-      robot = render::ViewRobot{target->model, retarget.retarget(mmm), R_mmm_robot};
+      robot = render::ViewRobot{target->model, retarget.retarget(mmm), target->definition->R_mmm_robot()};
     }
     render::MotionView view(human, std::move(mmm), std::move(robot));
     render::ViewerOptions options;

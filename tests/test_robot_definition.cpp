@@ -46,8 +46,9 @@ TEST(RobotDefinition, ShippedG1) {
                                                                      {"right_shoulder_roll_joint", -0.25}}));
   // G1: x forward, y left, z up → MMM x right, y forward, z up.
   const auto R = def->R_mmm_robot();
-  const std::array<std::array<double, 3>, 3> expected{{{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
-  EXPECT_EQ(R, expected);
+  Eigen::Matrix3d expected;
+  expected << 0, -1, 0, 1, 0, 0, 0, 0, 1;
+  EXPECT_TRUE(R == expected) << R;
   EXPECT_FALSE(models::builtinRobotDefinition("nao"));
 }
 
@@ -96,8 +97,7 @@ TEST(RobotDefinition, Armar3RobotIsItsDefinitionAndChecksAsBefore) {
 TEST(RobotDefinition, WorldFrameOfARobotInTheMmmsOwnFrameIsTheIdentity) {
   const RobotDefinition d = RobotDefinition::parse(
       R"({"robot": "r", "mjcf": {"source": "user"}, "world_frame": {"forward": "+y", "left": "-x", "up": "+z"}})", "r.json");
-  const std::array<std::array<double, 3>, 3> identity{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
-  EXPECT_EQ(d.R_mmm_robot(), identity);
+  EXPECT_TRUE(d.R_mmm_robot() == Eigen::Matrix3d::Identity()) << d.R_mmm_robot();
   EXPECT_FALSE(d.hasGround());
   EXPECT_TRUE(d.floating_base_joint.empty());
 }

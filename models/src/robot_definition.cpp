@@ -1,5 +1,7 @@
 #include "mmmsim/models/robot_definition.hpp"
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -47,9 +49,7 @@ void parseWorldFrame(const json& obj, RobotDefinition& d) {
   onlyKeys(obj, {"forward", "left", "up", "comment"}, "world_frame", d.source);
   const char* keys[3] = {"forward", "left", "up"};
   for (int i = 0; i < 3; ++i) d.world_forward_left_up[i] = text(obj, keys[i], "world_frame", d.source, true);
-  const auto R = d.R_mmm_robot();  // validates the axes
-  const double det = R[0][0] * (R[1][1] * R[2][2] - R[1][2] * R[2][1]) - R[0][1] * (R[1][0] * R[2][2] - R[1][2] * R[2][0]) +
-                     R[0][2] * (R[1][0] * R[2][1] - R[1][1] * R[2][0]);
+  const double det = d.R_mmm_robot().determinant();  // R_mmm_robot() validates the axes
   if (std::abs(det - 1.0) > 1e-9) fail(d.source, "world_frame: forward, left, up must be three different axes of a right-handed frame");
 }
 
@@ -169,18 +169,18 @@ const std::vector<std::string>& retargetOptionKeys() {
   return keys;
 }
 
-std::array<std::array<double, 3>, 3> RobotDefinition::R_mmm_robot() const {
+Eigen::Matrix3d RobotDefinition::R_mmm_robot() const {
   // Column j of R_mmm_robot is the robot's world axis j in MMM coordinates. MMM: forward = +y,
   // left = −x, up = +z. The robot's axis a (e.g. "+x" = forward) is the MMM direction of the
   // semantic axis it names.
   const std::array<std::array<double, 3>, 3> mmm_of_semantic{{{0, 1, 0}, {-1, 0, 0}, {0, 0, 1}}};  // forward, left, up
-  std::array<std::array<double, 3>, 3> R{};
+  Eigen::Matrix3d R = Eigen::Matrix3d::Zero();
   std::array<bool, 3> seen{};
   for (int s = 0; s < 3; ++s) {
     const auto [axis, sign] = axisOf(world_forward_left_up[s], "world_frame axis", source);
     if (seen[axis]) fail(source, "world_frame: forward, left, up must be three different axes of a right-handed frame");
     seen[axis] = true;
-    for (int r = 0; r < 3; ++r) R[r][axis] = sign * mmm_of_semantic[s][r];
+    for (int r = 0; r < 3; ++r) R(r, axis) = sign * mmm_of_semantic[s][r];
   }
   return R;
 }

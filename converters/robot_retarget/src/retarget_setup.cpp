@@ -89,9 +89,7 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
     if (limited && s.upper[i] - s.lower[i] > 2 * limit_margin) s.lower[i] += limit_margin, s.upper[i] -= limit_margin;
   }
   s.base_x = layout->componentIndex("base_x"), s.base_y = layout->componentIndex("base_y"), s.base_z = layout->componentIndex("base_z");
-  const auto R_mmm_robot = def.R_mmm_robot();
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) s.R_robot_mmm(c, r) = R_mmm_robot[static_cast<size_t>(r)][static_cast<size_t>(c)];  // transpose
+  s.R_robot_mmm = def.R_mmm_robot().transpose();
   if (!def.floor_geom.empty()) {
     const int g = robot.geomId(def.floor_geom);
     if (g < 0) throw InputError(src + ": floor.geom: the robot model has no geom '" + def.floor_geom + "'");

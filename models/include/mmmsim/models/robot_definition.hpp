@@ -5,6 +5,7 @@
 // and which robot bodies carry the MMM's segments (for retargeting, with the retargeting's weights). Plain data, validated on parse; names are checked against the
 // compiled model later (validate::robotFromDefinition), where the model is known.
 // Format and defaults: models/README.md ("Robot definitions").
+#include <Eigen/Core>
 #include <array>
 #include <filesystem>
 #include <map>
@@ -61,7 +62,7 @@ struct RobotDefinition {
   /// The robot's world axes in its own MJCF: forward, left, up, each "+x", "-y", … (a right-handed
   /// set). R_mmm_robot() turns a vector of the robot's world into the MMM's (x right, y forward, z up).
   std::array<std::string, 3> world_forward_left_up{"+y", "-x", "+z"};
-  std::array<std::array<double, 3>, 3> R_mmm_robot() const;
+  Eigen::Matrix3d R_mmm_robot() const;
   /// The free joint that carries the base, or empty for a fixed-base robot. Its 7 qpos become 6
   /// layout columns (floatingBaseColumns()).
   std::string floating_base_joint;
