@@ -232,7 +232,7 @@ const std::vector<Format>& formatTable();
 bool isRobotDefinitionTarget(const std::string& to) {
   for (const Format& f : formatTable())
     if (f.name == to) return false;
-  return models::builtinRobotDefinition(to).has_value() || fs::path(to).extension() == ".json";
+  return models::namesRobotDefinition(to);
 }
 
 /// Generic retargeting MMM → the robot of a definition (converters/robot_retarget), written in the

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <filesystem>
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
@@ -40,7 +39,7 @@ void registerRenderModel(CLI::App& app) {
   sub->add_option("--gl", opt->gl, "OpenGL back end: auto, glfw, egl")->check(CLI::IsMember({"auto", "glfw", "egl"}));
   addCommand(app, sub, [opt] {
     if (opt->model != "mmm" && opt->model != "armar3" && opt->model != "hmc") {
-      if (!models::builtinRobotDefinition(opt->model) && std::filesystem::path(opt->model).extension() != ".json")
+      if (!models::namesRobotDefinition(opt->model))
         throw UsageError("render-model: unknown model '" + opt->model + "' (mmm, armar3, hmc, g1, or a robot definition .json)");
       ensureNotAnInput(opt->out, {opt->model, opt->robot_mjcf});
       const auto robot = validate::robotByNameAndMjcf(opt->model, opt->robot_mjcf);

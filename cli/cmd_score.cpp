@@ -2,7 +2,6 @@
 // in MuJoCo (validate/score). JSON keys: docs/score.md.
 #include <fmt/format.h>
 
-#include <filesystem>
 #include <iostream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -44,7 +43,7 @@ void addScoreOptions(CLI::App* sub, ScoreOptions& o) {
 validate::ConverterScore scoreMotionFile(const ScoreOptions& o) {
   const ScoreOptions* opt = &o;
   // armar3 has a definition too, but its converter is f2 (score measures f2 there).
-  const bool by_definition = opt->to != "armar3" && (models::builtinRobotDefinition(opt->to).has_value() || std::filesystem::path(opt->to).extension() == ".json");
+  const bool by_definition = opt->to != "armar3" && models::namesRobotDefinition(opt->to);
   if (opt->from != "mmm" || (opt->to != "armar3" && !by_definition))
     throw UsageError("score supports --from mmm --to armar3, g1 or a robot definition .json (got --from " + opt->from + " --to " + opt->to + ")");
   if (!by_definition && !opt->robot_mjcf.empty()) throw UsageError("--robot-mjcf applies to --to a robot definition (g1 or a .json) only");

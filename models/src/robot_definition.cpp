@@ -253,4 +253,10 @@ std::optional<RobotDefinition> builtinRobotDefinition(const std::string& name) {
   return std::nullopt;
 }
 
+bool namesRobotDefinition(const std::string& robot) {
+  for (const auto& [file_name, text] : detail::robotDefinitionTexts())
+    if (file_name == robot) return true;
+  return std::filesystem::path(robot).extension() == ".json";
+}
+
 }  // namespace mmmsim::models

@@ -106,4 +106,7 @@ std::vector<std::string> builtinRobotDefinitionNames();
 /// A shipped definition by name; nullopt when there is none.
 std::optional<RobotDefinition> builtinRobotDefinition(const std::string& name);
 
+/// `robot` (a --robot / --to value) names a robot definition: a shipped one's name or a .json file.
+bool namesRobotDefinition(const std::string& robot);
+
 }  // namespace mmmsim::models
