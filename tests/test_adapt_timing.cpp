@@ -507,3 +507,42 @@ TEST(AdaptTiming, PassingScenariosComeBackIdenticalWithStretchOne) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(AdaptStretchUniformly, SlowsThePathEverywhereByTheFactor) {
+  // A random smooth path at 100 Hz: ×2 doubles the duration and halves every velocity (finite
+  // differences on the output grid against the same on the input), ends on the input's samples.
+  std::mt19937 rng(20261217);
+  std::uniform_real_distribution<double> amp(-1.0, 1.0);
+  const int n = 120, nj = 4;
+  PathMatrix q(n, nj);
+  std::vector<double> t_ms(n);
+  for (int k = 0; k < n; ++k) t_ms[k] = 10.0 * k;
+  for (int j = 0; j < nj; ++j) {
+    const double a = amp(rng), b = amp(rng), w = 2 + 3 * std::abs(amp(rng));
+    for (int k = 0; k < n; ++k) q(k, j) = a * std::sin(w * k * 0.01) + b * std::cos(0.5 * w * k * 0.01);
+  }
+  for (const double factor : {1.0, 2.0, 3.7}) {
+    SCOPED_TRACE(factor);
+    const TimedPath slow = stretchUniformly(q, t_ms, factor);
+    const int m = static_cast<int>(slow.q.rows());
+    EXPECT_NEAR((slow.timestamps_ms.back() - slow.timestamps_ms.front()) / (t_ms.back() - t_ms.front()), factor, 10.0 / (t_ms.back() - t_ms.front()));
+    EXPECT_EQ(slow.timestamps_ms.front(), t_ms.front());
+    EXPECT_DOUBLE_EQ(slow.timestamps_ms[1] - slow.timestamps_ms[0], 10.0);
+    EXPECT_EQ(slow.q.row(0), q.row(0));
+    EXPECT_EQ(slow.q.row(m - 1), q.row(n - 1));
+    double peak_in = 0, peak_out = 0;
+    for (int k = 1; k < n; ++k) peak_in = std::max(peak_in, (q.row(k) - q.row(k - 1)).cwiseAbs().maxCoeff() / 0.01);
+    for (int k = 1; k < m; ++k) peak_out = std::max(peak_out, (slow.q.row(k) - slow.q.row(k - 1)).cwiseAbs().maxCoeff() / 0.01);
+    EXPECT_NEAR(peak_out * factor / peak_in, 1.0, 0.03);
+    for (double s : slow.path_s) EXPECT_TRUE(s >= 0 && s <= n - 1);
+  }
+  EXPECT_THROW(stretchUniformly(q, t_ms, 0.5), std::invalid_argument);
+  EXPECT_THROW(stretchUniformly(q, t_ms, std::nan("")), std::invalid_argument);
+  std::vector<double> bad = t_ms;
+  bad[5] = bad[4];
+  EXPECT_THROW(stretchUniformly(q, bad, 2.0), std::invalid_argument);
+}
+
+}  // namespace

@@ -18,6 +18,7 @@ using mmmsim::test::TempDir;
 namespace {
 const std::string kScenarios = MMMSIM_SOURCE_DIR "/scenarios/data/";
 std::string g1Args() { return "--robot g1 --robot-mjcf " + mmmsim::test::g1SceneXml(); }
+std::string kitml() { return std::string(MMMSIM_SHARED_DIR) + "/data/external/mmm/kitml_00001_mmm.xml"; }
 nlohmann::json readJson(const std::string& path) { return nlohmann::json::parse(std::ifstream(path)); }
 }  // namespace
 
@@ -65,16 +66,25 @@ TEST(CliAdaptG1, ClappingHandsAreKeptApart) {
 
 TEST(CliAdaptG1, UnsatisfiableWritesNothingAndSaysWhat) {
   TempDir d("mmmsim_adapt_g1");
-  // One round only: the 2 mm buffer leaves the clapping hands touching between frames, and no
-  // second round may widen it.
-  const auto r = runCli("adapt " + g1Args() + " " + kScenarios + "clap.json --max-rounds 1 --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
+  // One round only: kitml_00001's walk at its own speed asks more torque of G1's hips than its
+  // motors have and moves the centre of pressure off the feet; no second round may slow it down.
+  // (The clapping hands this test used before are now kept apart within the first round.)
+  const auto r = runCli("adapt " + g1Args() + " --dynamics " + kitml() + " --max-rounds 1 --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
   ASSERT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_FALSE(fs::exists(d / "traj.txt"));
   const auto j = readJson(d / "r.json");
   EXPECT_EQ(j["verdict"], "fail");
   ASSERT_FALSE(j["unresolved"].empty());
-  EXPECT_EQ(j["unresolved"][0]["code"], "SELF_COLLISION") << j["unresolved"].dump();
-  EXPECT_NE(j["unresolved"][0]["subject"].get<std::string>().find("hand"), std::string::npos) << j["unresolved"].dump();
+  bool torque = false;
+  for (const auto& u : j["unresolved"]) {
+    const std::string code = u["code"];
+    EXPECT_TRUE(code == "TORQUE_LIMIT" || code == "BALANCE") << u.dump();
+    if (code != "TORQUE_LIMIT") continue;
+    torque = true;
+    EXPECT_NE(u["subject"].get<std::string>().find("_joint"), std::string::npos) << u.dump();
+  }
+  EXPECT_TRUE(torque) << j["unresolved"].dump();
+  EXPECT_NE(r.out.find("unresolved: TORQUE_LIMIT"), std::string::npos) << r.out;
 }
 
 // With --dynamics: the direct conversion of the bow fails BALANCE (the per-frame solves' small

@@ -251,6 +251,40 @@ TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
   }
 }
 
+TEST(RobotRetarget, SettleContactsPutsALoweredPathBackOnTheFloor) {
+  // adapt's low-pass moves feet into the floor and off their pins; settleContacts must undo that.
+  // Here the whole retargeted walk is pushed 8 mm down and 10 mm sideways: every sole is in the
+  // floor (GROUND_PENETRATION) and the stance feet have left their pins.
+  const Measured m = kitmlMotion();
+  RobotRetarget& rt = g1Retarget(m.height_m);
+  converters::RobotRetargetReport rep;
+  const Motion planned = rt.retarget(m.mmm, &rep);
+  const auto robot = test::g1Robot();
+  Motion pushed = planned;
+  const int bx = robot->layout->componentIndex("base_x"), bz = robot->layout->componentIndex("base_z");
+  pushed.frames.col(bz).array() -= 8.0;  // mm: beyond GROUND_PENETRATION's 5 mm
+  pushed.frames.col(bx).array() += 10.0;
+  const validate::RobotCheck before = validate::checkOnRobot(robot, pushed);
+  ASSERT_GT(before.result.count(validate::ReasonCode::GroundPenetration), 0);
+  converters::SettleReport settle;
+  const Motion settled = rt.settleContacts(pushed, planned, rep.stance, &settle);
+  const validate::RobotCheck after = validate::checkOnRobot(robot, settled);
+  EXPECT_EQ(after.result.count(validate::ReasonCode::GroundPenetration), 0);
+  EXPECT_EQ(after.result.count(validate::ReasonCode::FootSkating), 0);
+  EXPECT_EQ(after.result.count(validate::ReasonCode::JointLimit), 0);
+  EXPECT_GT(settle.stance_phases, 2);
+  EXPECT_GT(settle.largest_foot_move_mm, 10.0);  // it did move the feet back …
+  std::printf("settle: %d phases, feet moved ≤ %.1f mm, hinges ≤ %.3f rad, %d frames not converged\n", settle.stance_phases,
+              settle.largest_foot_move_mm, settle.largest_hinge_change_rad, settle.frames_not_converged);
+  EXPECT_LT(settle.largest_hinge_change_rad, 0.5);  // … with the legs, not by another pose
+  // the upper body keeps its orientations: the arms' joints are those of the pushed path
+  const int elbow = robot->layout->componentIndex("left_elbow_joint");
+  ASSERT_GE(elbow, 0);
+  EXPECT_LT((settled.frames.col(elbow) - pushed.frames.col(elbow)).cwiseAbs().maxCoeff(), 0.02);
+  // and it is deterministic
+  EXPECT_EQ(rt.settleContacts(pushed, planned, rep.stance).frames, settled.frames);
+}
+
 /// One row of the README's table: the check's findings, the feet and the balance of a retargeted motion.
 struct Row {
   validate::CheckResult check;
@@ -414,7 +448,9 @@ TEST(RobotRetarget, BalanceBringsTheCentreOfMassOverTheFeet) {
   EXPECT_EQ(b.support_frames, 378);
   EXPECT_GT(b.com_outside_before, 140);                   // the correction is needed …
   EXPECT_LT(b.com_margin_min_before_mm, -100.0);
-  EXPECT_LE(b.com_outside_after, 32);                     // … and brings the CoM over the feet (30 with the self-distance term)
+  // … and brings the CoM over the feet: 37 frames (30 before swing feet were held sideways until
+  // 24 mm up: their lift-offs and touch-downs now move less of the leg mass early)
+  EXPECT_LE(b.com_outside_after, 40);
   EXPECT_GT(b.com_margin_min_after_mm, -15.0);
   ASSERT_EQ(b.com_margin_mm.size(), 378u);
   // Off by default: the report still measures the output.

@@ -149,4 +149,32 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
                            std::to_string(fraction / 0.9) + ")");
 }
 
+TimedPath stretchUniformly(const PathMatrix& q, const std::vector<double>& timestamps_ms, double factor) {
+  if (!(factor >= 1) || !std::isfinite(factor)) throw std::invalid_argument("stretchUniformly: factor must be a finite number ≥ 1");
+  const int n = static_cast<int>(q.rows()), nj = static_cast<int>(q.cols());
+  if (n < 2 || static_cast<int>(timestamps_ms.size()) != n) throw std::invalid_argument("stretchUniformly: needs ≥ 2 frames, one timestamp each");
+  for (int k = 0; k + 1 < n; ++k)
+    if (!(timestamps_ms[k + 1] > timestamps_ms[k])) throw std::invalid_argument("stretchUniformly: timestamps must increase");
+  if (!q.allFinite()) throw std::invalid_argument("stretchUniformly: non-finite path values");
+  const double h_ms = medianStepMs(timestamps_ms);
+  const double span_ms = timestamps_ms.back() - timestamps_ms.front();
+  const int frames_out = std::max(2, static_cast<int>(std::ceil(span_ms * factor / h_ms - 1e-9)) + 1);
+  const detail::PchipPath path(q);
+  TimedPath out;
+  out.q.resize(frames_out, nj);
+  out.timestamps_ms.resize(frames_out);
+  out.path_s.resize(frames_out);
+  int k = 0;
+  for (int f = 0; f < frames_out; ++f) {
+    out.timestamps_ms[f] = timestamps_ms.front() + f * h_ms;
+    // the input time this frame shows, then its place between the input's samples
+    const double t_in_ms = timestamps_ms.front() + span_ms * f / (frames_out - 1);
+    while (k + 2 < n && timestamps_ms[k + 1] <= t_in_ms) ++k;
+    const double s = f == frames_out - 1 ? n - 1 : k + std::clamp((t_in_ms - timestamps_ms[k]) / (timestamps_ms[k + 1] - timestamps_ms[k]), 0.0, 1.0);
+    path.evaluate(s, out.q.data() + static_cast<long>(f) * nj);
+    out.path_s[static_cast<size_t>(f)] = s;
+  }
+  return out;
+}
+
 }  // namespace mmmsim::adapt

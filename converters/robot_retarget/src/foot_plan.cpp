@@ -5,6 +5,8 @@
 #include <cmath>
 
 namespace mmmsim::converters::robot_retarget_detail {
+
+constexpr double kMoveEnvelope = kSwingMoveShare;
 namespace {
 
 using Eigen::Vector3d;
@@ -157,14 +159,19 @@ FootPlan planFeet(const FootPlanInput& in, const FootPlanSettings& s) {
     if (!phases.empty()) {
       const double t_first = in.t_s[static_cast<size_t>(phases.front().first)], t_last = in.t_s[static_cast<size_t>(phases.back().last)];
       const double floor_site_z = p[static_cast<size_t>(phases.front().first)]->z();
-      auto free = [&](int k, double envelope) {
+      // `pin`: the stance next to it. Sideways the foot stays on it while low (as a swing) and
+      // joins the first pass's foot as it rises clear of the floor.
+      auto free = [&](int k, double envelope, const Vector3d& pin) {
         Vector3d q = in.site_m[f][static_cast<size_t>(k)];
+        const double u = std::clamp((envelope - kMoveEnvelope) / (1.0 - kMoveEnvelope), 0.0, 1.0);
+        q.head<2>() = pin.head<2>() + u * u * (3.0 - 2.0 * u) * (q.head<2>() - pin.head<2>());
         q.z() = std::max(q.z(), floor_site_z + s.clearance_m * envelope);
         plan.target[f][static_cast<size_t>(k)] = q;
         plan.lift_m[f][static_cast<size_t>(k)] = s.clearance_m * envelope;
       };
-      for (int k = 0; k < phases.front().first; ++k) free(k, std::min(1.0, (t_first - in.t_s[static_cast<size_t>(k)]) / s.ramp_s));
-      for (int k = phases.back().last + 1; k < n; ++k) free(k, std::min(1.0, (in.t_s[static_cast<size_t>(k)] - t_last) / s.ramp_s));
+      const Vector3d first_pin = *p[static_cast<size_t>(phases.front().first)], last_pin = *p[static_cast<size_t>(phases.back().last)];
+      for (int k = 0; k < phases.front().first; ++k) free(k, std::min(1.0, (t_first - in.t_s[static_cast<size_t>(k)]) / s.ramp_s), first_pin);
+      for (int k = phases.back().last + 1; k < n; ++k) free(k, std::min(1.0, (in.t_s[static_cast<size_t>(k)] - t_last) / s.ramp_s), last_pin);
     }
     for (size_t i = 1; i < phases.size(); ++i) {
       const int lo = phases[i - 1].last, hi = phases[i].first;  // the last stance frame, the touch-down frame
@@ -176,10 +183,27 @@ FootPlan planFeet(const FootPlanInput& in, const FootPlanSettings& s) {
             (ankle[static_cast<size_t>(k)] - ankle[static_cast<size_t>(k - 1)]).head<2>().norm();
       const double t0 = in.t_s[static_cast<size_t>(lo)], t1 = in.t_s[static_cast<size_t>(hi)];
       const double ramp_s = std::max(1e-3, std::min(s.ramp_s, (t1 - t0) / 3));
+      const auto envelopeAt = [&](double t) { return std::min({1.0, (t - t0) / ramp_s, (t1 - t) / ramp_s}); };
+      const auto humanShare = [&](int k) {
+        return path > 1e-3 ? along[static_cast<size_t>(k - lo)] / path : (in.t_s[static_cast<size_t>(k)] - t0) / (t1 - t0);
+      };
+      // The foot moves sideways only while it is clear of the floor (envelope ≥ kMoveEnvelope):
+      // low and moving, even slowly, is what FOOT_SKATING calls a sliding stance foot, and a
+      // slower timing makes every ramp slow. The human's progress is squeezed into that window.
+      double share_from = 0, share_to = 1;
+      bool window = false;
+      for (int k = lo + 1; k < hi; ++k)
+        if (envelopeAt(in.t_s[static_cast<size_t>(k)]) >= kMoveEnvelope) {
+          if (!window) share_from = humanShare(k - 1), window = true;
+          share_to = humanShare(k + 1);
+        }
       for (int k = lo + 1; k < hi; ++k) {
         const double t = in.t_s[static_cast<size_t>(k)];
-        const double share = path > 1e-3 ? along[static_cast<size_t>(k - lo)] / path : (t - t0) / (t1 - t0);
-        const double envelope = std::min({1.0, (t - t0) / ramp_s, (t1 - t) / ramp_s});
+        const double envelope = envelopeAt(t);
+        const double share = !window ? humanShare(k)
+                           : envelope < kMoveEnvelope ? (t - t0 < t1 - t ? 0.0 : 1.0)
+                           : share_to - share_from > 1e-9 ? std::clamp((humanShare(k) - share_from) / (share_to - share_from), 0.0, 1.0)
+                                                          : 0.5;
         const double bump = s.clearance_m * envelope;
         // the human's own lift too, within the same ramps (a lengthened stance may end with the human foot up)
         const double human_lift = envelope * in.leg_ratio * std::max(0.0, ankle[static_cast<size_t>(k)].z() - in.mmm_standing_ankle_z_m[f]);

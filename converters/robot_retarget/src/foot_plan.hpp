@@ -12,6 +12,10 @@
 
 namespace mmmsim::converters::robot_retarget_detail {
 
+/// A swing foot's share of the clearance above which it moves sideways: 0.6 × 40 mm = 24 mm, above
+/// FOOT_SKATING's 20 mm stance height (low and moving, even slowly, is a sliding stance foot).
+constexpr double kSwingMoveShare = 0.6;
+
 struct FootPlanInput {
   std::vector<double> t_s;                                        ///< per frame
   std::vector<std::vector<std::optional<Eigen::Vector3d>>> pins;  ///< per foot, per frame: the first pass's pin (robot world, m)

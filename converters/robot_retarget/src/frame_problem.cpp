@@ -163,7 +163,8 @@ double FrameProblem::cost(const Eigen::VectorXd& x) {
     r_sole_[k] = gap_m < 0 ? std::sqrt(options_.floor_weight) * gap_m : 0.0;
     c += r_sole_[k] * r_sole_[k];
   }
-  c += previous_weight_ * (x - x_previous_).squaredNorm();
+  c += continuity_per_column_.size() ? (continuity_per_column_.array() * (x - x_previous_).array().square()).sum()
+                                     : previous_weight_ * (x - x_previous_).squaredNorm();
   active_.clear();
   if (options_.self_collision) {
     mj_collision(copy_.model(), copy_.data());
@@ -255,8 +256,13 @@ void FrameProblem::normalEquations(const Eigen::VectorXd& x, Eigen::MatrixXd& H,
     H.noalias() += options_.collision_weight * Jd_ * Jd_.transpose();
     g.noalias() -= options_.collision_weight * (target_distance_m_ - con.dist) * Jd_;
   }
-  H.diagonal().array() += previous_weight_;
-  g.noalias() += previous_weight_ * (x - x_previous_);
+  if (continuity_per_column_.size()) {
+    H.diagonal() += continuity_per_column_;
+    g.array() += continuity_per_column_.array() * (x - x_previous_).array();
+  } else {
+    H.diagonal().array() += previous_weight_;
+    g.noalias() += previous_weight_ * (x - x_previous_);
+  }
 }
 
 }  // namespace mmmsim::converters::robot_retarget_detail

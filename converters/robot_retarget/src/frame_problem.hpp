@@ -45,7 +45,9 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   /// The smallest self-distance at x [m] (+∞ when no checked pair is within the horizon).
   double minSelfDistance(const Eigen::VectorXd& x);
   /// The continuity weight of the following solves (default: the options' w_prev).
-  void setContinuityWeight(double w) { previous_weight_ = w; }
+  void setContinuityWeight(double w) { previous_weight_ = w; continuity_per_column_.resize(0); }
+  /// Per layout column weights instead (settling: the base heavier than the joints).
+  void setContinuityWeights(const Eigen::VectorXd& w) { continuity_per_column_ = w; }
 
  private:
   using Jac = Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>;
@@ -61,6 +63,7 @@ class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
   const std::vector<std::optional<Eigen::Vector3d>>* pins_ = nullptr;
   Eigen::VectorXd x_previous_;
   double previous_weight_;
+  Eigen::VectorXd continuity_per_column_;  ///< empty: previous_weight_ for every column
   std::vector<Eigen::Vector3d> r_segment_, r_landmark_, r_pin_;
   std::vector<double> r_sole_;  ///< per sole sphere; 0 when above the floor
   std::vector<int> sole_foot_;  ///< per sole sphere: its foot in setup.feet, −1 when none

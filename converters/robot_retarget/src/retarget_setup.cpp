@@ -1,6 +1,7 @@
 // The retargeting's setup, measured from both models in their zero poses (see retarget_setup.hpp).
 #include "retarget_setup.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -234,6 +235,12 @@ Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models:
     s.feet.push_back(foot);
   }
   return s;
+}
+
+Eigen::Matrix3d flatOnFloor(const Setup& setup, int segment, const Eigen::Matrix3d& R_rw_body) {
+  const Eigen::Matrix3d R_ref = setup.R_robot_mmm * setup.segments[static_cast<size_t>(segment)].C;
+  const Eigen::Matrix3d turn = R_rw_body * R_ref.transpose();
+  return Eigen::AngleAxisd(std::atan2(turn(1, 0), turn(0, 0)), Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_ref;
 }
 
 }  // namespace mmmsim::converters::robot_retarget_detail

@@ -82,6 +82,10 @@ struct Setup {
 Setup buildSetup(const sim::Model& robot, const LayoutPtr& layout, const models::RobotDefinition& definition, MmmPoser& mmm,
                  const Eigen::VectorXd& reference_row, double limit_margin);
 
+/// A foot segment's orientation `R_rw_body` standing flat: its heading kept, its sole level as in
+/// the reference pose (the robot body's orientation R_robot_mmm · C turned about the vertical).
+Eigen::Matrix3d flatOnFloor(const Setup& setup, int segment, const Eigen::Matrix3d& R_rw_body);
+
 /// The centre of a sole sphere after mj_kinematics.
 Eigen::Vector3d soleCentre(const mjData& d, const SoleSphere& s);
 

@@ -14,6 +14,7 @@
 #include "frame_problem.hpp"
 #include "mmmsim/core/error.hpp"
 #include "mmmsim/core/rotation.hpp"
+#include "settle_contacts.hpp"
 #include "stance_phases.hpp"
 
 namespace mmmsim::converters {
@@ -188,9 +189,7 @@ struct RobotRetarget::Impl {
         for (size_t f = 0; f < s.feet.size(); ++f) {
           if (foot_segment[f] < 0 || !pins[f] || human_share[f] >= 1.0) continue;
           Matrix3d& R = shifted.R_rw_segment[static_cast<size_t>(foot_segment[f])];
-          const Matrix3d R_ref = s.R_robot_mmm * s.segments[static_cast<size_t>(foot_segment[f])].C;
-          const Matrix3d turn = R * R_ref.transpose();
-          const Eigen::Quaterniond q_flat(Eigen::AngleAxisd(std::atan2(turn(1, 0), turn(0, 0)), Vector3d::UnitZ()).toRotationMatrix() * R_ref);
+          const Eigen::Quaterniond q_flat(flatOnFloor(s, foot_segment[f], R));
           R = q_flat.slerp(human_share[f], Eigen::Quaterniond(R)).toRotationMatrix();
         }
       }
@@ -372,6 +371,35 @@ Motion RobotRetarget::retarget(const Motion& mmm, RobotRetargetReport* report) c
   rep.stance = std::move(pinned);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (report) *report = std::move(rep);
+  return out;
+}
+
+Motion RobotRetarget::settleContacts(const Motion& path, const Motion& planned, const std::vector<std::vector<char>>& stance,
+                                    SettleReport* report) const {
+  const Setup& s = impl_->setup;
+  const int frames = path.frameCount(), n = s.layout->dof();
+  const auto columns = [&](const Motion& m, const char* what) {
+    if (!m.layout || m.layout->name() != s.layout->name() || m.dof() != n || m.frameCount() != frames)
+      throw InputError(std::string("settling onto the contacts of ") + s.layout->name() + ": the " + what + " is not a " + s.layout->name() +
+                       " motion of " + std::to_string(frames) + " frames");
+    std::vector<Eigen::VectorXd> x(static_cast<size_t>(frames), Eigen::VectorXd(n));
+    for (int k = 0; k < frames; ++k)
+      for (int i = 0; i < n; ++i) x[static_cast<size_t>(k)][i] = m.frames(k, i) * s.scale[static_cast<size_t>(i)];
+    return x;
+  };
+  std::vector<Eigen::VectorXd> x = columns(path, "path");
+  const std::vector<Eigen::VectorXd> plan = columns(planned, "plan");
+  std::vector<double> t_s;
+  for (double t : path.timestamps_ms) t_s.push_back(t * 1e-3);
+  // sideways held below the height the foot plan starts moving at (foot_plan.cpp), free at the clearance
+  const double clearance_m = impl_->options.swing.clearance_mm * 1e-3;
+  const SettleReport r = settleOnContacts(s, impl_->options, plan, stance, t_s, impl_->options.swing.ramp_ms * 1e-3, kSwingMoveShare * clearance_m,
+                                          clearance_m, x);
+  Motion out(s.layout, frames);
+  out.timestamps_ms = path.timestamps_ms;
+  for (int k = 0; k < frames; ++k)
+    for (int i = 0; i < n; ++i) out.frames(k, i) = x[static_cast<size_t>(k)][i] / s.scale[static_cast<size_t>(i)];
+  if (report) *report = r;
   return out;
 }
 

@@ -84,6 +84,39 @@ void smoothPath(validate::Trajectory& t, const FilterOptions& filter, const Plan
   }
 }
 
+/// A timing of the uniformly slowed path (`slow_path_s`: per slowed frame, its place on the path)
+/// expressed against the path itself: per output frame its place on the path, and the report's
+/// stretch and per-segment stretch against the path's own duration (`path_t_ms`).
+void composeSlowdown(const std::vector<double>& slow_path_s, const std::vector<double>& path_t_ms, double segment_s, TimedOutput& timed,
+                     RetimeReport& report) {
+  const int last = static_cast<int>(slow_path_s.size()) - 1;
+  for (double& s : timed.path_s) {
+    const int k = std::clamp(static_cast<int>(std::floor(s)), 0, std::max(0, last - 1));
+    const double u = std::clamp(s - k, 0.0, 1.0);
+    s = last > 0 ? slow_path_s[static_cast<size_t>(k)] + u * (slow_path_s[static_cast<size_t>(k + 1)] - slow_path_s[static_cast<size_t>(k)]) : 0.0;
+  }
+  const double h_s = medianStepMs(timed.t_ms) * 1e-3;
+  report.retimed = true;
+  report.input_frames = static_cast<int>(path_t_ms.size());
+  report.input_duration_s = (path_t_ms.back() - path_t_ms.front()) * 1e-3;
+  report.output_frames = static_cast<int>(timed.t_ms.size());
+  report.output_duration_s = (timed.t_ms.back() - timed.t_ms.front()) * 1e-3;
+  report.stretch = report.input_duration_s > 0 ? report.output_duration_s / report.input_duration_s : 1.0;
+  // per segment of path time: the output time spent in it (one frame period per output frame)
+  const int segments = std::max(1, static_cast<int>(std::ceil(report.input_duration_s / segment_s - 1e-9)));
+  std::vector<double> spent_s(static_cast<size_t>(segments), 0.0);
+  for (const double s : timed.path_s) {
+    const int k = std::clamp(static_cast<int>(std::floor(s)), 0, static_cast<int>(path_t_ms.size()) - 2);
+    const double t_ms = path_t_ms[static_cast<size_t>(k)] + (s - k) * (path_t_ms[static_cast<size_t>(k + 1)] - path_t_ms[static_cast<size_t>(k)]);
+    spent_s[static_cast<size_t>(std::clamp(static_cast<int>((t_ms - path_t_ms.front()) * 1e-3 / segment_s), 0, segments - 1))] += h_s;
+  }
+  report.segment_stretch.assign(static_cast<size_t>(segments), 1.0);
+  for (int g = 0; g < segments; ++g) {
+    const double length_s = std::min(report.input_duration_s, (g + 1) * segment_s) - g * segment_s;
+    if (length_s > 0) report.segment_stretch[static_cast<size_t>(g)] = spent_s[static_cast<size_t>(g)] / length_s;
+  }
+}
+
 /// out.score and the frame with the largest error: `path` against the MMM motion, per segment.
 void scorePath(const converters::RobotRetarget& retarget, const Motion& mmm, const Motion& path, const mjModel& model, AdaptResult& out) {
   const std::vector<std::vector<double>> errors_deg = retarget.segmentErrorsDeg(mmm, path);
@@ -165,24 +198,40 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
   validate::Trajectory reference = validate::bindTrajectory(robot->model, out.path);
   const validate::Limits limits = validate::robotLimitsFor(*robot, reference, options.check);
   const PlanningBounds bounds = planningBounds(reference, limits, options.check.options);
-  // The path the timing gets: filtered once more; the report's path and score are of it.
-  const auto settlePath = [&] {
+  // The path the timing gets: filtered once more, then (a legged robot) put back on its feet: the
+  // low-pass lowers landing toes into the floor and lets stance feet drift (GROUND_PENETRATION,
+  // FOOT_SKATING), which no slower timing repairs. The report's path and score are of it.
+  const bool legged = robot->definition->hasGround();
+  const auto settlePath = [&](const converters::RobotRetarget& with) {
+    const Motion planned = out.path;
     smoothPath(reference, options.filter, bounds);
     out.path = toMotion(reference, robot->layout, reference.q, reference.timestamps_ms);
+    if (legged) {
+      out.path = with.settleContacts(out.path, planned, out.robot_retarget.stance, &out.settle);
+      reference = validate::bindTrajectory(robot->model, out.path);
+    }
     scorePath(retarget, mmm, out.path, *robot->model.get(), out);
   };
-  settlePath();
+  settlePath(retarget);
   const RateLimits peak = peakRates(reference.q, reference.timestamps_ms);  // of the first path: the caps' scale
   const double limit_fraction = options.timing == TimingMode::Stretch ? options.retime.limit_fraction : options.smooth.limit_fraction;
-  double cap = 0;  // 0: the robot's limits alone
+  double cap = 0;      // 0: the robot's limits alone
+  double stretch = 1;  // the dynamics rounds' uniform slow-down of the whole path
   std::vector<double> path_s;
   std::string timing_failure;
   for (int round = 0; round < std::max(1, options.max_rounds); ++round) {
     t0 = Clock::now();
     TimedOutput timed;
     try {
-      timed = timePath(reference.q, reference.timestamps_ms, bounds, cap > 0 ? cappedRates(bounds.rates, peak, cap) : bounds.rates, options,
-                       limit_fraction, out);
+      const RateLimits rates = cap > 0 ? cappedRates(bounds.rates, peak, cap) : bounds.rates;
+      if (stretch > 1) {
+        const TimedPath slow = stretchUniformly(reference.q, reference.timestamps_ms, stretch);
+        timed = timePath(slow.q, slow.timestamps_ms, bounds, rates, options, limit_fraction, out);
+        composeSlowdown(slow.path_s, reference.timestamps_ms, options.retime.segment_s, timed, out.retime);
+        out.retimed = true;
+      } else {
+        timed = timePath(reference.q, reference.timestamps_ms, bounds, rates, options, limit_fraction, out);
+      }
     } catch (const std::runtime_error& e) {
       out.seconds_timing += secondsSince(t0);
       timing_failure = e.what();
@@ -201,13 +250,17 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
     r.count_per_code = out.output_check.result.count_per_code;
     r.limit_fraction = cap > 0 ? cap : limit_fraction;
     r.max_buffer_m = retarget_options.self_buffer_m;
+    r.dynamics_stretch = stretch;
     out.rounds.push_back(r);
     out.dynamics_acceleration_cap = cap;
+    out.dynamics_stretch = stretch;
     if (r.pass) break;
-    bool collides = false, unrepairable = false;
+    bool collides = false, unrepairable = false, rates_exceeded = false, dynamics_exceeded = false;
     for (const validate::Violation& v : out.output_check.result.violations) {
       if (v.code == validate::ReasonCode::SelfCollision) collides = true;
       else if (!slowerHelps(v.code)) unrepairable = true;
+      else if (v.code == validate::ReasonCode::TorqueLimit || v.code == validate::ReasonCode::Balance) dynamics_exceeded = true;
+      else rates_exceeded = true;
     }
     if (unrepairable) break;  // ground, limits, input: the rounds cannot change them
     if (collides) {
@@ -220,10 +273,16 @@ AdaptResult adaptOnDefinition(const Motion& mmm, const std::shared_ptr<const val
       out.path = again.retarget(out.filter.applied ? filtered : mmm, &out.robot_retarget);
       out.seconds_retarget += secondsSince(t0);
       reference = validate::bindTrajectory(robot->model, out.path);
-      settlePath();
+      settlePath(again);
       continue;
     }
-    cap = cap > 0 ? cap * options.dynamics_slowdown : options.dynamics_slowdown;
+    // Torques and the centre of pressure: the whole path slower by the same factor (its shape, and
+    // so the static balance the retargeting planned, unchanged; a time-optimal plan under capped
+    // accelerations would brake and accelerate at the caps everywhere, each switch a CoP swing).
+    // Keep mode cannot stretch: it caps like the rates.
+    if (dynamics_exceeded && options.timing == TimingMode::Stretch) stretch *= options.dynamics_stretch;
+    if (rates_exceeded || (dynamics_exceeded && options.timing != TimingMode::Stretch))
+      cap = cap > 0 ? cap * options.dynamics_slowdown : options.dynamics_slowdown;
   }
 
   out.pass = timing_failure.empty() && out.output_check.result.pass;

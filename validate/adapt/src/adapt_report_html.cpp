@@ -58,7 +58,7 @@ std::string stageTable(const AdaptResult& r, const AdaptOptions& o) {
   if (o.timing == TimingMode::Stretch)
     s += fmt::format("<tr><td>3. timing: stretch</td><td>{}</td></tr>\n",
                      r.retime.retimed ? fmt::format("re-timed under the velocity and acceleration limits{}: ×{:.3f} ({:.2f} s → {:.2f} s, {} frames)",
-                                                    r.dynamics_acceleration_cap > 0 ? fmt::format(" (accelerations capped at {:.3g} × the path's peaks for the dynamics)", r.dynamics_acceleration_cap) : "",
+                                                    adaptSlowdownWords(r),
                                                     r.retime.stretch, r.retime.input_duration_s, r.retime.output_duration_s, r.retime.output_frames)
                                       : std::string("the path already met the limits: timestamps kept, stretch 1"));
   else {

@@ -54,6 +54,13 @@ json frameRanges(const std::vector<char>& flags) {
 
 std::string timingName(TimingMode mode) { return mode == TimingMode::Stretch ? "stretch" : "keep"; }
 
+std::string adaptSlowdownWords(const AdaptResult& r) {
+  std::string s;
+  if (r.dynamics_stretch > 1) s += fmt::format(", the path slowed uniformly ×{:.3g} for the dynamics", r.dynamics_stretch);
+  if (r.dynamics_acceleration_cap > 0) s += fmt::format(", accelerations capped at {:.3g} × the path's peaks", r.dynamics_acceleration_cap);
+  return s;
+}
+
 json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptReportInfo& info) {
   json j;
   j["report"] = "mmmsim adapt";
@@ -98,6 +105,7 @@ json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptRep
   }
   json timing = {{"mode", timingName(o.timing)}};
   if (isGeneric(r)) timing["dynamics_acceleration_cap"] = r.dynamics_acceleration_cap > 0 ? json(r.dynamics_acceleration_cap) : json(nullptr);
+  if (isGeneric(r)) timing["dynamics_stretch"] = r.dynamics_stretch;
   if (o.timing == TimingMode::Stretch) {
     timing["retimed"] = r.retime.retimed;
     timing["stretch"] = r.retime.stretch;
@@ -141,7 +149,7 @@ json adaptReportJson(const AdaptResult& r, const AdaptOptions& o, const AdaptRep
     for (validate::ReasonCode c : validate::kAllReasonCodes)
       if (a.count_per_code[static_cast<size_t>(c)]) counts[validate::codeName(c)] = a.count_per_code[static_cast<size_t>(c)];
     rounds.push_back({{"pass", a.pass}, {"counts", counts}, {"frames_forced", a.frames_forced}, {"max_buffer_mm", a.max_buffer_m * 1000.0},
-                      {"limit_fraction", a.limit_fraction}});
+                      {"limit_fraction", a.limit_fraction}, {"dynamics_stretch", a.dynamics_stretch}});
   }
   j["rounds"] = rounds;
   json unresolved = json::array();
@@ -169,7 +177,7 @@ std::string adaptSummary(const AdaptResult& r, const AdaptOptions& o, const Adap
   }
   if (o.timing == TimingMode::Stretch)
     s += fmt::format("  timing: stretch ×{:.3f} ({:.2f} s → {:.2f} s){}\n", r.retime.stretch, r.retime.input_duration_s, r.retime.output_duration_s,
-                     r.dynamics_acceleration_cap > 0 ? fmt::format(", accelerations capped at {:.3g} × the path's peaks", r.dynamics_acceleration_cap) : "");
+                     adaptSlowdownWords(r));
   else
     s += fmt::format("  timing: keep ({})\n", r.smooth.changed ? "smoothed" : "unchanged");
   double worst_seg = 0, worst_hand = 0;

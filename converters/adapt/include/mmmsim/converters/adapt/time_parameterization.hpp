@@ -53,4 +53,11 @@ struct TimedPath {
 TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
                         const RetimeOptions& options, RetimeReport* report = nullptr);
 
+/// The same path (the shape-preserving cubic through the samples, as retimeStretch) traversed
+/// `factor` (≥ 1) times slower everywhere: sampled at the input's median frame period from its first
+/// timestamp, the last sample the input's last (the factor rounded up so that it lands on a frame).
+/// Velocities scale by 1/factor, accelerations, and so inertial torques, by 1/factor². Bad
+/// arguments (as retimeStretch, factor < 1 or not finite): std::invalid_argument.
+TimedPath stretchUniformly(const PathMatrix& q, const std::vector<double>& timestamps_ms, double factor);
+
 }  // namespace mmmsim::adapt

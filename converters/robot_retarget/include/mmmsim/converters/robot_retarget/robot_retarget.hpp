@@ -141,6 +141,14 @@ struct RobotRetargetReport {
   double seconds = 0;                      ///< wall time of the solve loop
 };
 
+/// What RobotRetarget::settleContacts changed.
+struct SettleReport {
+  int stance_phases = 0;                   ///< over all feet
+  int frames_not_converged = 0;
+  double largest_foot_move_mm = 0;         ///< a foot site, any frame
+  double largest_hinge_change_rad = 0;     ///< any joint but the floating base's
+};
+
 class RobotRetarget {
  public:
   /// `robot`: the definition's MJCF compiled with its floating base as six joints; `layout`: its
@@ -155,6 +163,15 @@ class RobotRetarget {
   /// The robot trajectory of an MMM motion (mmmLayout, mm/rad/ms): robot layout, one row per frame,
   /// the same timestamps. Deterministic.
   Motion retarget(const Motion& mmm, RobotRetargetReport* report = nullptr) const;
+
+  /// `path` (robot layout: a retargeting's output `planned` after a low-pass, same frames) moved,
+  /// frame by frame and as little as possible, back onto its contacts: every segment keeps the
+  /// path's orientation (a stance foot turned flat), each foot's stance phase (`stance`: per foot,
+  /// per frame, as RobotRetargetReport::stance) stands on one point of the floor (where `planned`
+  /// put it), no sole is below the floor, the self-distance is planned as in retarget(). The frames
+  /// within the swing ramp of a phase share its offset, fading out. Deterministic.
+  Motion settleContacts(const Motion& path, const Motion& planned, const std::vector<std::vector<char>>& stance,
+                        SettleReport* report = nullptr) const;
 
   /// The robot layout row the MMM zero pose maps to: the reference pose, base at the standing height.
   Eigen::VectorXd zeroPoseRow() const;

@@ -43,8 +43,13 @@ struct AdaptOptions {
   /// with the balance correction on for robots with feet. The self-distance clearance and buffer
   /// are always the check's clearance and --buffer.
   std::optional<converters::RobotRetargetOptions> robot_retarget;
-  /// Each round whose check finds TORQUE_LIMIT, BALANCE or a rate limit plans the next one with the
-  /// accelerations capped at this fraction of the output's peaks (dynamics scale with 1/stretch²).
+  /// Each round whose check finds TORQUE_LIMIT or BALANCE (stretch timing) slows the whole path
+  /// uniformly by this factor more before the timing (inertial torques scale with 1/factor²: √2
+  /// halves them per round, as the rate rounds halve the accelerations).
+  double dynamics_stretch = 1.4142135623730951;
+  /// Each round whose check finds a rate limit (VELOCITY, ACCELERATION, JUMP; in keep timing also
+  /// the dynamics) plans the next one with the accelerations capped at this fraction of the path's
+  /// peaks.
   double dynamics_slowdown = 0.5;
 };
 
@@ -68,6 +73,7 @@ struct AdaptRound {
   int frames_forced = 0;           ///< path frames solved again
   double max_buffer_m = 0;         ///< largest buffer asked for
   double limit_fraction = 0;       ///< timing plan's fraction of the limits
+  double dynamics_stretch = 1;     ///< the uniform slow-down before the timing (robots by definition)
 };
 
 /// Where a legged robot's feet were in the output (from the check's ground track), per foot.
@@ -110,11 +116,13 @@ struct AdaptResult {
   std::vector<double> clearance_f2_mm, clearance_out_mm;
   // Robots given by a definition:
   converters::RobotRetargetReport robot_retarget;  ///< the retargeting of the filtered motion
+  converters::SettleReport settle;                 ///< the low-passed robot path put back on its contacts (legged robots)
   /// The adapted path against the MMM motion it came from (unfiltered), per definition segment:
   /// what `mmmsim score --to ROBOT` measures (RobotRetarget::segmentErrorsDeg).
   std::vector<SegmentDeviation> score;
   std::vector<FootFigures> feet;   ///< of the final output (legged robots)
   double dynamics_acceleration_cap = 0;  ///< the last round's cap as a fraction of the peaks (0: none was needed)
+  double dynamics_stretch = 1;           ///< the last round's uniform slow-down for the dynamics (1: none)
   std::vector<AdaptRound> rounds;
   std::vector<Unresolved> unresolved;  ///< empty when pass
   double seconds_filter = 0, seconds_retarget = 0, seconds_timing = 0, seconds_check = 0;

@@ -27,6 +27,10 @@ nlohmann::ordered_json adaptReportJson(const AdaptResult& result, const AdaptOpt
 /// could not be satisfied where.
 std::string adaptSummary(const AdaptResult& result, const AdaptOptions& options, const AdaptReportInfo& info);
 
+/// ", the path slowed uniformly ×4 for the dynamics, accelerations capped at …": what the re-check
+/// rounds did to the timing (empty when nothing), for the summary and the HTML report.
+std::string adaptSlowdownWords(const AdaptResult& result);
+
 /// `picture`: f2 and adapted at frame_largest_deviation side by side (or why there is none).
 std::string adaptReportHtml(const AdaptResult& result, const AdaptOptions& options, const AdaptReportInfo& info,
                             const validate::WorstFramePicture& picture);
