@@ -17,7 +17,7 @@ struct AdaptArgs {
   std::optional<double> height_m;  ///< MMM body height (robots by definition); default: the file's, else 1.75 m
   CheckArgs check;
   double filter_hz = 6.0, buffer_mm = 2.0;
-  int filter_order = 4, max_rounds = 6;
+  int filter_order = 4, max_rounds = adapt::AdaptOptions{}.max_rounds;
   bool no_retarget = false, no_picture = false;
 };
 

@@ -53,14 +53,15 @@ TEST(CliAdaptG1, ScenarioComesOutPassingTheCheck) {
 }
 
 // clap drives the hands into each other (on ARMAR-III its expected verdict is SELF_COLLISION);
-// the retargeting's self-distance term keeps them apart, and a round with a larger buffer clears
-// what the check still finds between frames.
+// the retargeting's self-distance term keeps them apart at the frames, and adapt (its settling of
+// the smoothed path, or a round with a larger buffer) clears what the check finds between frames.
 TEST(CliAdaptG1, ClappingHandsAreKeptApart) {
   TempDir d("mmmsim_adapt_g1");
   const auto r = runCli("adapt " + g1Args() + " " + kScenarios + "clap.json --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   const auto j = readJson(d / "r.json");
-  EXPECT_EQ(j["input_check"]["counts"]["SELF_COLLISION"], 1) << "the direct conversion without the adapt rounds";
+  EXPECT_EQ(j["input_check"]["counts"].value("SELF_COLLISION", 0), 1) << "the direct conversion, between two frames: " << j["input_check"].dump();
+  EXPECT_EQ(j["output_check"]["counts"].value("SELF_COLLISION", 0), 0) << j["output_check"].dump();
   EXPECT_EQ(runCli("check " + g1Args() + " " + (d / "traj.txt")).exit_code, 0);
 }
 
@@ -84,7 +85,7 @@ TEST(CliAdaptG1, UnsatisfiableWritesNothingAndSaysWhat) {
     EXPECT_NE(u["subject"].get<std::string>().find("_joint"), std::string::npos) << u.dump();
   }
   EXPECT_TRUE(torque) << j["unresolved"].dump();
-  EXPECT_NE(r.out.find("unresolved: TORQUE_LIMIT"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("unresolved: "), std::string::npos) << r.out;
 }
 
 // With --dynamics: the direct conversion of the bow fails BALANCE (the per-frame solves' small

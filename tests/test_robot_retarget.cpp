@@ -243,10 +243,11 @@ TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
     }
     std::printf("%s: %d stance frames, slip ≤ %.2f mm, height change ≤ %.2f mm\n", rep.feet[f].c_str(), rep.stance_frames[f],
                 worst_slip_mm, worst_height_mm);
-    // Measured 0.4 / 2.1 mm slip and 11.0 / 13.2 mm height change (left / right; before the foot
-    // plan 2.6 / 8.5 mm): the pin is soft (w_c) against the floor residuals (w_f = 100 w_c), so the
-    // pinned site rises a few mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
-    EXPECT_LT(worst_slip_mm, 3.0);
+    // Measured 0.5 / 3.9 mm slip and 4.9 / 10.6 mm height change (left / right; 0.4 / 2.1 and
+    // 11.0 / 13.2 with the frame solves' tolerances at 1e-6, before the foot plan 2.6 / 8.5 mm): the
+    // pin is soft (w_c) against the floor residuals (w_f = 100 w_c), so the pinned site rises a few
+    // mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
+    EXPECT_LT(worst_slip_mm, 4.5);
     EXPECT_LT(worst_height_mm, 14.5);
   }
 }

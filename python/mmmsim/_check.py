@@ -162,7 +162,7 @@ def check(motion: Any, robot: str = "armar3", *, model: str = "", robot_mjcf: st
 
 
 def adapt(motion: Any, robot: str = "armar3", *, robot_mjcf: str = "", height_m: float = 1.75, t_ms: Any = None, timing: str = "stretch", filter_hz: float = 6.0,
-          filter_order: int = 4, buffer_mm: float = 2.0, max_rounds: int = 6, retarget: bool = True,
+          filter_order: int = 4, buffer_mm: float = 2.0, max_rounds: int = 10, retarget: bool = True,
           profile: str = "", start: Any = None, name: Optional[str] = None, margin_rad: Optional[float] = None,
           margin_m: Optional[float] = None, jump_rad: float = 0.5, jump_m: float = 0.5, clearance_mm: float = 0.0,
           collision_step_rad: float = 0.02, start_tolerance_rad: float = 0.01, timestamp_tolerance: float = 0.01,

@@ -188,7 +188,7 @@ void bindCheck(py::module_& m) {
       },
       py::arg("motion"), py::arg("robot") = "armar3", py::kw_only(), py::arg("robot_mjcf") = "", py::arg("height_m") = kDefaultBodyHeight_m,
       py::arg("t_ms") = py::none(), py::arg("timing") = "stretch",
-      py::arg("filter_hz") = 6.0, py::arg("filter_order") = 4, py::arg("buffer_mm") = 2.0, py::arg("max_rounds") = 6,
+      py::arg("filter_hz") = 6.0, py::arg("filter_order") = 4, py::arg("buffer_mm") = 2.0, py::arg("max_rounds") = adapt::AdaptOptions{}.max_rounds,
       py::arg("retarget") = true, py::arg("profile") = "", py::arg("start") = py::none(), py::arg("name") = py::none(),
       py::arg("margin_rad") = py::none(), py::arg("margin_m") = py::none(), py::arg("jump_rad") = d.jump_rad, py::arg("jump_m") = d.jump_m,
       py::arg("clearance_mm") = d.clearance_mm, py::arg("collision_step_rad") = d.collision_step_rad,

@@ -27,18 +27,23 @@ constexpr double kDistanceTolerance_m = 1e-5;
 
 solve::LmSettings frameSettings() {
   solve::LmSettings s;
-  s.step_tolerance = 1e-6;   // rad / m: far below what the checks or the scores resolve
+  // rad / m and fraction of the cost: far below what the checks or the scores resolve. Looser
+  // (1e-5 / 1e-4) is 1.7× faster but moves clap's hands to another compromise (p95 8° → 14°): the
+  // per-frame solves follow each other, so where they stop decides the next frame's basin.
+  s.step_tolerance = 1e-6;
   s.cost_tolerance = 1e-6;
   return s;
 }
 
 }  // namespace
 
-FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& options)
+FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& options) : FrameProblem(setup, options, frameSettings()) {}
+
+FrameProblem::FrameProblem(const Setup& setup, const RobotRetargetOptions& options, const solve::LmSettings& settings)
     : setup_(setup),
       options_(options),
       copy_(*setup.model, [c = options.self_clearance_m](mjModel& m) { sim::tuneForContactQueries(m, c + kContactHorizon_m); }),
-      lm_(setup.lower, setup.upper, frameSettings()),
+      lm_(setup.lower, setup.upper, settings),
       previous_weight_(options.previous_weight),
       distance_gradient_(*copy_.model()) {
   const mjModel* m = copy_.model();

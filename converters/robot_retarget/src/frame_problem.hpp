@@ -23,6 +23,8 @@ struct FrameTargets {
 class FrameProblem final : public solve::LeastSquaresProblem<Eigen::Dynamic> {
  public:
   FrameProblem(const Setup& setup, const RobotRetargetOptions& options);
+  /// The same problem whose solves stop at `settings` (e.g. a pass that only finds the stance pins).
+  FrameProblem(const Setup& setup, const RobotRetargetOptions& options, const solve::LmSettings& settings);
 
   /// Solves for x (in: start, out: solution; MuJoCo units per layout column). `pins`: per foot,
   /// the site's target (stance pin or swing point) or nullopt; `lift_m`: per foot, how far above the

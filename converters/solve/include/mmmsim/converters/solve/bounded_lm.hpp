@@ -72,6 +72,8 @@ class BoundedLm {
   const Vec& lower() const { return lower_; }
   const Vec& upper() const { return upper_; }
   void setBounds(const Vec& lower, const Vec& upper) { lower_ = lower, upper_ = upper; }
+  const LmSettings& settings() const { return settings_; }
+  void setSettings(const LmSettings& settings) { settings_ = settings; }
 
   /// x: in the start (clamped into the bounds), out the solution. At most max_iterations linear
   /// solves.

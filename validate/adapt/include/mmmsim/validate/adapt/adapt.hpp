@@ -34,7 +34,7 @@ struct AdaptOptions {
   TimingMode timing = TimingMode::Stretch;
   RetimeOptions retime;
   SmoothOptions smooth;
-  int max_rounds = 6;              ///< re-check rounds before giving up
+  int max_rounds = 10;             ///< re-check rounds before giving up (dynamics: ×√2 slower each, ×22.6 at the 10th)
   double max_buffer_m = 0.03;      ///< the largest planning buffer a round may ask for
   validate::RobotCheckSettings check;  ///< profile and thresholds: the same for planning and the final check
   // Robots given by a definition (G1; adapt_definition.cpp):
