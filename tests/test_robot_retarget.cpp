@@ -243,11 +243,10 @@ TEST(RobotRetarget, StanceFeetStayPinnedOnTheFloor) {
     }
     std::printf("%s: %d stance frames, slip ≤ %.2f mm, height change ≤ %.2f mm\n", rep.feet[f].c_str(), rep.stance_frames[f],
                 worst_slip_mm, worst_height_mm);
-    // Measured 0.5 / 3.9 mm slip and 4.9 / 10.6 mm height change (left / right; 0.4 / 2.1 and
-    // 11.0 / 13.2 with the frame solves' tolerances at 1e-6, before the foot plan 2.6 / 8.5 mm): the
-    // pin is soft (w_c) against the floor residuals (w_f = 100 w_c), so the pinned site rises a few
-    // mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
-    EXPECT_LT(worst_slip_mm, 4.5);
+    // Measured 0.7 / 1.6 mm slip and 4.3 / 11.2 mm height change (left / right; before the foot
+    // plan 2.6 / 8.5 mm): the pin is soft (w_c) against the floor residuals (w_f = 100 w_c), so the
+    // pinned site rises a few mm rather than a box corner sinking; FOOT_SKATING allows 20 mm of slip.
+    EXPECT_LT(worst_slip_mm, 3.0);
     EXPECT_LT(worst_height_mm, 14.5);
   }
 }
@@ -449,9 +448,9 @@ TEST(RobotRetarget, BalanceBringsTheCentreOfMassOverTheFeet) {
   EXPECT_EQ(b.support_frames, 378);
   EXPECT_GT(b.com_outside_before, 140);                   // the correction is needed …
   EXPECT_LT(b.com_margin_min_before_mm, -100.0);
-  // … and brings the CoM over the feet: 37 frames (30 before swing feet were held sideways until
-  // 24 mm up: their lift-offs and touch-downs now move less of the leg mass early)
-  EXPECT_LE(b.com_outside_after, 40);
+  // … and brings the CoM over the feet: 16 frames (30 before swing feet were held sideways until
+  // 24 mm up and pass 1 was solved without the self-distance term)
+  EXPECT_LE(b.com_outside_after, 24);
   EXPECT_GT(b.com_margin_min_after_mm, -15.0);
   ASSERT_EQ(b.com_margin_mm.size(), 378u);
   // Off by default: the report still measures the output.
