@@ -88,6 +88,28 @@ TEST(CliAdaptG1, UnsatisfiableWritesNothingAndSaysWhat) {
   EXPECT_NE(r.out.find("unresolved: "), std::string::npos) << r.out;
 }
 
+// The acceptance's real capture: kitml_00001's walk, adapted with --dynamics, passes
+// `check --robot g1 --dynamics` (after the uniform slow-down rounds: ×16 when this was written).
+TEST(CliAdaptG1, KitmlWalkPassesTheDynamicsCheck) {
+  TempDir d("mmmsim_adapt_g1");
+  const auto r = runCli("adapt " + g1Args() + " --dynamics " + kitml() + " --out " + (d / "traj.txt") + " --report " + (d / "r.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto j = readJson(d / "r.json");
+  EXPECT_GT(j["input_check"]["counts"].value("TORQUE_LIMIT", 0), 0) << "the direct conversion is not feasible";
+  const double stretch = j["stages"]["timing"]["stretch"].get<double>();
+  EXPECT_GT(stretch, 2.0);
+  EXPECT_LE(stretch, 23.0);
+  EXPECT_DOUBLE_EQ(j["stages"]["timing"]["dynamics_stretch"].get<double>(), j["rounds"].back()["dynamics_stretch"].get<double>());
+  for (const auto& f : j["feet"]) {
+    EXPECT_GT(f["lowest_mm"].get<double>(), -5.0) << f.dump();
+    EXPECT_LT(f["stance_slip_max_mm"].get<double>(), 20.0) << f.dump();
+  }
+  const auto c = runCli("check " + g1Args() + " --dynamics " + (d / "traj.txt") + " --report " + (d / "check.json"));
+  EXPECT_EQ(c.exit_code, 0) << c.out;
+  const auto cj = readJson(d / "check.json");
+  EXPECT_LT(cj["dynamics"]["peak_torque_ratio"].get<double>(), 1.0);
+}
+
 // With --dynamics: the direct conversion of the bow fails BALANCE (the per-frame solves' small
 // steps are large accelerations at 100 Hz); adapt's output passes `check --robot g1 --dynamics`.
 TEST(CliAdaptG1, BowPassesTheDynamicsCheck) {
