@@ -59,19 +59,11 @@ bool timestampsRegular(const std::vector<double>& timestamps_ms, double toleranc
   return true;
 }
 
-void requireValidPath(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
-                      const char* where) {
+void requireValidSamples(const PathMatrix& q, const std::vector<double>& timestamps_ms, const char* where) {
   const std::string w = where;
   if (static_cast<size_t>(q.rows()) != timestamps_ms.size())
     throw std::invalid_argument(w + ": " + std::to_string(q.rows()) + " frames but " +
                                 std::to_string(timestamps_ms.size()) + " timestamps");
-  if (limits.velocity.size() != q.cols() || limits.acceleration.size() != q.cols())
-    throw std::invalid_argument(w + ": limits for " + std::to_string(limits.velocity.size()) + "/" +
-                                std::to_string(limits.acceleration.size()) + " joints, path has " +
-                                std::to_string(q.cols()));
-  for (int j = 0; j < q.cols(); ++j)
-    if (!(limits.velocity[j] > 0) || !(limits.acceleration[j] > 0))
-      throw std::invalid_argument(w + ": limits of joint " + std::to_string(j) + " must be > 0");
   for (size_t k = 0; k < timestamps_ms.size(); ++k) {
     if (!std::isfinite(timestamps_ms[k]))
       throw std::invalid_argument(w + ": timestamp " + std::to_string(k) + " is not finite");
@@ -79,6 +71,19 @@ void requireValidPath(const PathMatrix& q, const std::vector<double>& timestamps
       throw std::invalid_argument(w + ": timestamps must increase (frame " + std::to_string(k) + ")");
   }
   if (!q.allFinite()) throw std::invalid_argument(w + ": the path holds a non-finite value");
+}
+
+void requireValidPath(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
+                      const char* where) {
+  const std::string w = where;
+  requireValidSamples(q, timestamps_ms, where);
+  if (limits.velocity.size() != q.cols() || limits.acceleration.size() != q.cols())
+    throw std::invalid_argument(w + ": limits for " + std::to_string(limits.velocity.size()) + "/" +
+                                std::to_string(limits.acceleration.size()) + " joints, path has " +
+                                std::to_string(q.cols()));
+  for (int j = 0; j < q.cols(); ++j)
+    if (!(limits.velocity[j] > 0) || !(limits.acceleration[j] > 0))
+      throw std::invalid_argument(w + ": limits of joint " + std::to_string(j) + " must be > 0");
 }
 
 }  // namespace mmmsim::adapt

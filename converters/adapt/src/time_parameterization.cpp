@@ -151,11 +151,9 @@ TimedPath retimeStretch(const PathMatrix& q, const std::vector<double>& timestam
 
 TimedPath stretchUniformly(const PathMatrix& q, const std::vector<double>& timestamps_ms, double factor) {
   if (!(factor >= 1) || !std::isfinite(factor)) throw std::invalid_argument("stretchUniformly: factor must be a finite number ≥ 1");
+  requireValidSamples(q, timestamps_ms, "stretchUniformly");
   const int n = static_cast<int>(q.rows()), nj = static_cast<int>(q.cols());
-  if (n < 2 || static_cast<int>(timestamps_ms.size()) != n) throw std::invalid_argument("stretchUniformly: needs ≥ 2 frames, one timestamp each");
-  for (int k = 0; k + 1 < n; ++k)
-    if (!(timestamps_ms[k + 1] > timestamps_ms[k])) throw std::invalid_argument("stretchUniformly: timestamps must increase");
-  if (!q.allFinite()) throw std::invalid_argument("stretchUniformly: non-finite path values");
+  if (n < 2) throw std::invalid_argument("stretchUniformly: needs ≥ 2 frames");
   const double h_ms = medianStepMs(timestamps_ms);
   const double span_ms = timestamps_ms.back() - timestamps_ms.front();
   const int frames_out = std::max(2, static_cast<int>(std::ceil(span_ms * factor / h_ms - 1e-9)) + 1);

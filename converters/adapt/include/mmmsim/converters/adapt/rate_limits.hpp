@@ -37,6 +37,10 @@ bool timestampsRegular(const std::vector<double>& timestamps_ms, double toleranc
 /// The checker's median step [ms] (the element at size/2 of the sorted steps); 0 for < 2 stamps.
 double medianStepMs(const std::vector<double>& timestamps_ms);
 
+/// Frames and timestamps agree, timestamps finite and increasing, every value finite; else
+/// std::invalid_argument naming `where`.
+void requireValidSamples(const PathMatrix& q, const std::vector<double>& timestamps_ms, const char* where);
+
 /// Throws std::invalid_argument unless q has one row per timestamp, timestamps strictly increase,
 /// q is finite and the limits have one positive entry per joint. `where` prefixes the message.
 void requireValidPath(const PathMatrix& q, const std::vector<double>& timestamps_ms, const RateLimits& limits,
