@@ -109,6 +109,7 @@ mmmsim_test(test_tracker_diagnostics LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_tracker LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_thread_pool LIBS mmmsim_tracker)
 mmmsim_test(test_tracker_sequence LIBS mmmsim_tracker mmmsim_render mmmsim_retarget DISPLAY)
+mmmsim_test(test_tracker_crossing LIBS mmmsim_tracker mmmsim_render mmmsim_retarget DISPLAY)
 mmmsim_test(test_cli_check LIBS mmmsim_validate GL)  # the HTML report renders the worst frame
 mmmsim_test(test_cli_view LIBS opencv_core opencv_imgcodecs opencv_videoio DISPLAY)
 mmmsim_test(test_adapt_timing LIBS mmmsim_adapt mmmsim_scenarios mmmsim_retarget)

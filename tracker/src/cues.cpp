@@ -71,6 +71,16 @@ double evaluateEnergy(const HmcGeometry& g, const HmcPose& pose, const FrameObse
       // bottom border cuts both images along the same rows.)
       if (i != kHead && m.cut[i] && m.cut_by_column[sideOfHand(i)] && m.elbow_valid[sideOfHand(i)]) continue;
       Eigen::Vector3d model = points[i];
+      if (i != kHead && m.merged[sideOfHand(i)]) {
+        // Two hands (or hand and face) in one blob: anywhere near its centroid is consistent.
+        const Eigen::Vector3d delta = model - m.p_world_m[i];
+        const double inside_m = o.merge_inside_fraction * m.size_m[i], n = delta.norm();
+        if (n <= inside_m) continue;
+        const double d = rayDistance(m.p_world_m[i] + delta * ((n - inside_m) / n), m.p_world_m[i], m.ray_world[i], m.depth_sigma_m[i]);
+        e.distance += d;
+        e.part[kEntityPart[i]] += d;
+        continue;
+      }
       if (i != kHead && !m.cut[i]) {
         const Side side = sideOfHand(i);
         const SkinBlobObservation blob = skinBlobObservation(m, i, frame.rig->camera[0].p_world_centre_m, var);

@@ -144,6 +144,35 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
   return m;
 }
 
+namespace {
+
+// A hand left without a blob whose prediction lies on the blob of the other hand or of the head:
+// the two are merged in the images, and the hand shares that blob (Measurement::merged).
+void shareMergedBlobs(Measurement& m, const std::vector<StereoBlob>& blobs, const std::array<Eigen::Vector3d, kEntityCount>& predicted,
+                      const LabelOptions& o) {
+  if (o.merge_margin_m <= 0) return;
+  for (Side side : kSides) {
+    const int e = handEntity(side);
+    if (m.valid[e]) continue;
+    const int other = handEntity(side == Side::Left ? Side::Right : Side::Left);
+    for (int owner : {other, static_cast<int>(kHead)}) {
+      if (!m.valid[owner] || m.blob[owner] < 0) continue;
+      const StereoBlob& b = blobs[static_cast<size_t>(m.blob[owner])];
+      if ((predicted[e] - b.p_world_m).norm() > 0.5 * b.size_m + o.merge_margin_m) continue;
+      m.valid[e] = true;
+      m.p_world_m[e] = b.p_world_m;
+      m.size_m[e] = b.size_m;
+      m.length_m[e] = b.length_m;
+      m.blob[e] = m.blob[owner];
+      m.merged[side] = true;
+      if (owner != kHead) m.merged[sideOfHand(owner)] = true;
+      break;
+    }
+  }
+}
+
+}  // namespace
+
 Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::array<Eigen::Vector3d, kEntityCount>& predicted,
                            const LabelOptions& o, const ArmReach& reach) {
   Measurement m = labelWithPrior(blobs, predicted, o);
@@ -184,6 +213,7 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
         assign(kLeftHand, left);
         assign(kRightHand, right);
       }
+      shareMergedBlobs(m, blobs, predicted, o);
       return m;
     }
   }
@@ -202,6 +232,7 @@ Measurement labelWithPrior(const std::vector<StereoBlob>& blobs, const std::arra
     }
     if (best >= 0) assign(e, best);
   }
+  shareMergedBlobs(m, blobs, predicted, o);
   return m;
 }
 

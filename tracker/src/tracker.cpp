@@ -39,6 +39,16 @@ constexpr double kFirstHandTargetSigma_m = 0.02;
 constexpr double kFirstArmSigma_rad = 0.4;
 // Layer noise decay of the first-frame annealing (wider than tracking's).
 constexpr double kFirstLayerNoiseDecay = 0.8;
+// Shoulder adduction the tracker allows past the body's midplane (rad). The MMM's limits end it
+// there (LSy ≥ 0, RSy ≤ 0), yet a person crosses the forearms in front of the chest with 50–60°
+// more (and the renderer draws it): outside the limits the crossed pose could not be represented.
+constexpr double kCrossAdduction_rad = 75.0 * std::numbers::pi / 180.0;
+// Frames over which the first frame's height and sleeve decisions are reviewed (Tracker::
+// reviewSubject): on the first frame alone a crouching subject's foreshortened bare forearms looked
+// like hands, and its lowered head made it 11 % shorter. A height that changes by less than the
+// fraction is kept.
+constexpr int kSubjectReviewFrames = 30;
+constexpr double kHeightChangeFraction = 0.02;
 
 // Streams of the counter-based generator.
 enum Stream : std::uint64_t { kStreamPredict = 1, kStreamIk = 2, kStreamResample = 3, kStreamLayer = 16, kStreamInit = 1000, kStreamRecover = 2000 };
@@ -113,6 +123,12 @@ Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry
 
 void Tracker::setGeometry(double height_m) {
   geometry_ = factory_(height_m);
+  // Crossed arms from the second frame on: the first frame's search assumes hands apart, and with
+  // the wider range it put a sideways subject's arm across its chest.
+  if (initialised_) {
+    geometry_.lower[kLSy] = std::min(geometry_.lower[kLSy], -kCrossAdduction_rad);
+    geometry_.upper[kRSy] = std::max(geometry_.upper[kRSy], kCrossAdduction_rad);
+  }
   lower_ = geometry_.lower;
   upper_ = geometry_.upper;
   // Base angles relative to the reference yaw: tilts within ±90°, turns within ±180°.
@@ -169,7 +185,7 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
   if (options_.hand_tips && initialised_ && geometry_.short_sleeves) {
     for (Side side : kSides) {
       const int e = handEntity(side);
-      if (!m.valid[e] || m.blob[e] < 0) continue;
+      if (!m.valid[e] || m.blob[e] < 0 || m.merged[side]) continue;
       const ForearmEnds ends = measureForearmEnds(rig_, stereo_[static_cast<size_t>(m.blob[e])], skin_scratch_[0].labels,
                                                   skin_scratch_[1].labels, predicted_pose_.p_world_elbow_m[side], options_.hand_tip);
       m.tip_valid[side] = ends.distal;
@@ -183,7 +199,7 @@ void Tracker::preprocess(const cv::Mat& left, const cv::Mat& right, FrameResult&
   for (Side side : kSides) {
     if (!initialised_ || !options_.cut_hands) break;
     const int e = handEntity(side);
-    if (!m.valid[e] || m.blob[e] < 0) continue;
+    if (!m.valid[e] || m.blob[e] < 0 || m.merged[side]) continue;
     const StereoBlob& sb = stereo_[static_cast<size_t>(m.blob[e])];
     const int border = options_.hand_tip.border_px;
     bool column = false;
@@ -398,7 +414,7 @@ void Tracker::proposeByIk(HmcState& q, CounterRng& rng, double factor) const {
   const Eigen::Matrix3d& R_world_torso = pose.R(Segment::Torso);
   for (Side side : kSides) {
     const int e = handEntity(side);
-    if (!m.valid[e] || m.cut[e]) continue;
+    if (!m.valid[e] || m.cut[e] || m.merged[side]) continue;
     // With a measured hand tip (short sleeves) the tip is the IK target: the centroid alone leaves
     // the forearm free to point towards or away from the camera.
     const bool tip = m.tip_valid[side];
@@ -467,17 +483,53 @@ double Tracker::estimateHeight(const Measurement& m) const {
   return std::clamp(H, kMinHeight_m, kMaxHeight_m);
 }
 
-bool Tracker::sleevesLookShort(const Measurement& m) const {
-  // The threshold between the two skin models' lengths is their geometric mean.
-  const double threshold_m = std::sqrt(skinExtentAlongForearm(geometry_, false) * skinExtentAlongForearm(geometry_, true));
+std::optional<double> Tracker::meanHandBlobLength(const Measurement& m) const {
   double sum_m = 0;
   int n = 0;
-  for (int e : {kLeftHand, kRightHand})
-    if (m.valid[e]) {
+  for (Side side : kSides) {
+    const int e = handEntity(side);
+    // A merged or cut blob's length is not the hand's.
+    if (m.valid[e] && !m.merged[side] && !m.cut[e]) {
       sum_m += m.length_m[e];
       ++n;
     }
-  return n > 0 && sum_m / n > threshold_m;
+  }
+  if (n == 0) return std::nullopt;
+  return sum_m / n;
+}
+
+bool Tracker::sleevesLookShort(const std::vector<double>& lengths_m) const {
+  if (lengths_m.empty()) return false;
+  // The threshold between the two skin models' lengths is their geometric mean.
+  const double threshold_m = std::sqrt(skinExtentAlongForearm(geometry_, false) * skinExtentAlongForearm(geometry_, true));
+  // The upper quartile: a bare forearm seen end-on is short, but a hand alone is never long.
+  std::vector<double> sorted = lengths_m;
+  std::sort(sorted.begin(), sorted.end());
+  return sorted[(3 * sorted.size()) / 4] > threshold_m;
+}
+
+void Tracker::reviewSubject() {
+  if (frame_ > kSubjectReviewFrames) return;
+  const Measurement& m = obs_.measurement;
+  bool short_sleeves = geometry_.short_sleeves;
+  if (!options_.short_sleeves)
+    if (const std::optional<double> length_m = meanHandBlobLength(m)) {
+      sleeve_lengths_m_.push_back(*length_m);
+      short_sleeves = sleevesLookShort(sleeve_lengths_m_);
+    }
+  if (!options_.height_m && m.valid[kHead] && rig_.world_pose_known) {
+    head_heights_m_.push_back(estimateHeight(m));
+    // The upper quartile: a subject crouches or leans (the head lower than standing), but does not
+    // grow. A crouch on the first frame made a 1.75 m subject 1.55 m.
+    std::vector<double> sorted = head_heights_m_;
+    std::sort(sorted.begin(), sorted.end());
+    const double height_m = sorted[(3 * sorted.size()) / 4];
+    if (std::abs(height_m / geometry_.height_m - 1) > kHeightChangeFraction) {
+      setGeometry(height_m);
+      geometry_.updateSkinCentroids(short_sleeves);
+    }
+  }
+  if (short_sleeves != geometry_.short_sleeves) geometry_.updateSkinCentroids(short_sleeves);
 }
 
 HmcState Tracker::standingHypothesis(const Measurement& m) {
@@ -524,7 +576,11 @@ void Tracker::scatterFirstParticles(const HmcState& q0, const Measurement& m) {
 void Tracker::searchFirstFrame() {
   const Measurement& m = obs_.measurement;
   if (!options_.height_m) setGeometry(estimateHeight(m));
-  geometry_.updateSkinCentroids(options_.short_sleeves ? *options_.short_sleeves : sleevesLookShort(m));
+  sleeve_lengths_m_.clear();
+  head_heights_m_.clear();
+  if (const std::optional<double> length_m = meanHandBlobLength(m)) sleeve_lengths_m_.push_back(*length_m);
+  if (m.valid[kHead] && rig_.world_pose_known) head_heights_m_.push_back(estimateHeight(m));
+  geometry_.updateSkinCentroids(options_.short_sleeves ? *options_.short_sleeves : sleevesLookShort(sleeve_lengths_m_));
   searchFromMeasurement();
 }
 
@@ -571,6 +627,7 @@ void Tracker::predict() {
 }
 
 void Tracker::initialiseFrom(const HmcState& q, double height_m) {
+  initialised_ = true;  // first: the tracking limits
   setGeometry(height_m);
   const Eigen::Matrix3d R_world_torso = composeEuler(kXZY, q.segment<3>(kBTx));
   R_world_ref_ = yawFrameFacing(R_world_torso.col(1));
@@ -594,11 +651,16 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
     anneal(options_.layers, kStreamLayer, options_.layer_noise_decay);
     mean_ = estimate();
     initialised_ = true;
+    // The tracking limits (crossed arms allowed), same height and sleeves.
+    const bool short_sleeves = geometry_.short_sleeves;
+    setGeometry(geometry_.height_m);
+    geometry_.updateSkinCentroids(short_sleeves);
     have_previous_mean_ = false;
     last_output_.setZero();
     last_output_.segment<3>(kBTx) = nearestEuler(R_world_ref_, Eigen::Vector3d::Zero());
   } else {
     const HmcState before = mean_;
+    reviewSubject();
     predict();
     anneal(options_.layers, kStreamLayer, options_.layer_noise_decay);
     previous_mean_ = before;

@@ -45,6 +45,9 @@ struct CueOptions {
   /// 0.08–0.4 on hr3_step_point and lean_point: 0.25 and 0.3 passed both (the response is not
   /// monotonic: 0.08 held lean_point's still-rising arm 0.1 m too near, 22 %; 0.4 let step_point drift).
   double out_of_view_depth_sigma_m = 0.3;
+  /// A merged hand blob (Measurement::merged): the distance cue counts only the part of the
+  /// distance beyond this fraction of the blob's size from its centroid.
+  double merge_inside_fraction = 0.3;
   /// Hand blobs that are only a piece of the skin a configuration shows (partial_skin.hpp).
   PartialSkinOptions partial_skin;
   ContourOptions contour;

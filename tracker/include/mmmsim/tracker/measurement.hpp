@@ -60,6 +60,12 @@ struct Measurement {
   /// view leaves only the arm in view, whose depth the stereo pair hardly sees (an arm held
   /// sideways has edges along the epipolar lines); the distance cue holds this depth.
   PerSide<double> held_depth_m{};
+  /// Hands ([0] left) whose blob is a merge with the other hand's or the head's (hands crossing,
+  /// a hand at the face): the blob's centroid lies between the two, so the distance cue only keeps
+  /// the hand within merge_inside_fraction of the blob's size around it, and no IK proposal,
+  /// forearm end or partial-skin point is taken from it. The hand keeps its velocity through the
+  /// merge, which is what keeps the identities when two hands pass each other.
+  PerSide<bool> merged{};
   int count() const { return valid[0] + valid[1] + valid[2]; }
 };
 
@@ -69,6 +75,9 @@ struct LabelOptions {
   double max_hand_size_m = 0.25;
   /// First frame: a hand blob is farther than this from the head blob only when it is not a hand.
   double max_hand_from_head_m = 1.0;
+  /// A hand without a blob shares the other hand's (or the head's) blob when its prediction lies
+  /// within half that blob's size plus this margin (m) of its centroid; ≤ 0 = never.
+  double merge_margin_m = 0.08;
 };
 
 /// The distance cue's metric: |δ|² with its component along the unit viewing ray `ray` weighted by
@@ -106,7 +115,10 @@ struct ArmReach {
   double reach_m = 0;  ///< shoulder → hand cue point, arm straight
 };
 
-/// labelWithPrior, then re-acquisition: a hand left without a blob takes a remaining hand-sized
+/// labelWithPrior, then re-acquisition (below), then merges: a hand still without a blob whose
+/// prediction lies on the other hand's or the head's blob (LabelOptions::merge_margin_m) shares it
+/// (Measurement::merged, set for the hand that shares and the hand whose blob it is).
+/// Re-acquisition: a hand left without a blob takes a remaining hand-sized
 /// blob (not the head's) within reach of its shoulder (reach_m + gate/2), the one nearest to its
 /// prediction; when both hands are missing and two such blobs remain, they are assigned by their
 /// side along right_world. Without it a hand that once lagged by more than the gate behind its

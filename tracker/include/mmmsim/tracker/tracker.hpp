@@ -166,8 +166,15 @@ class Tracker {
   void recover(const Measurement& free);
   /// Subject height (m) from the measured head's height above the floor, clamped to a human range.
   double estimateHeight(const Measurement& m) const;
-  /// Short sleeves when the hand blobs are longer on average than the hand-alone skin model.
-  bool sleevesLookShort(const Measurement& m) const;
+  /// Mean length (m) of the measured hand blobs (not merged, not cut), none without one.
+  std::optional<double> meanHandBlobLength(const Measurement& m) const;
+  /// Short sleeves when the upper quartile of the per-frame mean hand-blob lengths exceeds the
+  /// geometric mean of the hand-alone and hand-and-forearm skin lengths.
+  bool sleevesLookShort(const std::vector<double>& lengths_m) const;
+  /// Early frames: the height (unless TrackerOptions::height_m is given; upper quartile of the
+  /// per-frame estimates) and the sleeves (unless short_sleeves is given) decided again from the
+  /// frames so far, this frame's labelled measurement included.
+  void reviewSubject();
   /// Upright, facing the left camera, head at the measured head: sets the reference yaw and
   /// returns the base configuration (arms hanging).
   HmcState standingHypothesis(const Measurement& m);
@@ -207,7 +214,9 @@ class Tracker {
   Eigen::Matrix3d R_world_ref_ = Eigen::Matrix3d::Identity();  ///< reference yaw of the base angles
   bool initialised_ = false;
   int frame_ = 0;
-  int lost_frames_ = 0;  ///< frames in a row with the head gap over RecoveryOptions::head_gap_m
+  int lost_frames_ = 0;
+  std::vector<double> sleeve_lengths_m_;  ///< per-frame mean hand-blob lengths (reviewSubject)
+  std::vector<double> head_heights_m_;    ///< per-frame height estimates from the head (reviewSubject)  ///< frames in a row with the head gap over RecoveryOptions::head_gap_m
 
   std::unique_ptr<ThreadPool> pool_;
   FrameObservation obs_;
