@@ -39,10 +39,6 @@ constexpr double kFirstHandTargetSigma_m = 0.02;
 constexpr double kFirstArmSigma_rad = 0.4;
 // Layer noise decay of the first-frame annealing (wider than tracking's).
 constexpr double kFirstLayerNoiseDecay = 0.8;
-// Shoulder adduction the tracker allows past the body's midplane (rad). The MMM's limits end it
-// there (LSy ≥ 0, RSy ≤ 0), yet a person crosses the forearms in front of the chest with 50–60°
-// more (and the renderer draws it): outside the limits the crossed pose could not be represented.
-constexpr double kCrossAdduction_rad = 75.0 * std::numbers::pi / 180.0;
 // Frames over which the first frame's height and sleeve decisions are reviewed (Tracker::
 // reviewSubject): on the first frame alone a crouching subject's foreshortened bare forearms looked
 // like hands, and its lowered head made it 11 % shorter. A height that changes by less than the
@@ -123,12 +119,6 @@ Tracker::Tracker(StereoRig rig, TrackerOptions options, GeometryFactory geometry
 
 void Tracker::setGeometry(double height_m) {
   geometry_ = factory_(height_m);
-  // Crossed arms from the second frame on: the first frame's search assumes hands apart, and with
-  // the wider range it put a sideways subject's arm across its chest.
-  if (initialised_) {
-    geometry_.lower[kLSy] = std::min(geometry_.lower[kLSy], -kCrossAdduction_rad);
-    geometry_.upper[kRSy] = std::max(geometry_.upper[kRSy], kCrossAdduction_rad);
-  }
   lower_ = geometry_.lower;
   upper_ = geometry_.upper;
   // Base angles relative to the reference yaw: tilts within ±90°, turns within ±180°.
@@ -627,7 +617,6 @@ void Tracker::predict() {
 }
 
 void Tracker::initialiseFrom(const HmcState& q, double height_m) {
-  initialised_ = true;  // first: the tracking limits
   setGeometry(height_m);
   const Eigen::Matrix3d R_world_torso = composeEuler(kXZY, q.segment<3>(kBTx));
   R_world_ref_ = yawFrameFacing(R_world_torso.col(1));
@@ -651,10 +640,6 @@ FrameResult Tracker::track(const cv::Mat& left, const cv::Mat& right) {
     anneal(options_.layers, kStreamLayer, options_.layer_noise_decay);
     mean_ = estimate();
     initialised_ = true;
-    // The tracking limits (crossed arms allowed), same height and sleeves.
-    const bool short_sleeves = geometry_.short_sleeves;
-    setGeometry(geometry_.height_m);
-    geometry_.updateSkinCentroids(short_sleeves);
     have_previous_mean_ = false;
     last_output_.setZero();
     last_output_.segment<3>(kBTx) = nearestEuler(R_world_ref_, Eigen::Vector3d::Zero());
