@@ -214,9 +214,9 @@ class Tracker {
   Eigen::Matrix3d R_world_ref_ = Eigen::Matrix3d::Identity();  ///< reference yaw of the base angles
   bool initialised_ = false;
   int frame_ = 0;
-  int lost_frames_ = 0;
+  int lost_frames_ = 0;                   ///< frames in a row with the head gap over RecoveryOptions::head_gap_m
   std::vector<double> sleeve_lengths_m_;  ///< per-frame mean hand-blob lengths (reviewSubject)
-  std::vector<double> head_heights_m_;    ///< per-frame height estimates from the head (reviewSubject)  ///< frames in a row with the head gap over RecoveryOptions::head_gap_m
+  std::vector<double> head_heights_m_;    ///< per-frame height estimates from the head (reviewSubject)
 
   std::unique_ptr<ThreadPool> pool_;
   FrameObservation obs_;
